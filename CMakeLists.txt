@@ -1,0 +1,72 @@
+# wavetank: a numerical wave tank around the spring-mass water surface of
+# Markhichev & Soupikov (Intel, ~2000). See README.md and ../shared/docs.
+cmake_minimum_required(VERSION 3.25)
+# C is enabled because SUNDIALS' CMake config probes OpenMP for C.
+project(wavetank VERSION 0.1 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+option(WAVETANK_NATIVE "Build for this machine's CPU (-march=native)" ON)
+option(WAVETANK_TESTS "Build the test suite" ON)
+
+# ---- dependencies (Debian 12 packages; see the wavetank script) -------------
+find_package(Eigen3 3.4 REQUIRED CONFIG)
+find_package(SUNDIALS 6.4 REQUIRED CONFIG COMPONENTS
+  cvode arkode nvecserial sunlinsolspgmr sunlinsoldense sunmatrixdense
+  sunmatrixsparse)
+find_package(GSL 2.7 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3 fftw3f)
+find_package(benchmark 1.7 REQUIRED CONFIG)
+find_package(GTest 1.12 REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(CLI11 REQUIRED CONFIG)
+find_package(nlohmann_json 3.10 REQUIRED CONFIG)
+find_package(tomlplusplus REQUIRED CONFIG)
+find_package(Python3 COMPONENTS Interpreter)
+
+# ---- warnings and flags for our own targets --------------------------------
+add_library(wavetank_flags INTERFACE)
+target_compile_options(wavetank_flags INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter
+  # Reproducible arithmetic in the clear reference code: no silent FMA
+  # contraction; the fast kernels use FMA explicitly where they want it.
+  -ffp-contract=off)
+if(WAVETANK_NATIVE)
+  target_compile_options(wavetank_flags INTERFACE -march=native)
+endif()
+target_include_directories(wavetank_flags INTERFACE ${PROJECT_SOURCE_DIR})
+
+# ---- build provenance (git revision etc.), regenerated when it changes ------
+set(WAVETANK_BUILD_INFO_CPP ${PROJECT_BINARY_DIR}/generated/build_info.cpp)
+get_target_property(_wt_flags wavetank_flags INTERFACE_COMPILE_OPTIONS)
+string(JOIN " " _wt_flags_str ${_wt_flags})
+add_custom_target(wavetank_build_info
+  COMMAND ${CMAKE_COMMAND}
+    -DOUT=${WAVETANK_BUILD_INFO_CPP}
+    -DSRC=${PROJECT_SOURCE_DIR}
+    "-DCOMPILER=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
+    "-DFLAGS=${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE} ${_wt_flags_str}"
+    -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+    -DSUNDIALS_V=${SUNDIALS_VERSION}
+    -DGSL_V=${GSL_VERSION}
+    -DFFTW_V=${FFTW3_fftw3_VERSION}
+    -DEIGEN_V=${Eigen3_VERSION}
+    -P ${PROJECT_SOURCE_DIR}/cmake/build_info.cmake
+  BYPRODUCTS ${WAVETANK_BUILD_INFO_CPP}
+  COMMENT "build provenance")
+
+enable_testing()
+add_subdirectory(models)
+add_subdirectory(integrators)
+add_subdirectory(reference)
+add_subdirectory(experiments)
+if(WAVETANK_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,2 @@
+# The command-line program and one folder per experiment.
+add_subdirectory(cli)

@@ -1,0 +1,5 @@
+# wavetank::integrators: the integrator interface, the registry, own methods,
+# SUNDIALS and GSL adapters, and the run driver.
+add_library(wavetank_integrators registry.cpp run.cpp)
+add_library(wavetank::integrators ALIAS wavetank_integrators)
+target_link_libraries(wavetank_integrators PUBLIC wavetank::models)

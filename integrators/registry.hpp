@@ -1,0 +1,34 @@
+// One explicit table of every integrator: name -> factory and properties.
+// The same names are used on the command line, in CSV columns and legends.
+#pragma once
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "integrators/integrator.hpp"
+
+namespace wavetank {
+
+struct IntegratorInfo {
+  std::string name;
+  int order;             // classical order of accuracy
+  bool implicit;
+  bool adaptive;         // error-controlled step size (uses rtol/atol)
+  bool symplectic;
+  std::string library;   // "wavetank", "sundials", "gsl"
+  std::string summary;
+  std::function<std::unique_ptr<Integrator<double>>()> make_double;
+  std::function<std::unique_ptr<Integrator<float>>()> make_float;  // empty when double only
+};
+
+const std::vector<IntegratorInfo>& integrator_registry();
+// nullptr when unknown
+const IntegratorInfo* find_integrator(const std::string& name);
+// comma-separated list of names (for messages)
+std::string integrator_names();
+
+template <class T>
+std::unique_ptr<Integrator<T>> make_integrator(const std::string& name);
+
+}  // namespace wavetank

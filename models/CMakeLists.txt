@@ -1,0 +1,12 @@
+# wavetank::models: the physics (grid, state, spring-mass and height models,
+# constraints, objects, disturbances), scenes, and the result format.
+add_library(wavetank_models
+  constraints.cpp forcing.cpp model.cpp spring_mass.cpp scene_io.cpp
+  result.cpp result_writer.cpp npy.cpp provenance.cpp
+  ${WAVETANK_BUILD_INFO_CPP})
+add_dependencies(wavetank_models wavetank_build_info)
+set_source_files_properties(${WAVETANK_BUILD_INFO_CPP} PROPERTIES GENERATED TRUE)
+add_library(wavetank::models ALIAS wavetank_models)
+target_link_libraries(wavetank_models
+  PUBLIC wavetank_flags Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE tomlplusplus::tomlplusplus)

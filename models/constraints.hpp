@@ -1,0 +1,55 @@
+// Node constraints (paper, "Boundary conditions and constraints"): fixed
+// nodes (shore, islands) keep zero displacement; vertical-only nodes (pool
+// walls, or all nodes for Fig. 6) keep zero horizontal displacement. Rigid
+// objects push the nodes they cover onto their lower surface while in contact.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "models/scene.hpp"
+
+namespace wavetank {
+
+enum class NodeKind : std::uint8_t { free = 0, vertical = 1, fixed = 2 };
+
+class Object {
+ public:
+  explicit Object(const ObjectSpec& spec);
+  std::array<double, 3> position(double t) const;   // centre at time t (held at the ends)
+  std::array<double, 3> velocity(double t) const;
+  // Lower surface z at horizontal (x, y) and time t; false when (x, y) is
+  // outside the footprint. zhi gets the upper surface.
+  bool lower_surface(double t, double x, double y, double& zlo, double& zhi) const;
+  const ObjectSpec& spec() const { return spec_; }
+
+ private:
+  ObjectSpec spec_;
+};
+
+class Constraints {
+ public:
+  Constraints(const ModelParams& p, const Scene& scene);
+  NodeKind kind(int k) const { return kind_[k]; }
+  const std::vector<int>& fixed_nodes() const { return fixed_; }
+  const std::vector<int>& vertical_nodes() const { return vertical_; }
+  const std::vector<Object>& objects() const { return objects_; }
+  bool all_in_plane_held() const { return free_count_ == 0; }  // height model allowed
+  int free_count() const { return free_count_; }
+
+ private:
+  std::vector<NodeKind> kind_;
+  std::vector<int> fixed_, vertical_;
+  std::vector<Object> objects_;
+  int free_count_ = 0;
+};
+
+// Reads a PGM (P2 or P5) image; throws std::runtime_error on a bad file.
+struct GrayImage {
+  int width = 0, height = 0;
+  std::vector<int> pixels;  // row-major, row 0 at the top
+  int maxval = 255;
+};
+GrayImage read_pgm(const std::string& path);
+
+}  // namespace wavetank

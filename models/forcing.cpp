@@ -1,0 +1,52 @@
+#include "models/forcing.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "models/grid.hpp"
+
+namespace wavetank {
+
+GaussianTable sample_gaussian(const ModelParams& p, const DisturbanceSpec& d) {
+  GaussianTable t;
+  if (d.radius <= 0) {
+    int i = static_cast<int>(std::lround(d.center[0] / p.h));
+    int j = static_cast<int>(std::lround(d.center[1] / p.h));
+    i = std::clamp(i, 0, p.nx - 1);
+    j = std::clamp(j, 0, p.ny - 1);
+    t.nodes.push_back(node_index(p, i, j));
+    t.weights.push_back(d.amplitude);
+    return t;
+  }
+  const double reach = d.cutoff * d.radius;
+  const double inv2r2 = 1.0 / (2.0 * d.radius * d.radius);
+  for (int j = 0; j < p.ny; ++j)
+    for (int i = 0; i < p.nx; ++i) {
+      double dx = i * p.h - d.center[0], dy = j * p.h - d.center[1];
+      // periodic axes: nearest image
+      const double Lx = p.nx * p.h, Ly = p.ny * p.h;
+      if (p.periodic_x()) dx -= Lx * std::round(dx / Lx);
+      if (p.periodic_y()) dy -= Ly * std::round(dy / Ly);
+      const double r2 = dx * dx + dy * dy;
+      if (r2 > reach * reach) continue;
+      t.nodes.push_back(node_index(p, i, j));
+      t.weights.push_back(d.amplitude * std::exp(-r2 * inv2r2));
+    }
+  return t;
+}
+
+Forcing::Forcing(const ModelParams& p, const Scene& scene) {
+  for (const auto& d : scene.disturbances) {
+    Item it{d, sample_gaussian(p, d)};
+    if (d.kind == DisturbanceKind::force) forces.push_back(std::move(it));
+    else impulses.push_back(std::move(it));
+  }
+}
+
+bool Forcing::any_force_active(double t) const {
+  for (const auto& f : forces)
+    if (t >= f.spec.t && t < f.spec.t + f.spec.duration) return true;
+  return false;
+}
+
+}  // namespace wavetank

@@ -1,0 +1,32 @@
+// Disturbances (paper, "Disturbances"): a Gaussian bump sampled once on the
+// grid into a table of (node, weight) and added to velocities or positions
+// just before a step, or applied as an external force f_ext over a time window.
+#pragma once
+#include <vector>
+
+#include "models/params.hpp"
+#include "models/scene.hpp"
+
+namespace wavetank {
+
+struct GaussianTable {
+  std::vector<int> nodes;
+  std::vector<double> weights;  // amplitude * exp(-d^2 / (2 r^2))
+};
+
+// Samples the bump of `d` on the grid; radius 0 means the nearest node only.
+GaussianTable sample_gaussian(const ModelParams& p, const DisturbanceSpec& d);
+
+struct Forcing {
+  struct Item {
+    DisturbanceSpec spec;
+    GaussianTable table;
+  };
+  std::vector<Item> impulses;  // velocity / position, applied by the driver at spec.t
+  std::vector<Item> forces;    // external forces, active on [t, t + duration)
+
+  Forcing(const ModelParams& p, const Scene& scene);
+  bool any_force_active(double t) const;
+};
+
+}  // namespace wavetank

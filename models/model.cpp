@@ -1,0 +1,274 @@
+// Shared parts of every model: the equation of motion around the spring
+// forces, constraints, rigid objects, disturbances, energy and momentum.
+#include "models/model.hpp"
+
+#include <cmath>
+
+#include "models/grid.hpp"
+
+namespace wavetank {
+
+template <class T>
+Model<T>::Model(const Scene& scene)
+    : params_(scene.params), constraints_(scene.params, scene), forcing_(scene.params, scene) {
+  if (has_half_cell(params_)) {
+    mass_factor_.resize(nodes());
+    for (int j = 0; j < params_.ny; ++j)
+      for (int i = 0; i < params_.nx; ++i) mass_factor_[node_index(params_, i, j)] = wavetank::mass_factor(params_, i, j);
+  }
+}
+
+template <class T>
+bool Model<T>::comp_free(int comp, int k) const {
+  const NodeKind kd = constraints_.kind(k);
+  if (kd == NodeKind::fixed) return false;
+  if (kd == NodeKind::vertical) return components() == 1 || comp == 2;
+  return true;
+}
+
+template <class T>
+bool Model<T>::is_free(std::size_t d) const {
+  const int comp = static_cast<int>(d / nodes());
+  const int k = static_cast<int>(d % nodes());
+  return comp_free(components() == 1 ? 2 : comp, k);
+}
+
+template <class T>
+double Model<T>::damping_rate(std::size_t d) const {
+  if (!is_free(d)) return 0.0;
+  return params_.gamma / node_mass(static_cast<int>(d % nodes()));
+}
+
+template <class T>
+void Model<T>::add_external_forces(double t, T* f) const {
+  const int nc = components();
+  const std::size_t n = nodes();
+  for (const auto& it : forcing_.forces) {
+    if (!(t >= it.spec.t && t < it.spec.t + it.spec.duration)) continue;
+    const auto& dir = it.spec.direction;
+    for (std::size_t q = 0; q < it.table.nodes.size(); ++q) {
+      const int k = it.table.nodes[q];
+      const double w = it.table.weights[q];
+      if (nc == 3) {
+        f[k] += static_cast<T>(w * dir[0]);
+        f[n + k] += static_cast<T>(w * dir[1]);
+        f[2 * n + k] += static_cast<T>(w * dir[2]);
+      } else {
+        f[k] += static_cast<T>(w * dir[2]);
+      }
+    }
+  }
+}
+
+template <class T>
+void Model<T>::accel(double t, const T* x, const T* v, T* a) const {
+  spring_forces(x, a);
+  add_external_forces(t, a);
+  const std::size_t n = nodes();
+  const int nc = components();
+  const T gamma = static_cast<T>(params_.gamma);
+  if (mass_factor_.empty()) {
+    const T inv_m = static_cast<T>(1.0 / params_.m);
+    for (std::size_t d = 0; d < ndof(); ++d) a[d] = (a[d] - gamma * v[d]) * inv_m;
+  } else {
+    for (int c = 0; c < nc; ++c)
+      for (std::size_t k = 0; k < n; ++k) {
+        const std::size_t d = c * n + k;
+        a[d] = (a[d] - gamma * v[d]) / static_cast<T>(node_mass(static_cast<int>(k)));
+      }
+  }
+  for (int k : constraints_.fixed_nodes())
+    for (int c = 0; c < nc; ++c) a[c * n + k] = T(0);
+  if (nc == 3)
+    for (int k : constraints_.vertical_nodes()) a[k] = a[n + k] = T(0);
+}
+
+template <class T>
+void Model<T>::rhs(double t, const T* y, T* ydot) const {
+  const std::size_t nd = ndof();
+  for (std::size_t d = 0; d < nd; ++d) ydot[d] = y[nd + d];
+  accel(t, y, y + nd, ydot + nd);
+}
+
+template <class T>
+void Model<T>::accel_jac_vec(const T* x, const T* w, T* out) const {
+  spring_jac_vec(x, w, out);
+  for (std::size_t d = 0; d < ndof(); ++d)
+    out[d] = is_free(d) ? static_cast<T>(out[d] / node_mass(static_cast<int>(d % nodes()))) : T(0);
+}
+
+template <class T>
+void Model<T>::accel_jacobian(const T* x, Eigen::SparseMatrix<double>& J) const {
+  std::vector<Eigen::Triplet<double>> trip;
+  spring_jacobian(x, trip);
+  std::vector<Eigen::Triplet<double>> kept;
+  kept.reserve(trip.size());
+  for (const auto& e : trip) {
+    const std::size_t r = static_cast<std::size_t>(e.row());
+    if (!is_free(r)) continue;
+    kept.emplace_back(e.row(), e.col(), e.value() / node_mass(static_cast<int>(r % nodes())));
+  }
+  J.resize(static_cast<Eigen::Index>(ndof()), static_cast<Eigen::Index>(ndof()));
+  J.setFromTriplets(kept.begin(), kept.end());
+}
+
+template <class T>
+void Model<T>::project(double t, T* x, T* v) const {
+  const std::size_t n = nodes();
+  const int nc = components();
+  for (int k : constraints_.fixed_nodes())
+    for (int c = 0; c < nc; ++c) x[c * n + k] = v[c * n + k] = T(0);
+  if (nc == 3)
+    for (int k : constraints_.vertical_nodes()) x[k] = x[n + k] = v[k] = v[n + k] = T(0);
+  if (constraints_.objects().empty()) return;
+  const std::size_t zoff = nc == 3 ? 2 * n : 0;
+  const double h = params_.h;
+  for (const auto& obj : constraints_.objects()) {
+    const double vz = obj.velocity(t)[2];
+    for (int j = 0; j < params_.ny; ++j)
+      for (int i = 0; i < params_.nx; ++i) {
+        const int k = node_index(params_, i, j);
+        if (constraints_.kind(k) == NodeKind::fixed) continue;
+        double px = i * h, py = j * h;
+        if (nc == 3) {
+          px += static_cast<double>(x[k]);
+          py += static_cast<double>(x[n + k]);
+        }
+        double zlo, zhi;
+        if (!obj.lower_surface(t, px, py, zlo, zhi)) continue;
+        const double z = static_cast<double>(x[zoff + k]);
+        if (z > zlo && z < zhi) {  // inside the object: onto its lower surface
+          x[zoff + k] = static_cast<T>(zlo);
+          v[zoff + k] = static_cast<T>(vz);
+        }
+      }
+  }
+}
+
+template <class T>
+void Model<T>::apply_impulse(std::size_t idx, T* x, T* v) const {
+  const auto& it = forcing_.impulses.at(idx);
+  T* target = it.spec.kind == DisturbanceKind::position ? x : v;
+  const std::size_t n = nodes();
+  const auto& dir = it.spec.direction;
+  for (std::size_t q = 0; q < it.table.nodes.size(); ++q) {
+    const int k = it.table.nodes[q];
+    const double w = it.table.weights[q];
+    if (components() == 3) {
+      target[k] += static_cast<T>(w * dir[0]);
+      target[n + k] += static_cast<T>(w * dir[1]);
+      target[2 * n + k] += static_cast<T>(w * dir[2]);
+    } else {
+      target[k] += static_cast<T>(w * dir[2]);
+    }
+  }
+}
+
+template <class T>
+Energy Model<T>::energy(const T* x, const T* v) const {
+  Energy e;
+  const std::size_t n = nodes();
+  for (int c = 0; c < components(); ++c)
+    for (std::size_t k = 0; k < n; ++k) {
+      const double vk = static_cast<double>(v[c * n + k]);
+      e.kinetic += 0.5 * node_mass(static_cast<int>(k)) * vk * vk;
+    }
+  e.potential = potential_energy(x);
+  return e;
+}
+
+template <class T>
+Momentum Model<T>::momentum(const T* x, const T* v) const {
+  Momentum mo;
+  const std::size_t n = nodes();
+  const int nc = components();
+  for (int j = 0; j < params_.ny; ++j)
+    for (int i = 0; i < params_.nx; ++i) {
+      const int k = node_index(params_, i, j);
+      const double mk = node_mass(k);
+      double p[3] = {i * params_.h, j * params_.h, 0.0}, vel[3] = {0, 0, 0};
+      if (nc == 3) {
+        for (int c = 0; c < 3; ++c) {
+          p[c] += static_cast<double>(x[c * n + k]);
+          vel[c] = static_cast<double>(v[c * n + k]);
+        }
+      } else {
+        p[2] = static_cast<double>(x[k]);
+        vel[2] = static_cast<double>(v[k]);
+      }
+      for (int c = 0; c < 3; ++c) mo.linear[c] += mk * vel[c];
+      mo.angular[0] += mk * (p[1] * vel[2] - p[2] * vel[1]);
+      mo.angular[1] += mk * (p[2] * vel[0] - p[0] * vel[2]);
+      mo.angular[2] += mk * (p[0] * vel[1] - p[1] * vel[0]);
+    }
+  return mo;
+}
+
+template <class T>
+void Model<T>::heights(const T* x, double* z) const {
+  const std::size_t n = nodes();
+  const std::size_t off = components() == 3 ? 2 * n : 0;
+  for (std::size_t k = 0; k < n; ++k) z[k] = static_cast<double>(x[off + k]);
+}
+
+template <class T>
+void Model<T>::positions(const T* x, double* p3) const {
+  const std::size_t n = nodes();
+  for (int j = 0; j < params_.ny; ++j)
+    for (int i = 0; i < params_.nx; ++i) {
+      const std::size_t k = static_cast<std::size_t>(node_index(params_, i, j));
+      double* p = p3 + 3 * k;
+      p[0] = i * params_.h;
+      p[1] = j * params_.h;
+      p[2] = 0.0;
+      if (components() == 3) {
+        for (int c = 0; c < 3; ++c) p[c] += static_cast<double>(x[c * n + k]);
+      } else {
+        p[2] = static_cast<double>(x[k]);
+      }
+    }
+}
+
+template <class T>
+void Model<T>::normals(const T* x, double* n3) const {
+  const int nx = params_.nx, ny = params_.ny;
+  std::vector<double> p(3 * nodes());
+  positions(x, p.data());
+  const double Lx = nx * params_.h, Ly = ny * params_.h;
+  auto at = [&](int i, int j, int c) { return p[3 * static_cast<std::size_t>(j * nx + i) + c]; };
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      double du[3], dv[3];
+      int i0 = i - 1, i1 = i + 1, j0 = j - 1, j1 = j + 1;
+      double shx0 = 0, shx1 = 0, shy0 = 0, shy1 = 0;  // periodic wrap offsets
+      if (params_.periodic_x()) {
+        if (i0 < 0) { i0 += nx; shx0 = -Lx; }
+        if (i1 >= nx) { i1 -= nx; shx1 = Lx; }
+      } else {
+        i0 = std::max(i0, 0);
+        i1 = std::min(i1, nx - 1);
+      }
+      if (params_.periodic_y()) {
+        if (j0 < 0) { j0 += ny; shy0 = -Ly; }
+        if (j1 >= ny) { j1 -= ny; shy1 = Ly; }
+      } else {
+        j0 = std::max(j0, 0);
+        j1 = std::min(j1, ny - 1);
+      }
+      for (int c = 0; c < 3; ++c) {
+        du[c] = at(i1, j, c) - at(i0, j, c);
+        dv[c] = at(i, j1, c) - at(i, j0, c);
+      }
+      du[0] += shx1 - shx0;
+      dv[1] += shy1 - shy0;
+      double nn[3] = {du[1] * dv[2] - du[2] * dv[1], du[2] * dv[0] - du[0] * dv[2], du[0] * dv[1] - du[1] * dv[0]};
+      const double len = std::sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
+      double* out = n3 + 3 * static_cast<std::size_t>(j * nx + i);
+      for (int c = 0; c < 3; ++c) out[c] = len > 0 ? nn[c] / len : (c == 2 ? 1.0 : 0.0);
+    }
+}
+
+template class Model<float>;
+template class Model<double>;
+
+}  // namespace wavetank

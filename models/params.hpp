@@ -1,0 +1,46 @@
+// Parameters of the spring-mass water surface (paper, "Model" and Table 1):
+// an nx x ny grid of step h, uniform node mass m, spring stiffness c, damping
+// gamma; side springs and (optionally) both cell diagonals; rest length
+// s * rest geometry (s = 1 is the paper, s < 1 pre-tension, physics.md s.2).
+#pragma once
+#include <array>
+#include <string>
+
+#include "models/inv_sqrt.hpp"
+
+namespace wavetank {
+
+// What an edge does. half_cell is the vertical-only edge with a mirror plane
+// through the edge nodes: edge nodes carry half mass (corners a quarter) and
+// edge-parallel springs half stiffness, which makes DCT-I exact (physics.md s.3).
+enum class EdgeKind { fixed, vertical, periodic, half_cell };
+
+enum class Side { west = 0, east = 1, south = 2, north = 3 };  // i=0, i=nx-1, j=0, j=ny-1
+
+struct ModelParams {
+  int nx = 50;
+  int ny = 50;
+  double h = 1.0;
+  double m = 4.0;
+  double c = 7.0;
+  double gamma = 0.05;
+  double s = 1.0;
+  bool diagonals = true;
+  std::array<EdgeKind, 4> edges{EdgeKind::fixed, EdgeKind::fixed, EdgeKind::fixed, EdgeKind::fixed};
+  InvSqrtKind inv_sqrt = InvSqrtKind::exact;
+  int newton_iterations = 1;
+  // false: stretch l - L formed without cancellation (physics.md s.5);
+  // true: the paper's rewrite f = c (1 - L/l)(x_j - x_i), cancellation and all.
+  bool paper_stretch = false;
+
+  EdgeKind edge(Side side) const { return edges[static_cast<int>(side)]; }
+  bool periodic_x() const { return edge(Side::west) == EdgeKind::periodic; }
+  bool periodic_y() const { return edge(Side::south) == EdgeKind::periodic; }
+  int nodes() const { return nx * ny; }
+};
+
+const char* to_string(EdgeKind k);
+const char* to_string(InvSqrtKind k);
+bool parse_edge_kind(const std::string& s, EdgeKind& out);
+
+}  // namespace wavetank

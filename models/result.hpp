@@ -1,0 +1,33 @@
+// The RESULT seam: what a run (simulation or reference) produces. A sink gets
+// time-series rows and snapshots; result_writer.hpp writes them to disk as
+// series.csv, heights.npy, positions.npy, snapshots.csv and meta.json.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "models/model.hpp"
+
+namespace wavetank {
+
+struct SeriesRow {
+  double t = 0;
+  long step = 0;
+  Energy energy;
+  Momentum momentum;
+  double max_height = 0, min_height = 0;
+  std::vector<double> probes;  // heights at the probe nodes
+};
+
+class ResultSink {
+ public:
+  virtual ~ResultSink() = default;
+  virtual void series(const SeriesRow& row) = 0;
+  // heights: nx*ny; positions: 3*nx*ny absolute or nullptr; normals: 3*nx*ny or nullptr
+  virtual void snapshot(double t, long step, const double* heights, const double* positions,
+                        const double* normals) = 0;
+};
+
+// Nearest node of each probe (x, y).
+std::vector<int> probe_nodes(const ModelParams& p, const std::vector<std::array<double, 2>>& probes);
+
+}  // namespace wavetank

@@ -1,0 +1,2 @@
+# wavetank::reference: exact and spectral references (FFTW), dispersion
+# relations, water-wave physics. Filled by the references issue.
