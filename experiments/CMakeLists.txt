@@ -1,2 +1,4 @@
 # The command-line program and one folder per experiment.
 add_subdirectory(cli)
+add_subdirectory(common)
+wavetank_experiment(paper_scene paper_scene/main.cpp)

@@ -1,0 +1,17 @@
+# wavetank::experiment: what every experiment program shares.
+add_library(wavetank_experiment experiment.cpp)
+add_library(wavetank::experiment ALIAS wavetank_experiment)
+target_link_libraries(wavetank_experiment PUBLIC wavetank::integrators)
+
+# wavetank_experiment(NAME sources...): the program experiments/NAME/NAME, its
+# --quick run as a ctest test (label "experiment") that checks its outputs.
+function(wavetank_experiment name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE wavetank::experiment)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/experiments/bin)
+  add_test(NAME experiment.${name}.quick
+    COMMAND $<TARGET_FILE:${name}> --quick --root ${PROJECT_SOURCE_DIR}
+            --out ${PROJECT_BINARY_DIR}/quick_results/${name})
+  set_tests_properties(experiment.${name}.quick PROPERTIES LABELS experiment
+    ENVIRONMENT "WAVETANK_SOURCE=${PROJECT_SOURCE_DIR};OMP_WAIT_POLICY=passive")
+endfunction()

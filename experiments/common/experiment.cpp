@@ -1,0 +1,145 @@
+#include "experiments/common/experiment.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "models/provenance.hpp"
+#include "models/scene_io.hpp"
+
+namespace fs = std::filesystem;
+
+namespace wavetank::exp {
+
+Args parse_args(int argc, char** argv, const std::string& name, const std::string& help,
+                const std::vector<std::string>& extra_flags) {
+  set_command_line(argc, argv);
+  Args a;
+  const char* src = std::getenv("WAVETANK_SOURCE");
+  a.root = src ? src : fs::current_path().string();
+  a.out = a.root + "/results/" + name;
+  for (int i = 1; i < argc; ++i) {
+    const std::string s = argv[i];
+    if (s == "--help" || s == "-h") {
+      std::cout << name << ": " << help << "\n\nusage: " << name << " [--quick] [--out DIR] [--root REPO]";
+      for (const auto& f : extra_flags) std::cout << " [" << f << "]";
+      std::cout << "\n  --quick     small sizes (the ctest smoke test)\n"
+                   "  --out DIR   output directory (default REPO/results/" << name << ")\n"
+                   "  --root REPO repository root (default $WAVETANK_SOURCE or the current directory)\n";
+      std::exit(0);
+    } else if (s == "--quick") {
+      a.quick = true;
+    } else if (s == "--out" && i + 1 < argc) {
+      a.out = argv[++i];
+    } else if (s == "--root" && i + 1 < argc) {
+      a.root = argv[++i];
+      if (a.out.empty() || a.out.find("/results/" + name) != std::string::npos) a.out = a.root + "/results/" + name;
+    } else {
+      bool known = false;
+      for (const auto& f : extra_flags)
+        if (f.rfind(s, 0) == 0) known = true;
+      if (!known) {
+        std::cerr << name << ": unknown option '" << s << "' (see --help)\n";
+        std::exit(2);
+      }
+      a.extra.push_back(s);
+      if (i + 1 < argc && argv[i + 1][0] != '-') a.extra.push_back(argv[++i]);
+    }
+  }
+  return a;
+}
+
+Output::Output(std::string dir) : dir_(std::move(dir)) {
+  while (dir_.size() > 1 && dir_.back() == '/') dir_.pop_back();
+  partial_ = dir_ + ".partial";
+  std::error_code ec;
+  fs::remove_all(partial_, ec);
+  fs::create_directories(partial_);
+}
+
+Output::~Output() {
+  if (!committed_) {
+    std::error_code ec;
+    fs::remove_all(partial_, ec);
+  }
+}
+
+std::string Output::path(const std::string& name) const {
+  const fs::path p = fs::path(partial_) / name;
+  fs::create_directories(p.parent_path());
+  return p.string();
+}
+
+void Output::commit() {
+  std::error_code ec;
+  fs::remove_all(dir_, ec);
+  fs::rename(partial_, dir_);
+  committed_ = true;
+}
+
+Table::Table(std::vector<std::string> columns) : cols_(std::move(columns)) {}
+Table& Table::row() {
+  rows_.emplace_back();
+  return *this;
+}
+Table& Table::add(double v) {
+  char buf[40];
+  if (std::isfinite(v)) std::snprintf(buf, sizeof buf, "%.10g", v);
+  else std::snprintf(buf, sizeof buf, "%s", "");  // non-finite: empty cell, the status column says why
+  rows_.back().push_back(buf);
+  return *this;
+}
+Table& Table::add(long v) {
+  rows_.back().push_back(std::to_string(v));
+  return *this;
+}
+Table& Table::add(const std::string& v) {
+  std::string s = v;
+  if (s.find_first_of(",\"\n") != std::string::npos) {
+    std::string q = "\"";
+    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c == '\n' ? ' ' : c);
+    s = q + "\"";
+  }
+  rows_.back().push_back(s);
+  return *this;
+}
+void Table::write(const std::string& path) const {
+  std::ofstream f(path);
+  for (std::size_t k = 0; k < cols_.size(); ++k) f << (k ? "," : "") << cols_[k];
+  f << "\n";
+  for (const auto& r : rows_) {
+    if (r.size() != cols_.size())
+      throw std::logic_error(path + ": row has " + std::to_string(r.size()) + " cells, header " +
+                             std::to_string(cols_.size()));
+    for (std::size_t k = 0; k < r.size(); ++k) f << (k ? "," : "") << r[k];
+    f << "\n";
+  }
+  if (!f) throw std::runtime_error("cannot write " + path);
+}
+
+void progress(const std::string& experiment, const std::string& msg) {
+  std::cerr << "[" << experiment << "] " << msg << std::endl;
+}
+
+void write_meta(const Output& out, const std::string& experiment, bool quick, const nlohmann::json& extra) {
+  nlohmann::json m = extra;
+  m["experiment"] = experiment;
+  m["mode"] = quick ? "quick" : "default";
+  m["provenance"] = provenance();
+  std::ofstream f(out.path("meta.json"));
+  f << m.dump(2) << "\n";
+}
+
+Scene load_shipped_scene(const Args& a, const std::string& file, const std::vector<std::string>& overrides) {
+  return load_scene(a.root + "/experiments/scenes/" + file, overrides);
+}
+
+int run_plot_script(const Args& a, const std::string& script_rel, const std::string& dir) {
+  const char* py = std::getenv("WAVETANK_PYTHON");
+  const std::string cmd = std::string(py ? py : "/usr/bin/python3") + " '" + a.root + "/" + script_rel + "' '" + dir + "'";
+  return std::system(cmd.c_str());
+}
+
+}  // namespace wavetank::exp

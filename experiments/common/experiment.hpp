@@ -1,0 +1,65 @@
+// What every experiment program shares: its command line (--help, --quick,
+// --out DIR), an output directory written atomically (DIR.partial renamed to
+// DIR at the end, so a failed run leaves nothing that looks finished),
+// progress lines, tidy CSV tables and meta.json with provenance.
+#pragma once
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "models/scene.hpp"
+
+namespace wavetank::exp {
+
+struct Args {
+  bool quick = false;
+  std::string out;        // results/<name> by default
+  std::string root;       // repository root (for scenes): WAVETANK_SOURCE or the cwd
+  std::vector<std::string> extra;  // unrecognised --flags for the experiment
+};
+
+// Parses argv; prints `help` and exits 0 on --help, exits 2 on a bad flag.
+Args parse_args(int argc, char** argv, const std::string& name, const std::string& help,
+                const std::vector<std::string>& extra_flags = {});
+
+class Output {
+ public:
+  explicit Output(std::string dir);
+  ~Output();  // removes the partial directory unless committed
+  std::string path(const std::string& name) const;  // inside the partial dir
+  const std::string& final_dir() const { return dir_; }
+  const std::string& partial_dir() const { return partial_; }
+  void commit();  // rename DIR.partial -> DIR
+
+ private:
+  std::string dir_, partial_;
+  bool committed_ = false;
+};
+
+// A tidy CSV table built in memory, written at once.
+class Table {
+ public:
+  explicit Table(std::vector<std::string> columns);
+  Table& row();
+  Table& add(double v);
+  Table& add(long v);
+  Table& add(int v) { return add(static_cast<long>(v)); }
+  Table& add(const std::string& v);
+  Table& add(const char* v) { return add(std::string(v)); }
+  void write(const std::string& path) const;
+  std::size_t rows() const { return rows_.size(); }
+
+ private:
+  std::vector<std::string> cols_;
+  std::vector<std::vector<std::string>> rows_;
+};
+
+void progress(const std::string& experiment, const std::string& msg);
+// meta.json: provenance + experiment name + mode + whatever `extra` holds.
+void write_meta(const Output& out, const std::string& experiment, bool quick, const nlohmann::json& extra);
+// Loads a scene shipped in experiments/scenes/.
+Scene load_shipped_scene(const Args& a, const std::string& file, const std::vector<std::string>& overrides = {});
+// Runs /usr/bin/python3-or-equivalent on the experiment's plot script; returns its exit status.
+int run_plot_script(const Args& a, const std::string& script_rel, const std::string& dir);
+
+}  // namespace wavetank::exp

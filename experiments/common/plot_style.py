@@ -1,0 +1,66 @@
+"""Shared plotting style and helpers for every experiment's plot script.
+
+Plots are made from result files alone (CSV, .npy, meta.json)."""
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+plt.rcParams.update({
+    "figure.dpi": 110,
+    "savefig.dpi": 110,
+    "font.size": 9,
+    "axes.grid": True,
+    "grid.alpha": 0.3,
+    "axes.spines.top": False,
+    "axes.spines.right": False,
+    "legend.fontsize": 8,
+})
+
+
+def read_csv(path):
+    """A tidy CSV as a dict of column -> numpy array (strings kept as str)."""
+    import csv
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        return {}
+    out = {}
+    for k in rows[0].keys():
+        vals = [r[k] for r in rows]
+        try:
+            out[k] = np.array([float(v) if v != "" else np.nan for v in vals])
+        except ValueError:
+            out[k] = np.array(vals, dtype=object)
+    return out
+
+
+def read_meta(d):
+    with open(os.path.join(d, "meta.json")) as f:
+        return json.load(f)
+
+
+def footer(fig, meta):
+    """Provenance line at the bottom of a figure."""
+    p = meta.get("provenance", {})
+    txt = "wavetank {}  |  {}  |  {}  |  {}".format(
+        str(p.get("git_revision", "?"))[:12], p.get("compiler", "?"), p.get("cpu", "?"), p.get("date_utc", "?"))
+    fig.text(0.01, 0.005, txt, fontsize=6, color="0.4", ha="left", va="bottom")
+
+
+def save(fig, d, name):
+    """PNG and SVG side by side."""
+    fig.savefig(os.path.join(d, name + ".png"), bbox_inches="tight")
+    fig.savefig(os.path.join(d, name + ".svg"), bbox_inches="tight")
+    plt.close(fig)
+
+
+def out_dir():
+    if len(sys.argv) != 2:
+        sys.exit("usage: plot.py RESULT_DIR")
+    return sys.argv[1]

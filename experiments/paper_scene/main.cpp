@@ -1,0 +1,126 @@
+// paper_scene: the paper's own settings (Figs. 4-6) run with the paper's
+// integrator, written as result directories plus a summary table: the fixed
+// shore with a velocity kick (Fig. 4), the large "underwater explosion"
+// (Fig. 5, non-single-valued) and all-nodes vertical-only crossing waves
+// (Fig. 6). The plot script draws height maps and centre profiles.
+#include <cmath>
+
+#include "experiments/common/experiment.hpp"
+#include "integrators/registry.hpp"
+#include "integrators/run.hpp"
+#include "models/folding.hpp"
+#include "models/provenance.hpp"
+#include "models/result_writer.hpp"
+#include "models/scene_io.hpp"
+
+using namespace wavetank;
+
+namespace {
+
+// Records, besides the result files, per-snapshot folding and the largest
+// horizontal displacement (zero wherever nodes are vertical-only).
+struct Tracker : ResultSink {
+  ResultWriter* w;
+  ModelParams p;
+  long max_folded = 0;
+  double first_fold_t = -1;
+  double max_horizontal = 0;
+  std::vector<SeriesRow> rows;
+  void series(const SeriesRow& r) override {
+    rows.push_back(r);
+    w->series(r);
+  }
+  void snapshot(double t, long step, const double* h, const double* pos, const double* nrm) override {
+    w->snapshot(t, step, h, pos, nrm);
+    if (!pos) return;
+    const long f = count_folded_triangles(p, pos);
+    if (f > 0 && first_fold_t < 0) first_fold_t = t;
+    max_folded = std::max(max_folded, f);
+    for (int j = 0; j < p.ny; ++j)
+      for (int i = 0; i < p.nx; ++i) {
+        const double* q = pos + 3 * (static_cast<std::size_t>(j) * p.nx + i);
+        max_horizontal = std::max({max_horizontal, std::abs(q[0] - i * p.h), std::abs(q[1] - j * p.h)});
+      }
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const auto a = exp::parse_args(argc, argv, "paper_scene",
+                                 "the paper's Figs. 4-6 with its integrator (symplectic Euler, Table 1)");
+  exp::Output out(a.out);
+  struct Case {
+    std::string name, file, figure;
+  };
+  const std::vector<Case> cases = {{"fig4_fixed_shore", "paper_fig4.toml", "Fig. 4"},
+                                   {"fig5_explosion", "paper_fig5_explosion.toml", "Fig. 5"},
+                                   {"fig6_all_vertical", "paper_fig6_crossing.toml", "Fig. 6"}};
+  exp::Table table({"case", "figure", "integrator", "precision", "dt", "status", "message", "steps", "wall_step_s",
+                    "ms_per_step", "max_height", "min_height", "energy_initial", "energy_final",
+                    "max_folded_triangles", "first_fold_t", "max_horizontal_displacement"});
+  bool ok = true;
+  nlohmann::json checks = nlohmann::json::array();
+  auto check = [&](bool cond, const std::string& what) {
+    checks.push_back({{"check", what}, {"passed", cond}});
+    if (!cond) {
+      exp::progress("paper_scene", "CHECK FAILED: " + what);
+      ok = false;
+    }
+  };
+  for (std::size_t c = 0; c < cases.size(); ++c) {
+    const auto& cs = cases[c];
+    std::vector<std::string> ov;
+    if (a.quick) ov = {"time.t_end=12.0", "record.snapshots=[0.0, 4.0, 8.0, 12.0]"};
+    const Scene sc = exp::load_shipped_scene(a, cs.file, ov);
+    exp::progress("paper_scene", "case " + std::to_string(c + 1) + "/" + std::to_string(cases.size()) + ": " +
+                                     cs.name + " (" + cs.figure + ")");
+    auto model = make_model<double>(sc);
+    auto integ = make_integrator<double>(sc.time.integrator);
+    const auto cfg = integrator_config(sc);
+    ResultWriter w(out.path(cs.name), sc.params, sc.record.probes.size());
+    Tracker tr;
+    tr.w = &w;
+    tr.p = sc.params;
+    const RunReport rep = run_scene(sc, *model, *integ, cfg, &tr);
+    nlohmann::json meta;
+    meta["kind"] = "simulation";
+    meta["provenance"] = provenance();
+    meta["scene"] = scene_to_json(sc);
+    meta["integrator"] = {{"name", sc.time.integrator}, {"dt", cfg.dt}};
+    meta["precision"] = "double";
+    meta["run"] = {{"status", to_string(rep.status)}, {"message", rep.message}, {"steps", rep.steps},
+                   {"wall_step_s", rep.wall_step_s}};
+    w.commit(meta);
+    double zmax = -1e300, zmin = 1e300;
+    for (const auto& r : tr.rows) {
+      zmax = std::max(zmax, r.max_height);
+      zmin = std::min(zmin, r.min_height);
+    }
+    const double e0 = tr.rows.empty() ? NAN : tr.rows.front().energy.total();
+    const double e1 = tr.rows.empty() ? NAN : tr.rows.back().energy.total();
+    table.row()
+        .add(cs.name).add(cs.figure).add(sc.time.integrator).add("double").add(sc.time.dt)
+        .add(to_string(rep.status)).add(rep.message).add(rep.steps).add(rep.wall_step_s)
+        .add(rep.steps ? 1e3 * rep.wall_step_s / rep.steps : NAN)
+        .add(zmax).add(zmin).add(e0).add(e1).add(tr.max_folded).add(tr.first_fold_t).add(tr.max_horizontal);
+    check(rep.status == RunStatus::completed, cs.name + " completes at the paper's dt = 0.4");
+    if (cs.name == "fig4_fixed_shore") {
+      check(tr.max_folded == 0, "Fig. 4 disturbance keeps the surface single-valued");
+      check(e1 < e0, "Fig. 4 energy decays under damping gamma = 0.05");
+    }
+    if (cs.name == "fig5_explosion") check(tr.max_folded > 0, "Fig. 5 explosion folds the surface (non-single-valued)");
+    if (cs.name == "fig6_all_vertical") check(tr.max_horizontal == 0.0, "Fig. 6 all-vertical: no horizontal motion");
+  }
+  table.write(out.path("summary.csv"));
+  exp::write_meta(out, "paper_scene", a.quick, {{"checks", checks}, {"cases", cases.size()}});
+  if (!a.quick) {  // plots from the files alone, before the directory is committed
+    exp::progress("paper_scene", "plots");
+    if (exp::run_plot_script(a, "experiments/paper_scene/plot.py", out.partial_dir()) != 0) {
+      exp::progress("paper_scene", "plot script failed; nothing written");
+      return 1;
+    }
+  }
+  out.commit();
+  return ok ? 0 : 1;
+}
