@@ -18,6 +18,7 @@ import time
 # Run order; the report follows it.
 EXPERIMENTS = [
     "paper_scene",
+    "stability",
 ]
 
 

@@ -1,0 +1,348 @@
+// stability: the largest stable dt of every fixed-step integrator, and of
+// the paper's symplectic Euler against stiffness, mass and damping beside the
+// analytic bound of physics.md s.4; hard cases (explosion, all nodes
+// vertical-only, very stiff springs, float against double, fast against exact
+// 1/l); a long undamped run with energy and modified-energy drift; and
+// whether the explosion's folding persists as dt falls (physics, not a
+// time-step artefact).
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "experiments/common/experiment.hpp"
+#include "experiments/common/stability.hpp"
+#include "integrators/registry.hpp"
+#include "integrators/run.hpp"
+#include "models/folding.hpp"
+#include "models/scene_io.hpp"
+
+using namespace wavetank;
+
+namespace {
+
+const char* kName = "stability";
+
+// A small scene that seeds every mode: a single-node kick with in-plane and
+// vertical parts, small enough (0.05) that the linear bound applies.
+const char* kProbe = R"(
+name = "stability_probe"
+[grid]
+nx = 16
+ny = 16
+[[disturbance]]
+kind = "velocity"
+center = [7.0, 7.0]
+radius = 0.0
+amplitude = 0.05
+direction = [0.3, 0.2, 1.0]
+)";
+
+template <class T>
+RunReport run_steps(Scene sc, const std::string& integ, double dt, long steps, AlignedVector<T>* y = nullptr) {
+  sc.time.integrator = integ;
+  sc.time.dt = dt;
+  sc.time.t_end = dt * static_cast<double>(steps);
+  sc.record.series_dt = sc.time.t_end / 10;  // energy checked ten times; non-finite every step
+  sc.record.snapshots.clear();
+  auto model = make_model<T>(sc);
+  auto in = make_integrator<T>(integ);
+  return run_scene(sc, *model, *in, integrator_config(sc), nullptr, y);
+}
+
+// Largest dt in [lo, hi] for which `steps` steps stay stable, by bisection in
+// log dt to relative width `rel`. Returns hi when hi itself is stable.
+double largest_stable_dt(const Scene& sc, const std::string& integ, double lo, double hi, long steps, double rel,
+                         int* trials) {
+  auto stable = [&](double dt) {
+    ++*trials;
+    try {
+      return run_steps<double>(sc, integ, dt, steps).status == RunStatus::completed;
+    } catch (const std::exception&) {
+      return false;
+    }
+  };
+  if (stable(hi)) return hi;
+  if (!stable(lo)) return 0;
+  while (hi / lo > 1 + rel) {
+    const double mid = std::sqrt(lo * hi);
+    (stable(mid) ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+std::string fmt(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const auto a = exp::parse_args(argc, argv, kName,
+                                 "largest stable dt against the analytic bound, hard cases, long-run energy drift");
+  exp::Output out(a.out);
+  bool ok = true;
+  nlohmann::json checks = nlohmann::json::array();
+  auto check = [&](bool cond, const std::string& what) {
+    checks.push_back({{"check", what}, {"passed", cond}});
+    if (!cond) {
+      exp::progress(kName, "CHECK FAILED: " + what);
+      ok = false;
+    }
+  };
+  const long steps = a.quick ? 800 : 1500;
+  const double rel = a.quick ? 0.01 : 0.004;
+
+  // ---- 1. symplectic Euler: measured dt_max against the analytic bound -------
+  exp::progress(kName, "sweep of symplectic Euler's dt_max against c, m, gamma");
+  struct P {
+    std::string param;
+    double c, m, gamma;
+  };
+  std::vector<P> sweep;
+  const std::vector<double> cs = a.quick ? std::vector<double>{1, 7, 100} : std::vector<double>{1, 3, 7, 20, 100, 400};
+  const std::vector<double> ms = a.quick ? std::vector<double>{1, 16} : std::vector<double>{0.5, 1, 4, 16};
+  const std::vector<double> gs = a.quick ? std::vector<double>{0, 2} : std::vector<double>{0, 0.05, 0.5, 2, 8};
+  for (double c : cs) sweep.push_back({"c", c, 4, 0.05});
+  for (double m : ms) sweep.push_back({"m", 7, m, 0.05});
+  for (double g : gs) sweep.push_back({"gamma", 7, 4, g});
+  exp::Table t1({"sweep", "c", "m", "gamma", "integrator", "precision", "steps_per_trial", "omega_max",
+                 "dt_bound_analytic", "dt_max_measured", "ratio_measured_over_bound", "trials"});
+  double worst_dev = 0;
+  for (const auto& p : sweep) {
+    const Scene sc = parse_scene(kProbe, "stability_probe",
+                                 {"model.c=" + fmt(p.c), "model.m=" + fmt(p.m), "model.gamma=" + fmt(p.gamma)});
+    auto model = make_model<double>(sc);
+    const double w2 = exp::omega_max_squared(*model);
+    const double bound = exp::symplectic_euler_dt_bound(w2, p.gamma / p.m);
+    int trials = 0;
+    const double meas = largest_stable_dt(sc, "symplectic_euler", 0.5 * bound, 1.5 * bound, steps, rel, &trials);
+    worst_dev = std::max(worst_dev, std::abs(meas / bound - 1));
+    t1.row().add(p.param).add(p.c).add(p.m).add(p.gamma).add("symplectic_euler").add("double").add(steps)
+        .add(std::sqrt(w2)).add(bound).add(meas).add(meas / bound).add(trials);
+    exp::progress(kName, "  " + p.param + ": c " + fmt(p.c) + " m " + fmt(p.m) + " gamma " + fmt(p.gamma) +
+                             ": bound " + fmt(bound) + ", measured " + fmt(meas));
+  }
+  t1.write(out.path("dt_max_sweep.csv"));
+  // bisection to `rel`, and growth from the seeded top mode is detected within
+  // `steps` once theta exceeds its limit by more than ~1e-4 (growth per step
+  // ~ 2 sqrt(2 eps)): the measured dt_max must sit within 2% of the bound.
+  check(worst_dev < 0.02, "symplectic Euler dt_max within 2% of the analytic bound (worst " + fmt(worst_dev) + ")");
+
+  // ---- 2. every fixed-step integrator at the paper's parameters --------------
+  exp::progress(kName, "largest stable dt of every fixed-step integrator (Table 1 parameters)");
+  exp::Table t2({"integrator", "order", "implicit", "symplectic", "library", "precision", "steps_per_trial",
+                 "dt_max_measured", "search_limit", "status", "dt_bound_symplectic_euler"});
+  {
+    const Scene sc = parse_scene(kProbe, "stability_probe");
+    auto model = make_model<double>(sc);
+    const double bound = exp::symplectic_euler_dt_bound(exp::omega_max_squared(*model), 0.05 / 4.0);
+    const double limit = 20.0;
+    for (const auto& info : integrator_registry()) {
+      if (info.adaptive) continue;  // they choose their own steps (work_precision measures them)
+      int trials = 0;
+      const double meas = largest_stable_dt(sc, info.name, 1e-3, limit, a.quick ? 300 : 800, 0.01, &trials);
+      const std::string status = meas >= limit ? "stable_to_search_limit" : meas == 0 ? "unstable_everywhere" : "ok";
+      t2.row().add(info.name).add(info.order).add(info.implicit ? "yes" : "no").add(info.symplectic ? "yes" : "no")
+          .add(info.library).add("double").add(a.quick ? 300 : 800).add(meas).add(limit).add(status).add(bound);
+      exp::progress(kName, "  " + info.name + ": dt_max " + fmt(meas) + " (" + status + ")");
+    }
+  }
+  t2.write(out.path("dt_max_integrators.csv"));
+
+  // ---- 3. hard cases at the paper's dt ----------------------------------------
+  exp::progress(kName, "hard cases at dt = 0.4");
+  exp::Table t3({"case", "integrator", "precision", "dt", "inv_sqrt", "stretch", "status", "message", "steps",
+                 "energy_final_over_initial", "max_height", "max_height_diff_vs_baseline", "baseline"});
+  {
+    struct H {
+      std::string name, file;
+      std::vector<std::string> ov;
+      bool is_float;
+      std::string baseline;
+    };
+    const std::string T = a.quick ? "time.t_end=8.0" : "time.t_end=40.0";
+    const std::string S = "record.snapshots=[]";
+    const std::vector<H> cases = {
+        {"paper_fig4", "paper_fig4.toml", {T, S}, false, ""},
+        {"explosion_amp8", "paper_fig5_explosion.toml", {T, S}, false, ""},
+        {"explosion_amp20", "paper_fig5_explosion.toml", {T, S, "disturbance.0.amplitude=20.0"}, false, ""},
+        {"all_vertical", "paper_fig6_crossing.toml", {T, S}, false, ""},
+        {"stiff_c1000", "paper_fig4.toml", {T, S, "model.c=1000.0"}, false, ""},
+        {"stiff_c1000_dt0.02", "paper_fig4.toml", {T, S, "model.c=1000.0", "time.dt=0.02"}, false, ""},
+        {"float", "paper_fig4.toml", {T, S}, true, "paper_fig4"},
+        {"fast_inv_sqrt_stable_form", "paper_fig4.toml", {T, S, "model.inv_sqrt=fast"}, false, "paper_fig4"},
+        {"fast_inv_sqrt_paper_form", "paper_fig4.toml", {T, S, "model.inv_sqrt=fast", "model.stretch=paper"}, false,
+         "paper_fig4"},
+        {"fast_inv_sqrt_paper_form_float", "paper_fig4.toml",
+         {T, S, "model.inv_sqrt=fast", "model.stretch=paper"}, true, "paper_fig4"},
+    };
+    std::map<std::string, std::vector<double>> finals;
+    for (const auto& h : cases) {
+      const Scene sc = exp::load_shipped_scene(a, h.file, h.ov);
+      RunReport rep;
+      std::vector<double> z(static_cast<std::size_t>(sc.params.nodes()));
+      double e0 = NAN, e1 = NAN;
+      auto go = [&](auto tag) {
+        using T2 = decltype(tag);
+        auto model = make_model<T2>(sc);
+        auto in = make_integrator<T2>(sc.time.integrator);
+        struct EnergySink : ResultSink {
+          double first = NAN, last = NAN;
+          void series(const SeriesRow& r) override {
+            if (std::isnan(first)) first = r.energy.total();
+            last = r.energy.total();
+          }
+          void snapshot(double, long, const double*, const double*, const double*) override {}
+        } es;
+        AlignedVector<T2> y;
+        rep = run_scene(sc, *model, *in, integrator_config(sc), &es, &y);
+        e0 = es.first;
+        e1 = es.last;
+        model->heights(y.data(), z.data());
+      };
+      if (h.is_float) go(float{});
+      else go(double{});
+      finals[h.name] = z;
+      double zmax = 0, diff = NAN;
+      for (double v : z) zmax = std::max(zmax, std::abs(v));
+      if (!h.baseline.empty() && rep.status == RunStatus::completed) {
+        diff = 0;
+        const auto& b = finals.at(h.baseline);
+        for (std::size_t k = 0; k < z.size(); ++k) diff = std::max(diff, std::abs(z[k] - b[k]));
+      }
+      const bool done = rep.status == RunStatus::completed;
+      t3.row().add(h.name).add(sc.time.integrator).add(h.is_float ? "float" : "double").add(sc.time.dt)
+          .add(to_string(sc.params.inv_sqrt)).add(sc.params.paper_stretch ? "paper" : "stable")
+          .add(to_string(rep.status)).add(rep.message).add(rep.steps).add(done ? e1 / e0 : NAN)
+          .add(done ? zmax : NAN).add(diff).add(h.baseline);
+      exp::progress(kName, "  " + h.name + ": " + to_string(rep.status) + " " + rep.message);
+      if (h.name == "stiff_c1000") check(rep.status == RunStatus::unstable, "c = 1000 at dt = 0.4 is detected as unstable");
+      if (h.name == "stiff_c1000_dt0.02") check(done, "c = 1000 is stable at dt = 0.02 (below its bound ~0.045)");
+      if (h.name == "paper_fig4" || h.name == "all_vertical" || h.name == "explosion_amp8")
+        check(done, h.name + " is stable at the paper's dt");
+    }
+  }
+  t3.write(out.path("hard_cases.csv"));
+
+  // ---- 4. long undamped run: energy and modified energy ----------------------
+  // Symplectic Euler (kick, then drift) conserves H~ = H + (dt/2) v . f(x)
+  // to O(dt^2) (backward error analysis; exact for a harmonic oscillator);
+  // the plain energy oscillates by O(dt) without drift. Forward Euler gains
+  // energy every step on an undamped oscillator and blows up.
+  const long long_steps = a.quick ? 10000 : 200000;
+  exp::progress(kName, "long undamped run: " + std::to_string(long_steps) + " steps");
+  exp::Table t4({"integrator", "step", "t", "energy", "modified_energy", "energy_rel_dev", "modified_energy_rel_dev",
+                 "status"});
+  double se_plain_dev = 0, se_mod_dev = 0;
+  std::string fe_status;
+  for (const std::string integ : {"symplectic_euler", "forward_euler"}) {
+    if (!find_integrator(integ)) continue;
+    Scene sc = parse_scene(R"(
+name = "long_run"
+[grid]
+nx = 20
+ny = 20
+[model]
+gamma = 0.0
+s = 0.9
+[[disturbance]]
+center = [9.5, 9.5]
+amplitude = 0.2
+)",
+                           "long_run");
+    sc.time.t_end = 1e300;
+    auto model = make_model<double>(sc);
+    auto in = make_integrator<double>(integ);
+    AlignedVector<double> y(model->state_size(), 0.0), f(model->ndof());
+    const std::size_t nd = model->ndof();
+    model->apply_impulse(0, y.data(), y.data() + nd);
+    auto cfg = integrator_config(sc);
+    cfg.max_steps = long_steps + 10;
+    in->init(*model, y.data(), 0.0, cfg);
+    auto energies = [&](double& e, double& em) {
+      const Energy en = model->energy(y.data(), y.data() + nd);
+      model->spring_forces(y.data(), f.data());
+      double vf = 0;
+      for (std::size_t d = 0; d < nd; ++d) vf += y[nd + d] * f[d];
+      e = en.total();
+      em = e + 0.5 * sc.time.dt * vf;
+    };
+    double e0, em0;
+    energies(e0, em0);
+    const long every = long_steps / 200;
+    std::string status = "completed";
+    for (long k = 1; k <= long_steps; ++k) {
+      const Outcome o = in->advance_to(k * sc.time.dt);
+      double e = NAN, em = NAN;
+      if (o.ok()) energies(e, em);
+      const bool blown = !o.ok() || e > 100 * e0;
+      if (k % every == 0 || blown) {
+        t4.row().add(integ).add(k).add(k * sc.time.dt).add(e).add(em).add(std::abs(e / e0 - 1))
+            .add(std::abs(em / em0 - 1)).add(blown ? "unstable" : "ok");
+        if (integ == "symplectic_euler") {
+          se_plain_dev = std::max(se_plain_dev, std::abs(e / e0 - 1));
+          se_mod_dev = std::max(se_mod_dev, std::abs(em / em0 - 1));
+        }
+      }
+      if (blown) {
+        status = "unstable at step " + std::to_string(k);
+        break;
+      }
+    }
+    if (integ == "forward_euler") fe_status = status;
+    exp::progress(kName, "  " + integ + ": " + status);
+  }
+  t4.write(out.path("long_run.csv"));
+  check(se_mod_dev < se_plain_dev, "modified energy drifts less than the plain energy (" + fmt(se_mod_dev) + " vs " +
+                                       fmt(se_plain_dev) + ")");
+  check(se_plain_dev < 0.2, "symplectic Euler's energy stays within 20% over the long run");
+  if (find_integrator("forward_euler")) check(fe_status != "completed", "forward Euler blows up on the undamped run");
+
+  // ---- 5. folding against dt ---------------------------------------------------
+  exp::progress(kName, "folding of the explosion against dt");
+  exp::Table t5({"dt", "integrator", "precision", "status", "max_folded_triangles", "first_fold_t"});
+  std::vector<long> folds;
+  for (double dt : {0.4, 0.2, 0.1, 0.05}) {
+    if (a.quick && dt < 0.1) continue;
+    const Scene sc = exp::load_shipped_scene(
+        a, "paper_fig5_explosion.toml",
+        {"time.dt=" + fmt(dt), "time.t_end=16.0", "record.snapshots=[2.0, 4.0, 6.0, 8.0, 10.0, 12.0, 14.0, 16.0]"});
+    auto model = make_model<double>(sc);
+    auto in = make_integrator<double>("symplectic_euler");
+    struct FoldSink : ResultSink {
+      ModelParams p;
+      long max_f = 0;
+      double first = -1;
+      void series(const SeriesRow&) override {}
+      void snapshot(double t, long, const double*, const double* pos, const double*) override {
+        const long f = count_folded_triangles(p, pos);
+        if (f > 0 && first < 0) first = t;
+        max_f = std::max(max_f, f);
+      }
+    } fs;
+    fs.p = sc.params;
+    const auto rep = run_scene(sc, *model, *in, integrator_config(sc), &fs);
+    folds.push_back(fs.max_f);
+    t5.row().add(dt).add("symplectic_euler").add("double").add(to_string(rep.status)).add(fs.max_f).add(fs.first);
+    exp::progress(kName, "  dt " + fmt(dt) + ": " + std::to_string(fs.max_f) + " folded triangles");
+  }
+  t5.write(out.path("folding_vs_dt.csv"));
+  bool persists = true;
+  for (long f : folds) persists = persists && f > 0;
+  check(persists, "the explosion folds at every dt (physics, not a time-step artefact)");
+
+  exp::write_meta(out, kName, a.quick,
+                  {{"checks", checks},
+                   {"model", "spring_mass, exact 1/l, stable stretch unless a row says otherwise"},
+                   {"probe_scene", kProbe},
+                   {"stability_criterion",
+                    "completed without a non-finite state and with energy below 100x its value after the kick"}});
+  if (!a.quick) {
+    exp::progress(kName, "plots");
+    if (exp::run_plot_script(a, "experiments/stability/plot.py", out.partial_dir()) != 0) return 1;
+  }
+  out.commit();
+  return ok ? 0 : 1;
+}
