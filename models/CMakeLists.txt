@@ -10,3 +10,4 @@ add_library(wavetank::models ALIAS wavetank_models)
 target_link_libraries(wavetank_models
   PUBLIC wavetank_flags Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE tomlplusplus::tomlplusplus)
+add_subdirectory(surface)
