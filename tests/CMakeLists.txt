@@ -21,3 +21,5 @@ add_test(NAME cli.simulate_paper COMMAND ${CMAKE_COMMAND}
 
 wavetank_test(surface_test surface/surface_test.cpp)
 target_link_libraries(surface_test PRIVATE wavetank::surface)
+wavetank_test(render_test surface/render_test.cpp)
+target_link_libraries(render_test PRIVATE wavetank::render)
