@@ -23,3 +23,9 @@ wavetank_test(surface_test surface/surface_test.cpp)
 target_link_libraries(surface_test PRIVATE wavetank::surface)
 wavetank_test(render_test surface/render_test.cpp)
 target_link_libraries(render_test PRIVATE wavetank::render)
+add_executable(view_shot_check surface/view_shot_check.cpp)
+target_link_libraries(view_shot_check PRIVATE wavetank_image)
+add_test(NAME cli.view_xvfb COMMAND ${CMAKE_COMMAND}
+  -DCLI=$<TARGET_FILE:wavetank-cli> -DCHECK=$<TARGET_FILE:view_shot_check> -DSRC=${PROJECT_SOURCE_DIR}
+  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/view_work -P ${CMAKE_CURRENT_SOURCE_DIR}/surface/view.cmake)
+set_tests_properties(cli.view_xvfb PROPERTIES SKIP_REGULAR_EXPRESSION "VIEW_TEST_SKIPPED")

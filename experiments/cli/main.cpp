@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "experiments/cli/commands.hpp"
+#include "experiments/view/view.hpp"
 #include "models/provenance.hpp"
 
 int main(int argc, char** argv) {
@@ -32,6 +33,19 @@ int main(int argc, char** argv) {
   auto* il = app.add_subcommand("integrators", "list the registered integrators");
   il->add_flag("--json", ijson, "machine-readable");
 
+  ViewArgs view;
+  auto* vw = app.add_subcommand("view", "run a scene live in a window (GLFW + OpenGL); keys in the title/--help");
+  vw->add_option("scene", view.scene, "scene TOML file")->required();
+  vw->add_option("--set", view.set, "override a scene key: key=value");
+  vw->add_option("--width", view.width, "window width, pixels");
+  vw->add_option("--height", view.height, "window height, pixels");
+  vw->add_option("--tau", view.tau_px, "adaptive triangulation error bound, pixels");
+  vw->add_option("--frames", view.frames, "scripted: one step per frame, quit after N frames");
+  vw->add_option("--click", view.click, "scripted: click at pixel X,Y")->delimiter(',')->expected(2);
+  vw->add_option("--click-frame", view.click_frame, "scripted: frame of the click");
+  vw->add_option("--screenshot", view.screenshot, "scripted: PNG of the last frame");
+  vw->footer("keys: space pause, S step, R reset, A adaptive, W wireframe, B boundary kind, +/- bound, Esc quit");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -41,5 +55,6 @@ int main(int argc, char** argv) {
   if (s->parsed()) return cmd_simulate(sim);
   if (v->parsed()) return cmd_validate(vscene, vset);
   if (il->parsed()) return cmd_integrators(ijson);
+  if (vw->parsed()) return cmd_view(view);
   return 2;
 }

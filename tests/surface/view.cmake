@@ -1,0 +1,26 @@
+# `wavetank view` headless under Xvfb: it opens a window, renders frames,
+# takes a scripted click and writes a screenshot showing a lit surface with a
+# ripple. Skipped (VIEW_TEST_SKIPPED, ctest SKIP_REGULAR_EXPRESSION) when
+# xvfb-run is missing or no GL context can be made.
+find_program(XVFB xvfb-run)
+if(NOT XVFB)
+  message("VIEW_TEST_SKIPPED: no xvfb-run")
+  return()
+endif()
+file(MAKE_DIRECTORY ${WORK})
+set(args view ${SRC}/tests/surface/flat_view.toml --width 640 --height 480 --frames 25)
+execute_process(COMMAND ${XVFB} -a -s "-screen 0 1024x768x24" ${CLI} ${args} --screenshot ${WORK}/still.png
+                RESULT_VARIABLE rc1)
+if(rc1 EQUAL 4)
+  message("VIEW_TEST_SKIPPED: no OpenGL context under Xvfb")
+  return()
+endif()
+execute_process(COMMAND ${XVFB} -a -s "-screen 0 1024x768x24" ${CLI} ${args} --click 320,260 --screenshot ${WORK}/click.png
+                RESULT_VARIABLE rc2)
+if(NOT rc1 EQUAL 0 OR NOT rc2 EQUAL 0)
+  message(FATAL_ERROR "viewer failed: ${rc1} ${rc2}")
+endif()
+execute_process(COMMAND ${CHECK} ${WORK}/still.png ${WORK}/click.png 320 260 RESULT_VARIABLE rc3)
+if(NOT rc3 EQUAL 0)
+  message(FATAL_ERROR "screenshots do not show a lit surface with a ripple")
+endif()
