@@ -32,8 +32,6 @@ struct Capture final : ResultSink {
   double t = -1;
   void series(const SeriesRow&) override {}
   void snapshot(double tt, long, const double*, const double* p, const double* n) override {
-    const std::size_t len = pos.empty() ? 0 : pos.size();
-    (void)len;
     t = tt;
     if (p) pos.assign(p, p + 3 * nodes);
     if (n) nrm.assign(n, n + 3 * nodes);
