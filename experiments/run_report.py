@@ -19,6 +19,7 @@ import time
 EXPERIMENTS = [
     "paper_scene",
     "stability",
+    "surface_lod",
 ]
 
 

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -56,11 +57,12 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 void usage() {
-  std::cout << "surface_lod [--quick] [--out DIR] [--scene FILE] [--t-snap T]\n"
+  std::cout << "surface_lod [--quick] [--out DIR] [--root REPO] [--scene FILE] [--t-snap T]\n"
                "  Triangle count and screen-space error of the adaptive triangulation against camera\n"
                "  distance and error bound, rendering cost with and without it, Figs. 8/9 images.\n"
                "  --quick   small sweep, few timing repetitions (the ctest run)\n"
                "  --out     result directory (default results/surface_lod), written via DIR.partial\n"
+               "  --root    repository root: scene and results paths below it\n"
                "  --scene   scene TOML (default experiments/scenes/paper_fig4.toml)\n"
                "  --t-snap  time of the snapshot shown (default 24)\n";
 }
@@ -72,12 +74,19 @@ int main(int argc, char** argv) {
   bool quick = false;
   std::string out = "results/surface_lod", scene_path = "experiments/scenes/paper_fig4.toml";
   double t_snap = 24.0;
+  std::string root = ".";
+  bool out_given = false;
   for (int a = 1; a < argc; ++a) {
     const std::string s = argv[a];
     if (s == "--help" || s == "-h") return usage(), 0;
     if (s == "--quick") quick = true;
-    else if (s == "--out" && a + 1 < argc) out = argv[++a];
+    else if (s == "--out" && a + 1 < argc) out = argv[++a], out_given = true;
     else if (s == "--scene" && a + 1 < argc) scene_path = argv[++a];
+    else if (s == "--root" && a + 1 < argc) {  // as every experiment: scenes and results under the repo root
+      root = argv[++a];
+      scene_path = root + "/experiments/scenes/paper_fig4.toml";
+      if (!out_given) out = root + "/results/surface_lod";
+    }
     else if (s == "--t-snap" && a + 1 < argc) t_snap = std::stod(argv[++a]);
     else return usage(), 2;
   }
@@ -204,6 +213,12 @@ int main(int argc, char** argv) {
     meta["invariants_ok"] = all_ok;  // no cracks, bound held, full detail at tau 0
     meta["count_monotone_in_tau"] = monotone;
     std::ofstream(tmp / "meta.json") << meta.dump(2) << "\n";
+    if (!quick) {  // the plot and report.json, from the files alone, before the rename
+      const char* py = std::getenv("WAVETANK_PYTHON");
+      const std::string cmd = std::string(py ? py : "/usr/bin/python3") + " '" + root +
+                              "/experiments/surface_lod/plot.py' '" + tmp.string() + "'";
+      if (std::system(cmd.c_str()) != 0) throw std::runtime_error("plot script failed: " + cmd);
+    }
 
     fs::remove_all(final_dir);
     if (final_dir.has_parent_path()) fs::create_directories(final_dir.parent_path());

@@ -41,3 +41,41 @@ for a in ax:
     a.legend(fontsize=7)
 fig.tight_layout()
 fig.savefig(os.path.join(d, "lod.png"), dpi=110)
+
+# ---- findings for results/REPORT.md (computed from the files above) ---------
+import json  # noqa: E402
+
+meta = json.load(open(os.path.join(d, "meta.json")))
+fg = meta["figures"]
+cost = list(csv.DictReader(open(os.path.join(d, "render_cost.csv"))))
+def cost_of(mesh, mode):
+    return [float(r["render_s_per_frame"]) for r in cost if r["mesh"] == mesh and r["mode"] == mode][0]
+far = [r for r in rows if float(r["tau_px"]) == fg["tau_px"]]
+far.sort(key=lambda r: float(r["eye_distance"]))
+report = {
+    "title": "surface_lod: the paper's view-dependent adaptive triangulation",
+    "figures": [
+        {"file": "fig9_simplified_shaded_wire.png",
+         "finding": "50 x 50 paper surface at t = 24: %d -> %d triangles at a %g px screen-space bound (max dropped-node "
+                    "error %.2f px); the paper reports 4802 -> 2431 with no stated bound." % (
+                        fg["triangles_full"], fg["triangles_simplified"], fg["tau_px"], fg["max_err_px"])},
+        {"file": "lod.png",
+         "finding": "Triangles fall with the bound and with camera distance (%s at %g px); the measured error never "
+                    "exceeds the bound." % (", ".join("%s at distance %.0f" % (r["triangles"], float(r["eye_distance"]))
+                                                      for r in far), fg["tau_px"])},
+        {"file": "fig8_full_wireframe.png",
+         "finding": "Software OpenGL (%s): shaded frame %.1f ms full vs %.1f ms simplified; the shaded images differ in "
+                    "%d pixels because the bound limits position, not shading." % (
+                        meta.get("renderer", "?"), 1e3 * cost_of("full", "shaded"), 1e3 * cost_of("simplified", "shaded"),
+                        fg["shaded_pixels_differing"])},
+    ],
+    "claims": [
+        {"claim": "Adaptive triangulation halves the 50 x 50 triangle count without visible loss",
+         "paper": "4802 -> 2431",
+         "measured": "%d -> %d at %g px (max error %.2f px); %d shaded pixels differ" % (
+             fg["triangles_full"], fg["triangles_simplified"], fg["tau_px"], fg["max_err_px"],
+             fg["shaded_pixels_differing"]),
+         "against": "restricted quadtree, screen-space error of every dropped node, 800 x 600, fov 45 deg"},
+    ],
+}
+json.dump(report, open(os.path.join(d, "report.json"), "w"), indent=2)
