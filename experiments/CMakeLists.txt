@@ -2,3 +2,5 @@
 add_subdirectory(cli)
 add_subdirectory(common)
 wavetank_experiment(paper_scene paper_scene/main.cpp)
+wavetank_experiment(reflection reflection/main.cpp reflection/image_method.cpp reflection/island_wake.cpp)
+wavetank_experiment(dispersion dispersion/main.cpp)

@@ -1,0 +1,119 @@
+// Island shadow and moving-object wake runs (island_wake.hpp).
+// The pulse is made right-moving in the long-wave limit: u = A g(x - x0),
+// v = -c0 du/dx with c0 = h sqrt(3 c (1-s) / m) (physics.md s.2), so only a
+// small dispersive remnant runs west.
+#include "experiments/reflection/island_wake.hpp"
+
+#include <cmath>
+
+#include "experiments/common/direct_run.hpp"
+#include "experiments/common/dispersion_theory.hpp"
+#include "models/scene_io.hpp"
+
+namespace wavetank::reflect {
+
+namespace {
+
+std::string base_toml(int nx, int ny, const std::string& edges_xy) {
+  return "name = \"reflection_2d\"\n[grid]\nnx = " + std::to_string(nx) + "\nny = " + std::to_string(ny) +
+         "\n[model]\nm = 4.0\nc = 7.0\ngamma = 0.0\n[boundary]\n" + edges_xy;
+}
+
+std::vector<std::string> time_overrides(double s, double dt, double t_end) {
+  return {"model.s=" + std::to_string(s), "time.dt=" + std::to_string(dt), "time.t_end=" + std::to_string(t_end)};
+}
+
+}  // namespace
+
+IslandRun run_island(const IslandSetup& s, bool with_island) {
+  IslandRun out;
+  std::string toml = base_toml(s.nx, s.ny, "kind = \"fixed\"\nsouth = \"periodic\"\nnorth = \"periodic\"\n");
+  if (with_island)
+    toml += "[[constraint]]\nkind = \"fixed\"\nshape = \"disc\"\ncenter = [" + std::to_string(s.island_x) + ", " +
+            std::to_string(0.5 * s.ny) + "]\nradius = " + std::to_string(s.island_r) + "\n";
+  exp::DirectRun run(parse_scene(toml, "island", time_overrides(s.s, s.dt, s.t_end)));
+  theory::LatticeParams L;
+  L.s = s.s;
+  const double c0 = theory::membrane_speed(L);
+  for (int j = 0; j < s.ny; ++j)
+    for (int i = 0; i < s.nx; ++i) {
+      const std::size_t k = static_cast<std::size_t>(j) * s.nx + i;
+      const double dx = i - s.x0, g = s.amplitude * std::exp(-dx * dx / (2 * s.radius * s.radius));
+      run.uz(k) = g;
+      run.vz(k) = c0 * dx / (s.radius * s.radius) * g;  // -c0 d/dx of the bump
+    }
+  run.start();
+  std::vector<double> z;
+  run.heights(z);
+  out.max_height = z;
+  const long steps = static_cast<long>(std::ceil(s.t_end / s.dt - 1e-9));
+  const long snap_every = std::max(1L, steps / 4);
+  for (long st = 1; st <= steps; ++st) {
+    if (!run.advance_to(std::min(s.t_end, st * s.dt))) {
+      out.status = "unstable";
+      out.message = run.error();
+      return out;
+    }
+    run.heights(z);
+    for (std::size_t k = 0; k < z.size(); ++k) out.max_height[k] = std::max(out.max_height[k], z[k]);
+    if (st % snap_every == 0) {
+      out.snapshots.insert(out.snapshots.end(), z.begin(), z.end());
+      out.snapshot_t.push_back(run.time());
+    }
+  }
+  return out;
+}
+
+WakeRun run_wake(const WakeSetup& s, const std::vector<double>& times) {
+  WakeRun out;
+  const double zc = s.sphere_r - s.dip, yc = 0.5 * s.ny;
+  const double x_end = s.x_start + s.speed * s.t_end;
+  std::string toml = base_toml(s.nx, s.ny, "kind = \"fixed\"\n");
+  toml += "[[object]]\nshape = \"sphere\"\nradius = " + std::to_string(s.sphere_r) + "\npath = [[0.0, " +
+          std::to_string(s.x_start) + ", " + std::to_string(yc) + ", " + std::to_string(zc) + "], [" +
+          std::to_string(s.t_end) + ", " + std::to_string(x_end) + ", " + std::to_string(yc) + ", " +
+          std::to_string(zc) + "]]\n";
+  exp::DirectRun run(parse_scene(toml, "wake", time_overrides(s.s, s.dt, s.t_end)));
+  run.start();
+  std::vector<double> z;
+  for (double t : times) {
+    if (!run.advance_to(t)) {
+      out.status = "unstable";
+      out.message = run.error();
+      return out;
+    }
+    run.heights(z);
+    out.snapshots.insert(out.snapshots.end(), z.begin(), z.end());
+    out.snapshot_t.push_back(t);
+    out.object_x.push_back(s.x_start + s.speed * t);
+  }
+  return out;
+}
+
+double wake_half_angle_deg(const std::vector<double>& z, int nx, int ny, double x_obj, double threshold,
+                           double behind_min, double behind_max) {
+  double zmax = 0;
+  for (double v : z) zmax = std::max(zmax, std::abs(v));
+  if (!(zmax > 0)) return NAN;
+  const double yc = 0.5 * ny;
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int n = 0;
+  for (int i = 0; i < nx; ++i) {
+    const double b = x_obj - i;
+    if (b < behind_min || b > behind_max) continue;
+    double ymax = -1;
+    for (int j = 0; j < ny; ++j)
+      if (std::abs(z[static_cast<std::size_t>(j) * nx + i]) > threshold * zmax) ymax = std::max(ymax, std::abs(j - yc));
+    if (ymax < 0) continue;
+    sx += b;
+    sy += ymax;
+    sxx += b * b;
+    sxy += b * ymax;
+    ++n;
+  }
+  if (n < 3) return NAN;
+  const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  return std::atan(slope) * 180.0 / 3.14159265358979323846;
+}
+
+}  // namespace wavetank::reflect

@@ -1,0 +1,240 @@
+// reflection: a pulse meets a wall. Reflection coefficient, sign and fit
+// residual of fixed, vertical-only and half-cell edges by the image method
+// (physics.md s.7; image_method.hpp), for a plane pulse (normal incidence)
+// and a round pulse (all angles), both mirror planes; the paper's s = 1
+// against amplitude; an island's shadow and a moving sphere's wake
+// (island_wake.hpp). Model: full 3-D spring-mass grid, m 4, c 7, exact 1/l,
+// gamma 0, symplectic Euler, double.
+#include <cmath>
+
+#include "experiments/common/dispersion_theory.hpp"
+#include "experiments/common/experiment.hpp"
+#include "experiments/reflection/image_method.hpp"
+#include "experiments/reflection/island_wake.hpp"
+#include "models/npy.hpp"
+
+using namespace wavetank;
+using namespace wavetank::reflect;
+
+namespace {
+
+struct Plane {
+  const char* name;
+  double x;  // mirror plane position (h)
+};
+const Plane kPlanes[] = {{"edge_nodes", 0.0}, {"half_cell_outside", -0.5}};
+const EdgeKind kEdges[] = {EdgeKind::fixed, EdgeKind::vertical, EdgeKind::half_cell};
+
+// What the lattice algebra predicts (README): the exact image and its plane.
+double expected_r(EdgeKind e) { return e == EdgeKind::fixed ? -1.0 : 1.0; }
+const char* exact_plane(EdgeKind e) { return e == EdgeKind::vertical ? "half_cell_outside" : "edge_nodes"; }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const auto a = exp::parse_args(argc, argv, "reflection",
+                                 "image-method reflection coefficients of fixed / vertical / half_cell edges, "
+                                 "island shadow, moving-object wake (symplectic Euler)");
+  exp::Output out(a.out);
+
+  bool ok = true;
+  nlohmann::json checks = nlohmann::json::array();
+  auto check = [&](bool cond, const std::string& what) {
+    checks.push_back({{"check", what}, {"passed", cond}});
+    if (!cond) {
+      exp::progress("reflection", "CHECK FAILED: " + what);
+      ok = false;
+    }
+  };
+  const std::vector<std::string> cols = {"geometry", "edge", "s", "amplitude", "radius", "dt", "mirror_plane",
+                                         "mirror_x", "r", "residual", "norm_diff", "norm_mirror", "expected_r",
+                                         "exact_plane", "status", "message"};
+  exp::Table table(cols);
+  // ---- 1. linear (s = 0.8, A = 0.01) coefficients, plane and round pulses
+  Setup plane_setup;
+  plane_setup.plane = true;
+  plane_setup.ny = 4;
+  Setup round_setup;
+  if (a.quick) {
+    round_setup.ny = 32;
+    round_setup.nx_w = 48;
+    round_setup.nx_f = 96;
+    round_setup.off = 36;
+    round_setup.x0 = 12;
+    round_setup.window = 24;
+    round_setup.t_end = 30;
+  }
+  double fixed_r = NAN, fixed_res = NAN, wrong_plane_res = NAN;
+  double worst_exact_err = 0, worst_exact_res = 0;
+  auto add_row = [&](const char* geom, EdgeKind e, const Setup& su, const Plane& pl, const Fit& f,
+                     const std::string& status, const std::string& msg) {
+    table.row().add(geom).add(to_string(e)).add(su.s).add(su.amplitude).add(su.radius).add(su.dt).add(pl.name)
+        .add(pl.x).add(f.r).add(f.residual).add(f.norm_d).add(f.norm_m).add(expected_r(e)).add(exact_plane(e))
+        .add(status).add(msg);
+  };
+  for (int g = 0; g < 2; ++g) {
+    const Setup& su = g == 0 ? plane_setup : round_setup;
+    const char* geom = g == 0 ? "plane" : "round";
+    exp::progress("reflection", std::string("image method, ") + geom + " pulse: free and mirrored runs");
+    const Samples free_run = run_free(su, false, 0);
+    std::vector<Samples> mirrors;
+    for (const auto& pl : kPlanes) mirrors.push_back(run_free(su, true, pl.x));
+    for (EdgeKind e : kEdges) {
+      exp::progress("reflection", std::string("image method, ") + geom + " pulse: " + to_string(e) + " edge");
+      const Samples w = run_walled(su, e);
+      for (std::size_t pi = 0; pi < 2; ++pi) {
+        const Plane& pl = kPlanes[pi];
+        const bool bad = w.status != "completed" || free_run.status != "completed" || mirrors[pi].status != "completed";
+        const Fit f = bad ? Fit{NAN, NAN, NAN, NAN} : fit_image(w, free_run, mirrors[pi]);
+        add_row(geom, e, su, pl, f, bad ? "unstable" : "completed", w.message + free_run.message + mirrors[pi].message);
+        const bool exact = std::string(pl.name) == exact_plane(e) && !(g == 1 && e == EdgeKind::vertical);
+        if (exact) {
+          worst_exact_err = std::max(worst_exact_err, std::abs(f.r - expected_r(e)));
+          worst_exact_res = std::max(worst_exact_res, f.residual);
+          if (bad) worst_exact_err = worst_exact_res = INFINITY;
+        }
+        if (g == 0 && e == EdgeKind::fixed && pi == 0) fixed_r = f.r, fixed_res = f.residual;
+        if (g == 0 && e == EdgeKind::fixed && pi == 1) wrong_plane_res = f.residual;
+      }
+    }
+  }
+  // The image identity is exact for the LINEAR lattice and any dt (the walled
+  // update equals the mirrored-extended update node by node, README); what
+  // remains is the O((A/r)^2 / (1-s)) ~ 1e-4 nonlinearity at A = 0.01, r = 2.
+  check(fixed_r < 0 && std::abs(fixed_r + 1) < 1e-3, "fixed edge reflects with R = -1 within 1e-3 (R = " +
+                                                          std::to_string(fixed_r) + ")");
+  check(fixed_res < 1e-3, "fixed edge: image fit residual < 1e-3 with the plane through the edge nodes");
+  check(wrong_plane_res > 10 * fixed_res, "the wrong mirror plane (h/2 outside) fits the fixed edge visibly worse");
+  check(worst_exact_err < 1e-3 && worst_exact_res < 1e-3,
+        "every exact image case (fixed/half_cell: edge plane; vertical, plane pulse: h/2 outside) has |R - R_exact| "
+        "and residual < 1e-3");
+
+  // ---- 2. amplitude dependence: s = 1 (nonlinear) and s = 0.8, plane pulse
+  const std::vector<double> amps1 = a.quick ? std::vector<double>{0.5, 1.0} : std::vector<double>{0.25, 0.5, 1.0, 1.5};
+  const std::vector<double> amps08 = a.quick ? std::vector<double>{0.01} : std::vector<double>{0.01, 0.1, 0.3};
+  for (double s : {1.0, 0.8})
+    for (double A : (s == 1.0 ? amps1 : amps08)) {
+      Setup su = plane_setup;
+      su.s = s;
+      su.amplitude = A;
+      if (s == 1.0) {  // the paper's kind of source: a velocity kick; s = 1 waves are slow, so start nearer
+        su.velocity_kick = true;
+        su.x0 = 8;
+        su.t_end = 60;
+        su.nx_w = 160, su.nx_f = 320, su.off = 120;  // margins for any front speed below ~2.5 h per time unit
+      }
+      exp::progress("reflection", "amplitude sweep: s = " + std::to_string(s) + ", A = " + std::to_string(A));
+      const Samples fr = run_free(su, false, 0);
+      std::vector<Samples> mr;
+      for (const auto& pl : kPlanes) mr.push_back(run_free(su, true, pl.x));
+      for (EdgeKind e : {EdgeKind::fixed, EdgeKind::vertical}) {
+        const Samples w = run_walled(su, e);
+        for (std::size_t pi = 0; pi < 2; ++pi) {
+          const bool bad = w.status != "completed" || fr.status != "completed" || mr[pi].status != "completed";
+          const Fit f = bad ? Fit{NAN, NAN, NAN, NAN} : fit_image(w, fr, mr[pi]);
+          add_row(s == 1.0 ? "plane_amplitude_s1" : "plane_amplitude_s08", e, su, kPlanes[pi], f,
+                  bad ? "unstable" : "completed", w.message + fr.message + mr[pi].message);
+        }
+      }
+    }
+  table.write(out.path("reflection.csv"));
+
+  // ---- 3. island shadow
+  IslandSetup is;
+  if (a.quick) is.nx = 96, is.ny = 48, is.island_x = 40, is.island_r = 6, is.t_end = 70;
+  exp::progress("reflection", "island shadow: without island");
+  const IslandRun open = run_island(is, false);
+  exp::progress("reflection", "island shadow: with island");
+  const IslandRun isl = run_island(is, true);
+  exp::Table shadow({"x", "y", "distance_behind", "max_height_open", "max_height_island", "ratio", "status"});
+  double ratio_centre = NAN;
+  const bool island_ok = open.status == "completed" && isl.status == "completed";
+  if (island_ok) {
+    write_npy(out.path("island_max_open.npy"), {std::size_t(is.ny), std::size_t(is.nx)}, open.max_height.data());
+    write_npy(out.path("island_max.npy"), {std::size_t(is.ny), std::size_t(is.nx)}, isl.max_height.data());
+    write_npy(out.path("island_snapshots.npy"), {isl.snapshot_t.size(), std::size_t(is.ny), std::size_t(is.nx)},
+              isl.snapshots.data());
+    const int behind[] = {1, 2, 3};  // columns island_r * k behind the island's centre
+    for (int b : behind) {
+      const int i = static_cast<int>(std::lround(is.island_x + b * is.island_r));
+      if (i >= is.nx) continue;
+      for (int j = 0; j < is.ny; ++j) {
+        const std::size_t k = static_cast<std::size_t>(j) * is.nx + i;
+        const double r = isl.max_height[k] / open.max_height[k];
+        shadow.row().add(i).add(j).add(i - is.island_x).add(open.max_height[k]).add(isl.max_height[k]).add(r)
+            .add("completed");
+        if (b == 2 && j == is.ny / 2) ratio_centre = r;
+      }
+    }
+  } else {
+    shadow.row().add(NAN).add(NAN).add(NAN).add(NAN).add(NAN).add(NAN).add(open.status + "/" + isl.status);
+  }
+  shadow.write(out.path("island_shadow.csv"));
+  // A disc of radius 8 h in a pulse of width ~3 h (wavelengths well below the
+  // island) leaves a geometric shadow: the crest 2 radii behind the centre is
+  // well below the open-water crest (< 0.7 of it, leaving room for the
+  // diffracted fill-in of a finite island).
+  check(island_ok && ratio_centre < 0.7, "island shadow: crest 2 radii behind the island < 0.7 x open water (" +
+                                             std::to_string(ratio_centre) + ")");
+
+  // ---- 4. moving sphere wake, super- and subsonic
+  exp::Table wake({"speed", "speed_over_c0", "t", "object_x", "half_angle_deg", "mach_angle_deg", "status", "message"});
+  theory::LatticeParams L;
+  L.s = 0.8;
+  const double c0 = theory::membrane_speed(L);
+  double super_angle = NAN, mach = NAN;
+  for (double ratio : {2.0, 0.5}) {
+    WakeSetup ws;
+    ws.speed = ratio * c0;
+    if (a.quick) ws.nx = 120, ws.ny = 64, ws.t_end = 40;
+    const std::vector<double> times = {ws.t_end / 3, 2 * ws.t_end / 3, ws.t_end};
+    exp::progress("reflection", "wake: sphere at " + std::to_string(ratio) + " c0");
+    const WakeRun wr = run_wake(ws, times);
+    const double m_angle = ratio > 1 ? std::asin(1 / ratio) * 180 / 3.14159265358979323846 : NAN;
+    if (wr.status == "completed") {
+      write_npy(out.path("wake_" + std::string(ratio > 1 ? "supersonic" : "subsonic") + ".npy"),
+                {times.size(), std::size_t(ws.ny), std::size_t(ws.nx)}, wr.snapshots.data());
+      for (std::size_t q = 0; q < times.size(); ++q) {
+        const std::vector<double> zq(wr.snapshots.begin() + q * ws.nx * ws.ny,
+                                     wr.snapshots.begin() + (q + 1) * ws.nx * ws.ny);
+        // behind the object but ahead of the starting ring (radius c0 t about x_start)
+        const double bmax = std::min(wr.object_x[q] - ws.x_start - c0 * times[q] - 5, 0.5 * ws.ny / std::tan(m_angle * 3.14159265358979323846 / 180) - 5);
+        const double ang = ratio > 1 ? wake_half_angle_deg(zq, ws.nx, ws.ny, wr.object_x[q], 0.1, 10, bmax) : NAN;
+        wake.row().add(ws.speed).add(ratio).add(times[q]).add(wr.object_x[q]).add(ang).add(m_angle).add("completed").add("");
+        if (ratio > 1 && q + 1 == times.size()) super_angle = ang, mach = m_angle;
+      }
+    } else {
+      wake.row().add(ws.speed).add(ratio).add(NAN).add(NAN).add(NAN).add(m_angle).add(wr.status).add(wr.message);
+    }
+  }
+  wake.write(out.path("wake.csv"));
+  // The front of a non-dispersive membrane disturbance moving at U > c0 is the
+  // Mach cone sin(alpha) = c0 / U; the lattice's long-wave speed is c0, the
+  // threshold edge detection is good to ~1 node over a 10..40 node span: 5 deg.
+  check(std::isfinite(super_angle) && std::abs(super_angle - mach) < 5,
+        "supersonic wake half-angle within 5 deg of the Mach angle asin(c0/U) (" + std::to_string(super_angle) +
+            " vs " + std::to_string(mach) + ")");
+
+  nlohmann::json extra = {
+      {"checks", checks},
+      {"model", {{"kind", "spring_mass (full 3-D)"}, {"m", 4.0}, {"c", 7.0}, {"gamma", 0.0}, {"diagonals", true},
+                 {"inv_sqrt", "exact"}}},
+      {"integrator", "symplectic_euler"}, {"precision", "double"}, {"dt", plane_setup.dt},
+      {"image_setup", {{"plane", {{"nx_walled", plane_setup.nx_w}, {"nx_free", plane_setup.nx_f}, {"ny", plane_setup.ny},
+                                  {"x0", plane_setup.x0}, {"window", plane_setup.window}, {"t_end", plane_setup.t_end}}},
+                       {"round", {{"nx_walled", round_setup.nx_w}, {"nx_free", round_setup.nx_f}, {"ny", round_setup.ny},
+                                  {"x0", round_setup.x0}, {"window", round_setup.window}, {"t_end", round_setup.t_end}}}}},
+      {"island", {{"nx", is.nx}, {"ny", is.ny}, {"island_x", is.island_x}, {"island_r", is.island_r},
+                  {"pulse_radius", is.radius}, {"amplitude", is.amplitude}, {"t_end", is.t_end}, {"s", is.s}}},
+      {"c0", c0}};
+  exp::write_meta(out, "reflection", a.quick, extra);
+  if (!a.quick) {
+    exp::progress("reflection", "plots");
+    if (exp::run_plot_script(a, "experiments/reflection/plot.py", out.partial_dir()) != 0) {
+      exp::progress("reflection", "plot script failed; nothing written");
+      return 1;
+    }
+  }
+  out.commit();
+  return ok ? 0 : 1;
+}
