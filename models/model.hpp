@@ -109,7 +109,11 @@ class SpringMassModel final : public Model<T> {
   explicit SpringMassModel(const Scene& scene);
   std::string name() const override { return "spring_mass"; }
   int components() const override { return 3; }
+  // The fast kernel (models/kernels/fast_forces.hpp) where it covers the
+  // parameters, else reference_spring_forces; equal as values either way.
   void spring_forces(const T* x, T* f) const override;
+  // The clear implementation: spring by spring, added to both ends.
+  void reference_spring_forces(const T* x, T* f) const;
   void spring_jac_vec(const T* x, const T* w, T* out) const override;
   void spring_jacobian(const T* x, std::vector<Eigen::Triplet<double>>& trip) const override;
   double potential_energy(const T* x) const override;
@@ -123,7 +127,8 @@ class HeightModel final : public Model<T> {
   explicit HeightModel(const Scene& scene);
   std::string name() const override { return "height"; }
   int components() const override { return 1; }
-  void spring_forces(const T* x, T* f) const override;
+  void spring_forces(const T* x, T* f) const override;  // fast kernel or the reference, as above
+  void reference_spring_forces(const T* x, T* f) const;
   void spring_jac_vec(const T* x, const T* w, T* out) const override;
   void spring_jacobian(const T* x, std::vector<Eigen::Triplet<double>>& trip) const override;
   double potential_energy(const T* x) const override;

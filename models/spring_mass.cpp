@@ -1,4 +1,6 @@
-// The paper's spring-mass forces, clear reference implementation.
+// The paper's spring-mass forces, clear reference implementation
+// (reference_spring_forces; spring_forces hands off to the fast kernels of
+// models/kernels/ where they cover the parameters, with equal values).
 // Spring a->b, rest bond D (in the plane), displacement difference d = u_b - u_a,
 // r = D + d, l = |r|, rest length L = s |D|. Force on a (Hooke, eq. 1):
 //   f_a = c (l - L) r / l,     f_b = -f_a,
@@ -9,6 +11,7 @@
 #include <cmath>
 
 #include "models/grid.hpp"
+#include "models/kernels/fast_forces.hpp"
 #include "models/model.hpp"
 
 namespace wavetank {
@@ -69,6 +72,12 @@ SpringMassModel<T>::SpringMassModel(const Scene& scene) : Model<T>(scene) {}
 
 template <class T>
 void SpringMassModel<T>::spring_forces(const T* x, T* f) const {
+  if (kernels::fast_supported(this->params_)) return kernels::fast_spring_forces(this->params_, x, f);
+  reference_spring_forces(x, f);
+}
+
+template <class T>
+void SpringMassModel<T>::reference_spring_forces(const T* x, T* f) const {
   const std::size_t n = this->nodes();
   const T *ux = x, *uy = x + n, *uz = x + 2 * n;
   T *fx = f, *fy = f + n, *fz = f + 2 * n;
@@ -141,6 +150,12 @@ HeightModel<T>::HeightModel(const Scene& scene) : Model<T>(scene) {
 
 template <class T>
 void HeightModel<T>::spring_forces(const T* x, T* f) const {
+  if (kernels::fast_supported(this->params_)) return kernels::fast_height_forces(this->params_, x, f);
+  reference_spring_forces(x, f);
+}
+
+template <class T>
+void HeightModel<T>::reference_spring_forces(const T* x, T* f) const {
   const std::size_t n = this->nodes();
   for (std::size_t d = 0; d < n; ++d) f[d] = T(0);
   for_each_spring(this->params_, [&](const Spring& sp) {

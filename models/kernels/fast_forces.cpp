@@ -1,0 +1,92 @@
+// Dispatch of the fast force kernels over precision, components, 1/l kind and
+// stretch form; OpenMP over row chunks (x is read-only here, so chunks need
+// no barrier). See sweep.hpp for the scheme and fast_forces.hpp for coverage.
+#include "models/kernels/fast_forces.hpp"
+
+#include <omp.h>
+
+#include "models/kernels/sweep.hpp"
+
+namespace wavetank::kernels {
+
+bool fast_supported(const ModelParams& p) {
+  if (!sweep_supports(p)) return false;
+  return p.inv_sqrt == InvSqrtKind::exact || p.newton_iterations == 1 || p.newton_iterations == 2;
+}
+
+int default_threads(const ModelParams& p, int threads) {
+  if (threads > 0) return threads;
+  return p.nodes() >= (1 << 16) ? omp_get_max_threads() : 1;
+}
+
+namespace {
+
+template <class T, int NC>
+Work<T, NC>& thread_work() {
+  static thread_local Work<T, NC> w;
+  return w;
+}
+
+template <class T, int NC, int INV, bool PAPER>
+void forces(const ModelParams& p, const T* x, T* f, int threads) {
+  const Sweep<T, NC, INV, PAPER> sw{Geom(p), Bonds<T>(p)};
+  const std::size_t n = static_cast<std::size_t>(p.nodes());
+  const T* xc[NC];
+  T* fc[NC];
+  for (int c = 0; c < NC; ++c) xc[c] = x + c * n, fc[c] = f + c * n;
+  const int nt = std::min(default_threads(p, threads), p.ny);
+  auto work = [&](int tid, int nth) {
+    const int j0 = static_cast<int>(static_cast<long>(p.ny) * tid / nth);
+    const int j1 = static_cast<int>(static_cast<long>(p.ny) * (tid + 1) / nth);
+    Work<T, NC>& w = thread_work<T, NC>();
+    w.resize(p.nx);
+    sw.prepare(w, xc, j0, j1, false);
+    T* fr[NC];
+    sw.chunk(
+        w, xc, j0, j1,
+        [&](int j) {
+          for (int c = 0; c < NC; ++c) fr[c] = fc[c] + static_cast<std::size_t>(j) * p.nx;
+          return static_cast<T* const*>(fr);
+        },
+        [](int, T* const*) {});
+  };
+  if (nt <= 1) {
+    work(0, 1);
+  } else {
+#pragma omp parallel num_threads(nt)
+    work(omp_get_thread_num(), omp_get_num_threads());
+  }
+}
+
+template <class T, int NC>
+void dispatch(const ModelParams& p, const T* x, T* f, int threads) {
+  const int inv = p.inv_sqrt == InvSqrtKind::exact ? 0 : p.newton_iterations;
+  if (p.paper_stretch) {
+    if (inv == 0) forces<T, NC, 0, true>(p, x, f, threads);
+    else if (inv == 1) forces<T, NC, 1, true>(p, x, f, threads);
+    else forces<T, NC, 2, true>(p, x, f, threads);
+  } else {
+    if (inv == 0) forces<T, NC, 0, false>(p, x, f, threads);
+    else if (inv == 1) forces<T, NC, 1, false>(p, x, f, threads);
+    else forces<T, NC, 2, false>(p, x, f, threads);
+  }
+}
+
+}  // namespace
+
+template <class T>
+void fast_spring_forces(const ModelParams& p, const T* x, T* f, int threads) {
+  dispatch<T, 3>(p, x, f, threads);
+}
+
+template <class T>
+void fast_height_forces(const ModelParams& p, const T* x, T* f, int threads) {
+  dispatch<T, 1>(p, x, f, threads);
+}
+
+template void fast_spring_forces<float>(const ModelParams&, const float*, float*, int);
+template void fast_spring_forces<double>(const ModelParams&, const double*, double*, int);
+template void fast_height_forces<float>(const ModelParams&, const float*, float*, int);
+template void fast_height_forces<double>(const ModelParams&, const double*, double*, int);
+
+}  // namespace wavetank::kernels

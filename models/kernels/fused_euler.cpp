@@ -1,0 +1,181 @@
+// The fused symplectic Euler stepper (see fused_euler.hpp): the row sweep of
+// sweep.hpp with an update of each row right after its forces are summed.
+#include "models/kernels/fused_euler.hpp"
+
+#include <omp.h>
+
+#include <stdexcept>
+#include <vector>
+
+#include "models/kernels/fast_forces.hpp"
+#include "models/grid.hpp"
+#include "models/kernels/sweep.hpp"
+
+namespace wavetank::kernels {
+
+template <class T>
+struct FusedSymplecticEuler<T>::Impl {
+  virtual ~Impl() = default;
+  virtual void step(T* x, T* v, T dt, int nsteps, int threads) = 0;
+};
+
+namespace {
+
+template <class T, int NC, int INV, bool PAPER>
+struct FusedImpl final : FusedSymplecticEuler<T>::Impl {
+  Sweep<T, NC, INV, PAPER> sw;
+  std::size_t n;
+  T gamma, inv_m;
+  AlignedVector<T> mass;            // per node, only with half-cell edges (then a = (...) / m_k)
+  std::vector<int> row_ptr, col;    // held nodes per row (CSR)
+  std::vector<unsigned char> kind;  // 1 vertical-only, 2 fixed
+  std::vector<Work<T, NC>> works;
+
+  explicit FusedImpl(const Model<T>& m) : sw{Geom(m.params()), Bonds<T>(m.params())} {
+    const ModelParams& p = m.params();
+    n = static_cast<std::size_t>(p.nodes());
+    gamma = static_cast<T>(p.gamma);
+    inv_m = static_cast<T>(1.0 / p.m);
+    if (has_half_cell(p)) {
+      mass.resize(n);
+      for (std::size_t k = 0; k < n; ++k) mass[k] = static_cast<T>(m.node_mass(static_cast<int>(k)));
+    }
+    row_ptr.assign(1, 0);
+    for (int j = 0; j < p.ny; ++j) {
+      for (int i = 0; i < p.nx; ++i) {
+        const NodeKind kd = m.constraints().kind(j * p.nx + i);
+        if (kd == NodeKind::free || (kd == NodeKind::vertical && NC == 1)) continue;
+        col.push_back(i);
+        kind.push_back(kd == NodeKind::fixed ? 2 : 1);
+      }
+      row_ptr.push_back(static_cast<int>(col.size()));
+    }
+  }
+
+  void update_row(T* const* x, T* const* v, int j, T* const* f, T dt) const {
+    const std::size_t off = static_cast<std::size_t>(j) * sw.g.nx;
+    const int nx = sw.g.nx;
+    for (int c = 0; c < NC; ++c) {
+      T *__restrict xr = x[c] + off, *__restrict vr = v[c] + off;
+      const T* __restrict fr = f[c];
+      const T g = gamma, im = inv_m;
+      if (mass.empty()) {
+#pragma omp simd
+        for (int i = 0; i < nx; ++i) {
+          const T a = (fr[i] - g * vr[i]) * im;
+          const T vn = vr[i] + a * dt;
+          vr[i] = vn;
+          xr[i] = xr[i] + vn * dt;
+        }
+      } else {
+        const T* __restrict mr = mass.data() + off;
+#pragma omp simd
+        for (int i = 0; i < nx; ++i) {
+          const T a = (fr[i] - g * vr[i]) / mr[i];
+          const T vn = vr[i] + a * dt;
+          vr[i] = vn;
+          xr[i] = xr[i] + vn * dt;
+        }
+      }
+    }
+    for (int q = row_ptr[j]; q < row_ptr[j + 1]; ++q) {
+      const std::size_t k = off + col[q];
+      const int held = kind[q] == 2 ? NC : 2;  // fixed: all; vertical-only: ux, uy
+      for (int c = 0; c < held; ++c) x[c][k] = v[c][k] = T(0);
+    }
+  }
+
+  void step(T* x, T* v, T dt, int nsteps, int threads) override {
+    T *xc[NC], *vc[NC];
+    for (int c = 0; c < NC; ++c) xc[c] = x + c * n, vc[c] = v + c * n;
+    const int ny = sw.g.ny;
+    const int nt = std::max(1, std::min(threads, ny / 2));
+    if (static_cast<int>(works.size()) < nt) works.resize(nt);
+    auto body = [&](int tid, int nth) {
+      const int j0 = static_cast<int>(static_cast<long>(ny) * tid / nth);
+      const int j1 = static_cast<int>(static_cast<long>(ny) * (tid + 1) / nth);
+      Work<T, NC>& w = works[tid];
+      w.resize(sw.g.nx);
+      for (int s = 0; s < nsteps; ++s) {
+        sw.prepare(w, xc, j0, j1, true);
+        if (nth > 1) {
+#pragma omp barrier
+        }
+        sw.chunk(
+            w, xc, j0, j1, [&](int) { return static_cast<T* const*>(w.frow); },
+            [&](int j, T* const* f) { update_row(xc, vc, j, f, dt); });
+        if (nth > 1) {
+#pragma omp barrier
+        }
+      }
+    };
+    if (nt == 1) {
+      body(0, 1);
+    } else {
+#pragma omp parallel num_threads(nt)
+      body(omp_get_thread_num(), omp_get_num_threads());
+    }
+  }
+};
+
+template <class T, int NC>
+std::unique_ptr<typename FusedSymplecticEuler<T>::Impl> make_impl(const Model<T>& m) {
+  const ModelParams& p = m.params();
+  const int inv = p.inv_sqrt == InvSqrtKind::exact ? 0 : p.newton_iterations;
+  using U = std::unique_ptr<typename FusedSymplecticEuler<T>::Impl>;
+  if (p.paper_stretch) {
+    if (inv == 0) return U(new FusedImpl<T, NC, 0, true>(m));
+    if (inv == 1) return U(new FusedImpl<T, NC, 1, true>(m));
+    return U(new FusedImpl<T, NC, 2, true>(m));
+  }
+  if (inv == 0) return U(new FusedImpl<T, NC, 0, false>(m));
+  if (inv == 1) return U(new FusedImpl<T, NC, 1, false>(m));
+  return U(new FusedImpl<T, NC, 2, false>(m));
+}
+
+}  // namespace
+
+template <class T>
+FusedSymplecticEuler<T>::FusedSymplecticEuler() = default;
+template <class T>
+FusedSymplecticEuler<T>::~FusedSymplecticEuler() = default;
+template <class T>
+FusedSymplecticEuler<T>::FusedSymplecticEuler(FusedSymplecticEuler&&) noexcept = default;
+template <class T>
+FusedSymplecticEuler<T>& FusedSymplecticEuler<T>::operator=(FusedSymplecticEuler&&) noexcept = default;
+
+template <class T>
+bool FusedSymplecticEuler<T>::supports(const Model<T>& model, std::string* why) {
+  auto no = [&](const char* w) {
+    if (why) *why = w;
+    return false;
+  };
+  if (!fast_supported(model.params())) return no("grid under 3 x 3 or 0/3/4 Newton steps (no fast kernel)");
+  if (model.has_objects()) return no("rigid objects need project() every step");
+  if (!model.forcing().forces.empty()) return no("force disturbances need f_ext(t)");
+  return true;
+}
+
+template <class T>
+void FusedSymplecticEuler<T>::init(const Model<T>& model, int threads) {
+  std::string why;
+  if (!supports(model, &why)) throw std::invalid_argument("fused symplectic Euler: " + why);
+  impl_ = model.components() == 3 ? make_impl<T, 3>(model) : make_impl<T, 1>(model);
+  threads_ = default_threads(model.params(), threads);
+}
+
+template <class T>
+void FusedSymplecticEuler<T>::set_threads(int threads) {
+  threads_ = std::max(1, threads);
+}
+
+template <class T>
+void FusedSymplecticEuler<T>::step(T* x, T* v, double dt, int nsteps) const {
+  if (!impl_) throw std::logic_error("FusedSymplecticEuler::step before init");
+  impl_->step(x, v, static_cast<T>(dt), nsteps, threads_);
+}
+
+template class FusedSymplecticEuler<float>;
+template class FusedSymplecticEuler<double>;
+
+}  // namespace wavetank::kernels

@@ -1,0 +1,46 @@
+// The paper's step fused into one pass over the state (paper, "explicit
+// Euler", which updates v first: symplectic Euler):
+//   a = (f(x) - gamma v) / m;  v += a dt;  x += v dt;  held components 0
+// Row j's springs are formed from the old rows j and j+1 (sweep.hpp), then
+// row j is updated in place; fixed and vertical-only nodes (edges, islands,
+// walls) are re-imposed inside the pass, as project() would after the step.
+// One step reads and writes x and v once (2 x 2 x ndof values), with a few
+// rows of buffers in cache. OpenMP splits the rows into one chunk per thread
+// (two barriers per step). The result equals, as values, the generic path
+// (Model::accel with the clear forces, v += a dt, x += v dt, project()).
+// Not covered (supports() says why): rigid objects and force disturbances
+// (time-dependent f_ext); use the generic SymplecticEuler there.
+#pragma once
+#include <memory>
+#include <string>
+
+#include "models/model.hpp"
+
+namespace wavetank::kernels {
+
+template <class T>
+class FusedSymplecticEuler {
+ public:
+  FusedSymplecticEuler();
+  ~FusedSymplecticEuler();
+  FusedSymplecticEuler(FusedSymplecticEuler&&) noexcept;
+  FusedSymplecticEuler& operator=(FusedSymplecticEuler&&) noexcept;
+
+  static bool supports(const Model<T>& model, std::string* why = nullptr);
+  // Binds the model's parameters and constraints (the model may go away
+  // afterwards). threads <= 0: OpenMP's maximum for >= 2^16 nodes, else 1.
+  // Throws std::invalid_argument when !supports(model).
+  void init(const Model<T>& model, int threads = 0);
+  void set_threads(int threads);
+  int threads() const { return threads_; }
+  // nsteps steps of size dt; x and v are the model's ndof-long blocks.
+  void step(T* x, T* v, double dt, int nsteps) const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+  int threads_ = 1;
+};
+
+}  // namespace wavetank::kernels
