@@ -1,2 +1,3 @@
 # The command-line program and one folder per experiment.
 add_subdirectory(cli)
+add_subdirectory(bench)

@@ -69,7 +69,8 @@ void Model<T>::accel(double t, const T* x, const T* v, T* a) const {
   const T gamma = static_cast<T>(params_.gamma);
   if (mass_factor_.empty()) {
     const T inv_m = static_cast<T>(1.0 / params_.m);
-    for (std::size_t d = 0; d < ndof(); ++d) a[d] = (a[d] - gamma * v[d]) * inv_m;
+    const std::size_t nd = ndof();  // hoisted: ndof() is virtual, in the condition it blocks SIMD
+    for (std::size_t d = 0; d < nd; ++d) a[d] = (a[d] - gamma * v[d]) * inv_m;
   } else {
     for (int c = 0; c < nc; ++c)
       for (std::size_t k = 0; k < n; ++k) {

@@ -1,0 +1,102 @@
+#!/usr/bin/python3
+"""Target ratios of issue 7 from ONE wavetank_bench JSON run.
+
+usage: summarize.py bench.json [out.md]
+Times: cpu_time for one-thread rows (the shared 2-core machine is loaded by
+other work; a one-thread kernel's CPU time is its own), real_time for the
+two-thread rows and the stream triad (wall time is what threads buy).
+"""
+import json
+import sys
+
+
+def main():
+    data = json.load(open(sys.argv[1]))
+    runs = {b["name"]: b for b in data["benchmarks"] if b.get("run_type", "iteration") == "iteration"}
+
+    def find(prefix):
+        for name, b in runs.items():
+            if name.startswith(prefix + "/") or name == prefix:
+                return b
+        return None
+
+    def t(prefix, wall=False):
+        b = find(prefix)
+        if b is None:
+            return None
+        return b["real_time" if wall else "cpu_time"] * {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[b["time_unit"]]
+
+    rows = []
+
+    def row(what, value, target, ok, note=""):
+        rows.append((what, value, target, "met" if ok else "NOT met" if ok is not None else "-", note))
+
+    f50 = t("BM_Fused<float>/50/1/0")
+    tb50 = t("BM_Textbook/50")
+    if f50 and tb50:
+        r = tb50 / f50
+        row("50x50 float 1 thread: fused vs textbook", f"{r:.1f}x", ">= 14x", r >= 14,
+            f"fused {f50*1e6:.1f} us, textbook {tb50*1e6:.1f} us per step")
+        r = 4.8e-3 / f50
+        row("50x50 float 1 thread: fused vs paper's 4.8 ms", f"{r:.0f}x", ">= 1500x", r >= 1500)
+    stream2 = find("BM_StreamTriad/2")
+    for n in (1024, 2048):
+        b = find(f"BM_Fused<float>/{n}/2/0")
+        if b and stream2:
+            frac = b["bytes_per_second"] / stream2["bytes_per_second"]
+            row(f"{n}^2 float 2 threads: state traffic / stream triad", f"{100*frac:.0f}%", ">= 80%", frac >= 0.8,
+                f"{b['bytes_per_second']/1e9:.2f} vs {stream2['bytes_per_second']/1e9:.2f} GB/s (wall time)")
+        b1 = find(f"BM_Fused<float>/{n}/1/0")
+        if b1 and b:
+            row(f"{n}^2 float: 2 threads vs 1 thread (wall)", f"{b1['real_time']/b['real_time']:.2f}x", "-", None)
+    for n in (50, 1024):
+        rhs, fp = t(f"BM_GenericRhs<float>/{n}/0"), t(f"BM_ForcePass<float>/{n}/0/0")
+        if rhs and fp:
+            row(f"{n}^2 float: generic RHS (accel) / fused force pass", f"{rhs/fp:.2f}x", "<= 1.3x", rhs / fp <= 1.3)
+        d, f = t(f"BM_Fused<double>/{n}/1/0"), t(f"BM_Fused<float>/{n}/1/0")
+        if d and f:
+            row(f"{n}^2 fused 1 thread: double / float", f"{d/f:.2f}x", "<= 2.2x", d / f <= 2.2)
+        ex, fa = t(f"BM_Fused<float>/{n}/1/0"), t(f"BM_Fused<float>/{n}/1/1")
+        if ex and fa:
+            row(f"{n}^2 fused float: speed gain of fast 1/l", f"{ex/fa:.2f}x", "reported", None)
+        ec, nc = t(f"BM_ForcePass<float>/{n}/0/0"), t(f"BM_ForcePass<float>/{n}/0/1")
+        if ec and nc:
+            row(f"{n}^2 float force pass: node-centric / edge-centric", f"{nc/ec:.2f}x", "keep faster", None,
+                "edge-centric kept" if nc >= ec else "node-centric faster!")
+        b = find(f"BM_Fused<float>/{n}/1/0")
+        if b:
+            cyc = b["cpu_time"] * {"ns": 1, "us": 1e3, "ms": 1e6}[b["time_unit"]] / b["springs"] * float(
+                data["context"].get("tsc_ghz", "nan"))
+            row(f"{n}^2 fused float 1 thread: cycles per spring", f"{cyc:.2f}", "~1 (issue)", None,
+                "TSC cycles from CPU time")
+    e = find("BM_FastInvSqrtError")
+    if e:
+        row("fast 1/l error, stable stretch: max abs dz after 100 steps", f"{e['height_err_stable']:.2e}", "reported",
+            None, f"max abs z {e['height_max']:.2f}; 50x50 float vs exact 1/l")
+        row("fast 1/l error, paper stretch: max abs dz after 100 steps", f"{e['height_err_paper']:.2e}", "reported",
+            None, "hidden pre-tension changes the waves")
+        row("hidden pre-tension at rest (paper stretch), side / diagonal", f"{e['rest_tension_side_float']:.2e} / "
+            f"{e['rest_tension_diag_float']:.2e}", "reported", None, "c (1 - D il), units of force")
+    tri = [find(f"BM_StreamTriad/{k}") for k in (1, 2)]
+    fl = [find(f"BM_InCacheMulAdd<{p}>") for p in ("float", "double")]
+    ctx = data["context"]
+    out = [f"Run: {ctx.get('date', '?')} on {ctx.get('host_name', '?')}, {ctx.get('num_cpus', '?')} CPUs, "
+           f"TSC {float(ctx.get('tsc_ghz', 'nan')):.3f} GHz, load average {ctx.get('load_avg', '?')}", ""]
+    if all(tri) and all(fl):
+        out.append(f"Machine limits (same run): stream triad {tri[0]['bytes_per_second']/1e9:.1f} GB/s (1 thread), "
+                   f"{tri[1]['bytes_per_second']/1e9:.1f} GB/s (2 threads); in-cache vector mul+add "
+                   f"{fl[0]['flops_per_second']/1e9:.1f} GFLOP/s float, {fl[1]['flops_per_second']/1e9:.1f} double "
+                   "(wall time).")
+        out.append("")
+    out.append("| quantity | measured | target | status | note |")
+    out.append("|---|---|---|---|---|")
+    for r in rows:
+        out.append("| " + " | ".join(r) + " |")
+    text = "\n".join(out) + "\n"
+    print(text)
+    if len(sys.argv) > 2:
+        open(sys.argv[2], "w").write(text)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,245 @@
+// Per-step cost of the paper's spring-mass step against grid size N x N
+// (fixed edges, Table 1 parameters, central velocity kick, dt 0.4):
+//   textbook   AoS double spring-list baseline (textbook.hpp)
+//   reference  clear forces (reference_spring_forces) + symplectic Euler loop
+//   fused      kernels::FusedSymplecticEuler (one pass per step), 1/2 threads
+//   rhs        the generic right-hand side Model::accel (fast spring_forces)
+//   force      the fast force pass alone: edge-centric sweep / node-centric
+//   height     the height model's fast force pass
+// Counters: ns_per_step, ns_per_spring, cycles_per_spring (cycles = ns x the
+// TSC rate measured at start-up against steady_clock; the context also has
+// /proc/cpuinfo's MHz), bytes_per_second of state traffic (the minimum a
+// step must move: x and v read and written, 4 x ndof values; the force
+// passes: x read and f written, 2 x ndof).
+// Grids 50^2 .. 1024^2 by default; --wavetank_big adds 2048^2.
+#include <benchmark/benchmark.h>
+#include <x86intrin.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <thread>
+
+#include "experiments/bench/textbook.hpp"
+#include "models/aligned.hpp"
+#include "models/grid.hpp"
+#include "models/kernels/fast_forces.hpp"
+#include "models/kernels/fused_euler.hpp"
+#include "models/model.hpp"
+#include "models/scene_io.hpp"
+
+namespace {
+
+using namespace wavetank;
+
+double g_tsc_ghz = 0;
+
+double measure_tsc_ghz() {
+  const auto t0 = std::chrono::steady_clock::now();
+  const unsigned long long c0 = __rdtsc();
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  const unsigned long long c1 = __rdtsc();
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return double(c1 - c0) / s * 1e-9;
+}
+
+Scene grid_scene(int N, bool fast_inv, bool paper_stretch = false) {
+  const std::string toml = "[grid]\nnx = " + std::to_string(N) + "\nny = " + std::to_string(N) +
+                           "\n[[disturbance]]\nkind = \"velocity\"\nt = 0.0\ncenter = [" + std::to_string(0.5 * (N - 1)) +
+                           ", " + std::to_string(0.5 * (N - 1)) + "]\nradius = 2.0\namplitude = 1.0\n";
+  std::vector<std::string> ov = {std::string("model.inv_sqrt=\"") + (fast_inv ? "fast" : "exact") + "\""};
+  if (paper_stretch) ov.push_back("model.stretch=\"paper\"");
+  return parse_scene(toml, "bench.toml", ov);
+}
+
+std::size_t count_springs(const ModelParams& p) {
+  std::size_t s = 0;
+  for_each_spring(p, [&](const Spring&) { ++s; });
+  return s;
+}
+
+void set_counters(benchmark::State& st, std::size_t springs, double bytes_per_step, int threads) {
+  using C = benchmark::Counter;
+  st.counters["ns_per_step"] = C(1e-9, C::kIsIterationInvariantRate | C::kInvert);
+  st.counters["ns_per_spring"] = C(double(springs) * 1e-9, C::kIsIterationInvariantRate | C::kInvert);
+  st.counters["cycles_per_spring"] = C(double(springs) * 1e-9 / g_tsc_ghz, C::kIsIterationInvariantRate | C::kInvert);
+  st.counters["bytes_per_second"] = C(bytes_per_step, C::kIsIterationInvariantRate);
+  st.counters["springs"] = double(springs);
+  st.counters["threads"] = threads;
+}
+
+template <class T>
+struct Setup {
+  SpringMassModel<T> model;
+  AlignedVector<T> y;
+  explicit Setup(const Scene& sc) : model(sc), y(2 * model.ndof(), T(0)) {
+    model.apply_impulse(0, y.data(), y.data() + model.ndof());
+  }
+  T* x() { return y.data(); }
+  T* v() { return y.data() + model.ndof(); }
+};
+
+void BM_Textbook(benchmark::State& st) {
+  const int N = static_cast<int>(st.range(0));
+  bench::Textbook tb(N, N, 1.0, 4.0, 7.0, 0.05);
+  tb.kick(1.0, 2.0);
+  for (auto _ : st) tb.step(0.4);
+  benchmark::DoNotOptimize(tb.height(N * N / 2));
+  set_counters(st, tb.springs(), 4.0 * 3 * N * N * sizeof(double), 1);
+}
+
+template <class T>
+void BM_Reference(benchmark::State& st) {
+  const int N = static_cast<int>(st.range(0));
+  Setup<T> s(grid_scene(N, false));
+  const auto& m = s.model;
+  const std::size_t nd = m.ndof();
+  AlignedVector<T> a(nd);
+  const T dt = T(0.4), gamma = T(m.params().gamma), inv_m = T(1.0 / m.params().m);
+  for (auto _ : st) {
+    m.reference_spring_forces(s.x(), a.data());
+    T *x = s.x(), *v = s.v();
+    for (std::size_t d = 0; d < nd; ++d) a[d] = m.is_free(d) ? (a[d] - gamma * v[d]) * inv_m : T(0);
+    for (std::size_t d = 0; d < nd; ++d) {
+      v[d] += a[d] * dt;
+      x[d] += v[d] * dt;
+    }
+    m.project(0.0, x, v);
+  }
+  set_counters(st, count_springs(m.params()), 4.0 * nd * sizeof(T), 1);
+}
+
+template <class T>
+void BM_Fused(benchmark::State& st) {
+  const int N = static_cast<int>(st.range(0)), threads = static_cast<int>(st.range(1));
+  const bool fast = st.range(2) != 0;
+  Setup<T> s(grid_scene(N, fast));
+  kernels::FusedSymplecticEuler<T> f;
+  f.init(s.model, threads);
+  for (auto _ : st) f.step(s.x(), s.v(), 0.4, 1);
+  set_counters(st, count_springs(s.model.params()), 4.0 * s.model.ndof() * sizeof(T), threads);
+}
+
+template <class T>
+void BM_GenericRhs(benchmark::State& st) {
+  const int N = static_cast<int>(st.range(0));
+  Setup<T> s(grid_scene(N, st.range(1) != 0));
+  AlignedVector<T> a(s.model.ndof());
+  for (auto _ : st) {
+    s.model.accel(0.5, s.x(), s.v(), a.data());
+    benchmark::DoNotOptimize(a.data());
+  }
+  set_counters(st, count_springs(s.model.params()), 3.0 * s.model.ndof() * sizeof(T), 1);
+}
+
+template <class T>
+void BM_ForcePass(benchmark::State& st) {
+  const int N = static_cast<int>(st.range(0));
+  const bool node_centric = st.range(2) != 0;
+  Setup<T> s(grid_scene(N, st.range(1) != 0));
+  AlignedVector<T> f(s.model.ndof());
+  for (auto _ : st) {
+    if (node_centric) kernels::node_centric_spring_forces(s.model.params(), s.x(), f.data());
+    else kernels::fast_spring_forces(s.model.params(), s.x(), f.data(), 1);
+    benchmark::DoNotOptimize(f.data());
+  }
+  set_counters(st, count_springs(s.model.params()), 2.0 * s.model.ndof() * sizeof(T), 1);
+}
+
+template <class T>
+void BM_HeightForces(benchmark::State& st) {
+  const int N = static_cast<int>(st.range(0));
+  const ModelParams p = grid_scene(N, st.range(1) != 0).params;
+  AlignedVector<T> z(p.nodes(), T(0.01)), f(p.nodes());
+  for (std::size_t k = 0; k < z.size(); k += 7) z[k] = T(-0.02);
+  for (auto _ : st) {
+    kernels::fast_height_forces(p, z.data(), f.data(), 1);
+    benchmark::DoNotOptimize(f.data());
+  }
+  set_counters(st, count_springs(p), 2.0 * p.nodes() * sizeof(T), 1);
+}
+
+// Not a timing: the error the fast 1/l introduces. Paper scene (50 x 50,
+// float), 100 fused steps with fast 1/l (1 Newton step) against exact 1/l,
+// for both stretch forms; plus the rest tension c (1 - |D| il) a side
+// spring carries under the paper's form (the hidden pre-tension).
+void BM_FastInvSqrtError(benchmark::State& st) {
+  double err[2] = {0, 0}, zmax = 0;
+  for (auto _ : st) {
+    for (int paper = 0; paper < 2; ++paper) {
+      Setup<float> ex(grid_scene(50, false, paper)), fa(grid_scene(50, true, paper));
+      kernels::FusedSymplecticEuler<float> fe, ff;
+      fe.init(ex.model, 1);
+      ff.init(fa.model, 1);
+      fe.step(ex.x(), ex.v(), 0.4, 100);
+      ff.step(fa.x(), fa.v(), 0.4, 100);
+      const std::size_t n = ex.model.nodes();
+      double e = 0;
+      for (std::size_t k = 0; k < n; ++k) {
+        e = std::max(e, std::abs(double(fa.x()[2 * n + k]) - double(ex.x()[2 * n + k])));
+        zmax = std::max(zmax, std::abs(double(ex.x()[2 * n + k])));
+      }
+      err[paper] = e;
+    }
+  }
+  st.counters["height_err_stable"] = err[0];
+  st.counters["height_err_paper"] = err[1];
+  st.counters["height_max"] = zmax;
+  st.counters["rest_tension_side_float"] = 7.0 * (1.0 - double(fast_inv_sqrt(1.0f, 1)));
+  st.counters["rest_tension_diag_float"] = 7.0 * (1.0 - std::sqrt(2.0) * double(fast_inv_sqrt(2.0f, 1)));
+}
+BENCHMARK(BM_FastInvSqrtError)->Iterations(1);
+
+void grids(benchmark::internal::Benchmark* b, const std::vector<std::vector<int64_t>>& extra, bool big) {
+  std::vector<int64_t> ns = {50, 128, 256, 512, 1024};
+  if (big) ns.push_back(2048);
+  std::vector<std::vector<int64_t>> args = {ns};
+  for (const auto& e : extra) args.push_back(e);
+  b->ArgsProduct(args)->UseRealTime()->MinTime(0.05)->Unit(benchmark::kMicrosecond);
+}
+
+void register_all(bool big) {
+  grids(benchmark::RegisterBenchmark("BM_Textbook", BM_Textbook), {}, big);
+  grids(benchmark::RegisterBenchmark("BM_Reference<float>", BM_Reference<float>), {}, big);
+  grids(benchmark::RegisterBenchmark("BM_Reference<double>", BM_Reference<double>), {}, big);
+  grids(benchmark::RegisterBenchmark("BM_Fused<float>", BM_Fused<float>), {{1, 2}, {0, 1}}, big);
+  grids(benchmark::RegisterBenchmark("BM_Fused<double>", BM_Fused<double>), {{1, 2}, {0, 1}}, big);
+  grids(benchmark::RegisterBenchmark("BM_GenericRhs<float>", BM_GenericRhs<float>), {{0, 1}}, big);
+  grids(benchmark::RegisterBenchmark("BM_GenericRhs<double>", BM_GenericRhs<double>), {{0, 1}}, big);
+  grids(benchmark::RegisterBenchmark("BM_ForcePass<float>", BM_ForcePass<float>), {{0, 1}, {0, 1}}, big);
+  grids(benchmark::RegisterBenchmark("BM_ForcePass<double>", BM_ForcePass<double>), {{0, 1}, {0, 1}}, big);
+  grids(benchmark::RegisterBenchmark("BM_HeightForces<float>", BM_HeightForces<float>), {{0, 1}}, big);
+  grids(benchmark::RegisterBenchmark("BM_HeightForces<double>", BM_HeightForces<double>), {{0, 1}}, big);
+}
+
+std::string cpuinfo_mhz() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("cpu MHz", 0) == 0) return line.substr(line.find(':') + 2);
+  return "?";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool big = false;
+  std::vector<char*> args;
+  for (int i = 0; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--wavetank_big") == 0) big = true;
+    else args.push_back(argv[i]);
+  }
+  int n = static_cast<int>(args.size());
+  g_tsc_ghz = measure_tsc_ghz();
+  benchmark::AddCustomContext("tsc_ghz", std::to_string(g_tsc_ghz));
+  benchmark::AddCustomContext("cpuinfo_mhz", cpuinfo_mhz());
+  benchmark::AddCustomContext("cycles_from", "TSC rate measured against steady_clock over 100 ms");
+  register_all(big);
+  benchmark::Initialize(&n, args.data());
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
