@@ -1,0 +1,310 @@
+#include "reference/linear_reference.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "models/constraints.hpp"
+#include "models/forcing.hpp"
+#include "models/grid.hpp"
+#include "reference/mode_propagator.hpp"
+#include "reference/timeline.hpp"
+
+namespace wavetank {
+
+const char* to_string(ReferenceKind k) {
+  switch (k) {
+    case ReferenceKind::lattice: return "lattice";
+    case ReferenceKind::scheme: return "scheme";
+    case ReferenceKind::membrane: return "membrane";
+    case ReferenceKind::water: return "water";
+    case ReferenceKind::ocean: return "ocean";
+  }
+  return "?";
+}
+
+bool parse_reference_kind(const std::string& s, ReferenceKind& out) {
+  for (auto k : {ReferenceKind::lattice, ReferenceKind::scheme, ReferenceKind::membrane, ReferenceKind::water,
+                 ReferenceKind::ocean})
+    if (s == to_string(k)) {
+      out = k;
+      return true;
+    }
+  return false;
+}
+
+namespace {
+
+const char* side_key[4] = {"boundary.west", "boundary.east", "boundary.south", "boundary.north"};
+
+bool edge_fixed(const ModelParams& p, int i, int j) {
+  return (i == 0 && p.edge(Side::west) == EdgeKind::fixed) || (i == p.nx - 1 && p.edge(Side::east) == EdgeKind::fixed) ||
+         (j == 0 && p.edge(Side::south) == EdgeKind::fixed) || (j == p.ny - 1 && p.edge(Side::north) == EdgeKind::fixed);
+}
+
+// Index of the first explicit constraint that fixes a node the edges do not
+// fix (an island), or -1.
+int island_constraint(const Scene& sc) {
+  const auto& p = sc.params;
+  for (std::size_t c = 0; c < sc.constraints.size(); ++c) {
+    if (sc.constraints[c].kind != ConstraintKind::fixed) continue;
+    Scene one = sc;
+    one.constraints = {sc.constraints[c]};
+    const Constraints cons(p, one);
+    for (int k : cons.fixed_nodes())
+      if (!edge_fixed(p, k % p.nx, k / p.nx)) return static_cast<int>(c);
+  }
+  return -1;
+}
+
+// Transform of one axis for a kind, or false if none diagonalises it.
+bool axis_transform(EdgeKind a, EdgeKind b, ReferenceKind kind, AxisTransform& t) {
+  if (a == EdgeKind::periodic && b == EdgeKind::periodic) { t = AxisTransform::dft; return true; }
+  if (a == EdgeKind::fixed && b == EdgeKind::fixed) { t = AxisTransform::dst1; return true; }
+  if (a == EdgeKind::half_cell && b == EdgeKind::half_cell) { t = AxisTransform::dct1; return true; }
+  // continuum kinds: a vertical-only wall is a reflecting (Neumann) wall
+  // through the edge nodes, which the DCT-I represents exactly
+  const bool cont = kind == ReferenceKind::membrane || kind == ReferenceKind::water;
+  auto refl = [](EdgeKind e) { return e == EdgeKind::half_cell || e == EdgeKind::vertical; };
+  if (cont && refl(a) && refl(b)) { t = AxisTransform::dct1; return true; }
+  return false;
+}
+
+}  // namespace
+
+void check_linear_scene(const Scene& sc, ReferenceKind kind) {
+  const auto& p = sc.params;
+  if (!sc.objects.empty())
+    throw SceneError("object[0]", "rigid objects act through contact (a nonlinear constraint); no linear reference "
+                                  "represents them");
+  const Constraints cons(p, sc);
+  for (std::size_t k = 0; k < sc.disturbances.size(); ++k) {
+    const auto& d = sc.disturbances[k];
+    const std::string key = "disturbance[" + std::to_string(k) + "]";
+    if (d.kind == DisturbanceKind::force)
+      throw SceneError(key + ".kind", "force disturbances are not represented by the references (only velocity and "
+                                      "position impulses)");
+    if ((d.direction[0] != 0 || d.direction[1] != 0) && sc.model == ModelKind::spring_mass && cons.free_count() > 0)
+      throw SceneError(key + ".direction", "in-plane components drive in-plane motion, which the vertical "
+                                           "references do not represent");
+  }
+  const bool spring_kind = kind == ReferenceKind::lattice || kind == ReferenceKind::scheme ||
+                           kind == ReferenceKind::membrane;
+  if (spring_kind && p.s >= 1.0)
+    throw SceneError("model.s", "s = " + std::to_string(p.s) + ": a linear " + to_string(kind) +
+                                    " reference needs pre-tension s < 1. With s = 1 (the paper) the springs have no "
+                                    "linear vertical stiffness (physics.md s.1): vertical waves exist only through "
+                                    "the cubic nonlinearity and their speed depends on the amplitude; s > 1 "
+                                    "compresses the springs (negative stiffness)");
+  if (kind == ReferenceKind::membrane || kind == ReferenceKind::water) {
+    for (int axis = 0; axis < 2; ++axis) {
+      const EdgeKind a = p.edges[2 * axis], b = p.edges[2 * axis + 1];
+      if (kind == ReferenceKind::water && (a == EdgeKind::fixed || b == EdgeKind::fixed))
+        throw SceneError(side_key[a == EdgeKind::fixed ? 2 * axis : 2 * axis + 1],
+                         "water walls reflect with the same sign (physics.md s.6); a fixed edge has no water "
+                         "analogue: use vertical, half_cell or periodic");
+      AxisTransform t;
+      if (!axis_transform(a, b, kind, t))
+        throw SceneError(side_key[2 * axis + 1], std::string("the ") + to_string(kind) +
+                                                     " reference needs matching edges on an axis (got " +
+                                                     to_string(a) + " and " + to_string(b) + ")");
+    }
+    const int isl = island_constraint(sc);
+    if (isl >= 0)
+      throw SceneError("constraint[" + std::to_string(isl) + "]",
+                       std::string("islands are not represented by the continuum ") + to_string(kind) + " reference");
+  }
+}
+
+std::unique_ptr<ModalBasis> make_basis(const Scene& sc, ReferenceKind kind, bool force_eigen) {
+  const auto& p = sc.params;
+  TransformLayout lay;
+  bool ok = !force_eigen && island_constraint(sc) < 0;
+  AxisTransform t[2];
+  for (int axis = 0; axis < 2 && ok; ++axis) ok = axis_transform(p.edges[2 * axis], p.edges[2 * axis + 1], kind, t[axis]);
+  if (!ok) return std::make_unique<EigenBasis>(sc);
+  lay.tx = t[0];
+  lay.ty = t[1];
+  lay.ox = lay.tx == AxisTransform::dst1 ? 1 : 0;
+  lay.oy = lay.ty == AxisTransform::dst1 ? 1 : 0;
+  lay.nxa = p.nx - 2 * lay.ox;
+  lay.nya = p.ny - 2 * lay.oy;
+  if (sc.precision == Precision::float32) return std::make_unique<TransformBasis<float>>(p, lay);
+  return std::make_unique<TransformBasis<double>>(p, lay);
+}
+
+LinearReference::LinearReference(const Scene& sc, ReferenceKind kind, const WaterMapping& water, bool force_eigen)
+    : scene_(sc), kind_(kind), water_(water) {
+  if (kind == ReferenceKind::ocean) throw std::invalid_argument("LinearReference: use OceanSurface for 'ocean'");
+  check_linear_scene(sc, kind);
+  const auto& p = sc.params;
+  if (force_eigen && (kind == ReferenceKind::membrane || kind == ReferenceKind::water))
+    throw std::invalid_argument("LinearReference: the eigen route has no continuum wavenumbers");
+  basis_ = make_basis(sc, kind, force_eigen);
+  const std::size_t M = basis_->modes();
+  lambda_ = basis_->lambda();
+  info_ = {{"reference", to_string(kind)}, {"route", basis_->route()}, {"transform_precision", basis_->precision()}};
+  switch (kind) {
+    case ReferenceKind::lattice:
+    case ReferenceKind::scheme:
+      g_ = p.gamma / p.m;
+      info_["omega2"] = p.diagonals ? "2 c (1-s)/m (4 - Cx - Cy - 2 Cx Cy)" : "2 c (1-s)/m (2 - Cx - Cy)";
+      if (kind == ReferenceKind::scheme) info_["dt"] = sc.time.dt;
+      break;
+    case ReferenceKind::membrane: {
+      g_ = p.gamma / p.m;
+      const double c0 = membrane_speed(p);
+      for (std::size_t j = 0; j < M; ++j) lambda_[j] = c0 * c0 * basis_->wavenumber()[j] * basis_->wavenumber()[j];
+      info_["c0"] = c0;
+      break;
+    }
+    case ReferenceKind::water: {
+      g_ = 0;  // inviscid
+      const double m_per_len = water_.metres_per_h / p.h;  // metres per scene length unit
+      double spu = water_.seconds_per_unit;
+      double lam_h = water_.match_wavelength_h;
+      if (spu <= 0) {
+        if (p.s >= 1.0)
+          throw SceneError("model.s", "matching water time to the lattice needs s < 1 (the paper's s = 1 lattice has "
+                                      "no linear wave speed); give seconds_per_unit explicitly");
+        if (lam_h <= 0) {
+          const double r = sc.disturbances.empty() ? 0.0 : sc.disturbances[0].radius;
+          lam_h = r > 0 ? 2 * M_PI * r / p.h : 8.0;
+        }
+        const double k = 2 * M_PI / (lam_h * p.h);  // per length unit
+        const double w_lat = std::sqrt(lattice_omega2(p, k * p.h, 0.0));
+        spu = w_lat / water_omega(k / m_per_len, water_.depth_m, water_.water);
+        info_["matched_at"] = {{"wavelength_h", lam_h},
+                               {"wavelength_m", lam_h * water_.metres_per_h},
+                               {"direction", "x axis"},
+                               {"rule", "lattice phase speed = water phase speed at this wavelength"}};
+      }
+      water_.seconds_per_unit = spu;
+      for (std::size_t j = 0; j < M; ++j) {
+        const double w = water_omega(basis_->wavenumber()[j] / m_per_len, water_.depth_m, water_.water) * spu;
+        lambda_[j] = w * w;
+      }
+      info_["mapping"] = {{"metres_per_h", water_.metres_per_h},
+                          {"seconds_per_unit", spu},
+                          {"depth_m", water_.depth_m},
+                          {"g", water_.water.g},
+                          {"sigma", water_.water.sigma},
+                          {"rho", water_.water.rho},
+                          {"heights", "in scene length units (multiply by metres_per_h / h for metres)"},
+                          {"walls", "reflecting, mirror plane through the edge nodes (DCT-I)"},
+                          {"zero_mean_kick", "the k = 0 part of velocity kicks is removed (volume conservation)"}};
+      break;
+    }
+    case ReferenceKind::ocean: break;
+  }
+  info_["damping_rate"] = g_;
+  if (g_ > 0 && has_half_cell(p))
+    info_["damping_note"] = "uniform rate gamma/m on every node (mirror-consistent); the spring model's half-mass "
+                            "edge nodes use gamma/(m f)";
+  // disturbances -> mode space, grouped by time
+  const Forcing forcing(p, sc);
+  const std::size_t n = static_cast<std::size_t>(p.nodes());
+  std::vector<double> x(n), v(n);
+  for (const auto& it : forcing.impulses) {
+    Group* grp = nullptr;
+    for (auto& g : groups_)
+      if (same_time(sc, g.t, it.spec.t)) grp = &g;
+    if (!grp) {
+      groups_.push_back({it.spec.t, std::vector<std::complex<double>>(M), std::vector<std::complex<double>>(M)});
+      grp = &groups_.back();
+    }
+    std::fill(x.begin(), x.end(), 0.0);
+    std::fill(v.begin(), v.end(), 0.0);
+    auto& target = it.spec.kind == DisturbanceKind::position ? x : v;
+    for (std::size_t q = 0; q < it.table.nodes.size(); ++q) target[it.table.nodes[q]] += it.table.weights[q] * it.spec.direction[2];
+    std::vector<std::complex<double>> cq(M), cv(M);
+    basis_->to_modes(x.data(), cq.data());
+    basis_->to_modes(v.data(), cv.data());
+    for (std::size_t j = 0; j < M; ++j) {
+      if (kind == ReferenceKind::water && basis_->wavenumber()[j] == 0) cv[j] = 0;
+      grp->q[j] += cq[j];
+      grp->v[j] += cv[j];
+    }
+  }
+  std::sort(groups_.begin(), groups_.end(), [](const Group& a, const Group& b) { return a.t < b.t; });
+}
+
+void LinearReference::set_initial_state(const double* x0, const double* v0) {
+  const std::size_t M = lambda_.size();
+  Group g{0.0, std::vector<std::complex<double>>(M), std::vector<std::complex<double>>(M)};
+  basis_->to_modes(x0, g.q.data());
+  basis_->to_modes(v0, g.v.data());
+  groups_ = {std::move(g)};
+  t_cur_ = -1;
+}
+
+void LinearReference::advance_scheme(double t) {
+  const std::size_t M = lambda_.size();
+  const double tol = 1e-9 * std::max(1.0, scene_.time.t_end);
+  if (t_cur_ < 0 || t < t_cur_ - tol) {  // (re)start at t = 0
+    t_cur_ = 0;
+    next_group_ = 0;
+    cq_.assign(M, 0.0);
+    cv_.assign(M, 0.0);
+  }
+  auto apply_groups = [&]() {
+    while (next_group_ < groups_.size() && groups_[next_group_].t <= t_cur_ + tol) {
+      for (std::size_t j = 0; j < M; ++j) {
+        cq_[j] += groups_[next_group_].q[j];
+        cv_[j] += groups_[next_group_].v[j];
+      }
+      ++next_group_;
+    }
+  };
+  apply_groups();
+  std::vector<double> stops;
+  for (const auto& e : driver_timeline(scene_))
+    if (e.t > t_cur_ + tol && e.t < t - tol) stops.push_back(e.t);
+  if (t > t_cur_ + tol) stops.push_back(t);
+  const double dt = scene_.time.dt;
+  for (double s : stops) {
+    const auto hs = fixed_step_schedule(t_cur_, s, dt);
+    // runs of equal steps -> one matrix power per mode and run
+    for (std::size_t a = 0; a < hs.size();) {
+      std::size_t b = a;
+      while (b < hs.size() && hs[b] == hs[a]) ++b;
+      const long count = static_cast<long>(b - a);
+      for (std::size_t j = 0; j < M; ++j) {
+        const ModeMap m = power(scheme_step_map(lambda_[j], g_, hs[a]), count);
+        const auto q = cq_[j], v = cv_[j];
+        cq_[j] = m.qq * q + m.qv * v;
+        cv_[j] = m.vq * q + m.vv * v;
+      }
+      a = b;
+    }
+    t_cur_ = s;
+    apply_groups();
+  }
+}
+
+void LinearReference::state_at(double t, double* z, double* vz) {
+  const std::size_t M = lambda_.size();
+  if (kind_ == ReferenceKind::scheme) {
+    advance_scheme(t);
+    basis_->from_modes(cq_.data(), z);
+    basis_->from_modes(cv_.data(), vz);
+    return;
+  }
+  const double tol = 1e-9 * std::max(1.0, scene_.time.t_end);
+  tq_.assign(M, 0.0);
+  tv_.assign(M, 0.0);
+  for (const auto& g : groups_) {
+    if (g.t > t + tol) break;
+    const double tau = std::max(0.0, t - g.t);
+    for (std::size_t j = 0; j < M; ++j) {
+      const ModeMap m = exact_mode_map(lambda_[j], g_, tau);
+      tq_[j] += m.qq * g.q[j] + m.qv * g.v[j];
+      tv_[j] += m.vq * g.q[j] + m.vv * g.v[j];
+    }
+  }
+  basis_->from_modes(tq_.data(), z);
+  basis_->from_modes(tv_.data(), vz);
+}
+
+nlohmann::json LinearReference::describe() const { return info_; }
+
+}  // namespace wavetank

@@ -1,0 +1,144 @@
+#include "reference/modal_basis.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
+#include "models/constraints.hpp"
+#include "models/grid.hpp"
+#include "reference/dispersion.hpp"
+
+namespace wavetank {
+
+namespace {
+
+// Lattice angle kx h of axis mode p, and the continuum k h of the same
+// eigenfunction (signed frequency folded to the nearest alias for the DFT).
+void axis_angles(AxisTransform t, int n, std::vector<double>& lat, std::vector<double>& cont) {
+  lat.resize(n);
+  cont.resize(n);
+  for (int p = 0; p < n; ++p) {
+    switch (t) {
+      case AxisTransform::dft: {
+        lat[p] = 2 * M_PI * p / n;
+        const int ps = p <= n / 2 ? p : p - n;
+        cont[p] = 2 * M_PI * ps / n;
+        break;
+      }
+      case AxisTransform::dst1: lat[p] = cont[p] = M_PI * (p + 1) / (n + 1); break;
+      case AxisTransform::dct1: lat[p] = cont[p] = M_PI * p / (n - 1); break;
+    }
+  }
+}
+
+}  // namespace
+
+template <class T>
+TransformBasis<T>::TransformBasis(const ModelParams& p, const TransformLayout& lay)
+    : p_(p), lay_(lay), grid_(lay.nxa, lay.nya, lay.tx, lay.ty) {
+  std::vector<double> lx, cx, ly, cy;
+  axis_angles(lay.tx, lay.nxa, lx, cx);
+  axis_angles(lay.ty, lay.nya, ly, cy);
+  lambda_.resize(grid_.size());
+  k_.resize(grid_.size());
+  for (int q = 0; q < lay.nya; ++q)
+    for (int pp = 0; pp < lay.nxa; ++pp) {
+      const std::size_t m = static_cast<std::size_t>(q) * lay.nxa + pp;
+      lambda_[m] = lattice_omega2(p, lx[pp], ly[q]);
+      k_[m] = std::hypot(cx[pp], cy[q]) / p.h;
+    }
+}
+
+template <class T>
+void TransformBasis<T>::to_modes(const double* field, std::complex<double>* c) {
+  auto* b = grid_.data();
+  for (int q = 0; q < lay_.nya; ++q)
+    for (int pp = 0; pp < lay_.nxa; ++pp)
+      b[static_cast<std::size_t>(q) * lay_.nxa + pp] =
+          static_cast<T>(field[static_cast<std::size_t>(lay_.oy + q) * p_.nx + lay_.ox + pp]);
+  grid_.forward();
+  const double s = 1.0 / grid_.norm();
+  for (std::size_t m = 0; m < grid_.size(); ++m)
+    c[m] = std::complex<double>(static_cast<double>(b[m].real()), static_cast<double>(b[m].imag())) * s;
+}
+
+template <class T>
+void TransformBasis<T>::from_modes(const std::complex<double>* c, double* field) {
+  auto* b = grid_.data();
+  for (std::size_t m = 0; m < grid_.size(); ++m)
+    b[m] = std::complex<T>(static_cast<T>(c[m].real()), static_cast<T>(c[m].imag()));
+  grid_.backward();
+  for (int k = 0; k < p_.nodes(); ++k) field[k] = 0;
+  for (int q = 0; q < lay_.nya; ++q)
+    for (int pp = 0; pp < lay_.nxa; ++pp)
+      field[static_cast<std::size_t>(lay_.oy + q) * p_.nx + lay_.ox + pp] =
+          static_cast<double>(b[static_cast<std::size_t>(q) * lay_.nxa + pp].real());
+}
+
+template <class T>
+std::string TransformBasis<T>::route() const {
+  return std::string("fftw ") + to_string(lay_.tx) + " (x) x " + to_string(lay_.ty) + " (y)";
+}
+
+template class TransformBasis<float>;
+template class TransformBasis<double>;
+
+EigenBasis::EigenBasis(const Scene& scene) {
+  const auto& p = scene.params;
+  const Constraints cons(p, scene);
+  n_nodes_ = static_cast<std::size_t>(p.nodes());
+  std::vector<int> slot(n_nodes_, -1);
+  for (int k = 0; k < p.nodes(); ++k)
+    if (cons.kind(k) != NodeKind::fixed) {
+      slot[k] = static_cast<int>(free_.size());
+      free_.push_back(k);
+    }
+  const int n = static_cast<int>(free_.size());
+  if (n > max_free_nodes)
+    throw SceneError("grid.nx", "the eigen-decomposition reference (needed for these edges/islands) is limited to " +
+                                    std::to_string(max_free_nodes) + " free nodes (~40x40); this grid has " +
+                                    std::to_string(n));
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n, n);
+  const double kt = transverse_stiffness(p);
+  for_each_spring(p, [&](const Spring& sp) {
+    const double k = kt * sp.factor;
+    const int a = slot[sp.a], b = slot[sp.b];
+    if (a >= 0) K(a, a) += k;
+    if (b >= 0) K(b, b) += k;
+    if (a >= 0 && b >= 0) {
+      K(a, b) -= k;
+      K(b, a) -= k;
+    }
+  });
+  sqrt_m_.resize(n);
+  for (int r = 0; r < n; ++r) {
+    const int k = free_[r];
+    sqrt_m_[r] = std::sqrt(p.m * mass_factor(p, k % p.nx, k / p.nx));
+  }
+  // generalized K phi = lambda M phi with diagonal M, made symmetric-standard
+  const Eigen::MatrixXd A = sqrt_m_.cwiseInverse().asDiagonal() * K * sqrt_m_.cwiseInverse().asDiagonal();
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(A);
+  if (es.info() != Eigen::Success) throw std::runtime_error("eigen-decomposition of the lattice operator failed");
+  V_ = es.eigenvectors();
+  lambda_.resize(n);
+  // K is positive semi-definite: clip round-off negatives of the zero mode
+  for (int r = 0; r < n; ++r) lambda_[r] = std::max(0.0, es.eigenvalues()[r]);
+}
+
+void EigenBasis::to_modes(const double* field, std::complex<double>* c) {
+  const int n = static_cast<int>(free_.size());
+  Eigen::VectorXd w(n);
+  for (int r = 0; r < n; ++r) w[r] = sqrt_m_[r] * field[free_[r]];
+  const Eigen::VectorXd cm = V_.transpose() * w;
+  for (int r = 0; r < n; ++r) c[r] = cm[r];
+}
+
+void EigenBasis::from_modes(const std::complex<double>* c, double* field) {
+  const int n = static_cast<int>(free_.size());
+  Eigen::VectorXd cr(n);  // real basis: coefficients of a real field are real
+  for (int r = 0; r < n; ++r) cr[r] = c[r].real();
+  const Eigen::VectorXd w = V_ * cr;
+  for (std::size_t k = 0; k < n_nodes_; ++k) field[k] = 0;
+  for (int r = 0; r < n; ++r) field[free_[r]] = w[r] / sqrt_m_[r];
+}
+
+}  // namespace wavetank

@@ -1,0 +1,84 @@
+// Bases that diagonalise the linear vertical lattice (physics.md s.2-3):
+// m_k u_k'' = sum_springs kt f (u_b - u_a), kt = c (1 - s), f the spring's
+// stiffness factor, fixed nodes held at 0. Per mode u = sum c_j phi_j,
+// c_j'' + g c_j' + lambda_j c_j = 0.
+//  - TransformBasis: separable FFTW transforms on the active sub-grid
+//    (periodic axis -> DFT, kx h = 2 pi p / nx; fixed edges -> DST-I on the
+//    interior, kx h = pi p / (nx - 1), p = 1..nx-2; half-cell edges -> DCT-I,
+//    kx h = pi p / (nx - 1), p = 0..nx-1). Exact because the fixed/half-cell
+//    edges are the odd/even mirror images of a periodic lattice.
+//  - EigenBasis: any edges and islands, small grids: K phi = lambda M phi
+//    with M = diag(m f_k), solved as the symmetric M^-1/2 K M^-1/2 (Eigen).
+#pragma once
+#include <Eigen/Dense>
+#include <complex>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "models/scene.hpp"
+#include "reference/fftw_plan.hpp"
+
+namespace wavetank {
+
+class ModalBasis {
+ public:
+  virtual ~ModalBasis() = default;
+  virtual std::size_t modes() const = 0;
+  // lattice omega^2 of each mode (per time unit squared)
+  const std::vector<double>& lambda() const { return lambda_; }
+  // continuum |k| of each mode (per length unit); empty for the eigen route
+  const std::vector<double>& wavenumber() const { return k_; }
+  // field: all nx*ny nodes (held nodes ignored) -> mode coefficients
+  virtual void to_modes(const double* field, std::complex<double>* c) = 0;
+  // coefficients -> field on all nodes (held nodes 0)
+  virtual void from_modes(const std::complex<double>* c, double* field) = 0;
+  virtual std::string route() const = 0;
+  virtual std::string precision() const = 0;
+
+ protected:
+  std::vector<double> lambda_, k_;
+};
+
+// Which transform each axis needs, and the active sub-grid.
+struct TransformLayout {
+  AxisTransform tx = AxisTransform::dft, ty = AxisTransform::dft;
+  int ox = 0, oy = 0, nxa = 0, nya = 0;
+};
+
+template <class T>
+class TransformBasis final : public ModalBasis {
+ public:
+  TransformBasis(const ModelParams& p, const TransformLayout& lay);
+  std::size_t modes() const override { return grid_.size(); }
+  void to_modes(const double* field, std::complex<double>* c) override;
+  void from_modes(const std::complex<double>* c, double* field) override;
+  std::string route() const override;
+  std::string precision() const override { return sizeof(T) == 4 ? "float" : "double"; }
+  const TransformLayout& layout() const { return lay_; }
+
+ private:
+  ModelParams p_;
+  TransformLayout lay_;
+  SpectralGrid<T> grid_;
+};
+
+class EigenBasis final : public ModalBasis {
+ public:
+  static constexpr int max_free_nodes = 1600;  // ~40 x 40: dense O(n^3) eigen-solve
+  // Throws SceneError("grid.nx", ...) when the grid has too many free nodes.
+  EigenBasis(const Scene& scene);
+  std::size_t modes() const override { return static_cast<std::size_t>(lambda_.size()); }
+  void to_modes(const double* field, std::complex<double>* c) override;
+  void from_modes(const std::complex<double>* c, double* field) override;
+  std::string route() const override { return "eigen (SelfAdjointEigenSolver on M^-1/2 K M^-1/2)"; }
+  std::string precision() const override { return "double"; }
+
+ private:
+  std::vector<int> free_;          // node index of each free dof
+  Eigen::VectorXd sqrt_m_;         // sqrt of node masses of the free nodes
+  Eigen::MatrixXd V_;              // orthonormal eigenvectors (columns)
+  std::size_t n_nodes_ = 0;
+};
+
+}  // namespace wavetank
