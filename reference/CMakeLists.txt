@@ -1,7 +1,8 @@
 # wavetank::reference: exact and spectral references (FFTW), dispersion
 # relations, water-wave physics, result comparison.
 add_library(wavetank_reference
-  fftw_plan.cpp modal_basis.cpp linear_reference.cpp timeline.cpp dispersion.cpp)
+  fftw_plan.cpp modal_basis.cpp linear_reference.cpp timeline.cpp dispersion.cpp
+  record.cpp compare.cpp ocean.cpp cauchy_poisson.cpp)
 add_library(wavetank::reference ALIAS wavetank_reference)
 target_link_libraries(wavetank_reference
   PUBLIC wavetank::models

@@ -1,6 +1,6 @@
 # wavetank-cli: the program behind `./wavetank SUBCOMMAND`. CLI11 is slow to
 # compile, so it lives in main.cpp alone; commands are in their own files.
-add_library(wavetank_commands simulate.cpp)
-target_link_libraries(wavetank_commands PUBLIC wavetank::integrators)
+add_library(wavetank_commands simulate.cpp reference.cpp compare.cpp)
+target_link_libraries(wavetank_commands PUBLIC wavetank::integrators wavetank::reference)
 add_executable(wavetank-cli main.cpp)
 target_link_libraries(wavetank-cli PRIVATE wavetank_commands CLI11::CLI11)

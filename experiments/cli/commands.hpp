@@ -26,4 +26,24 @@ int cmd_simulate(const SimulateArgs& a);
 int cmd_validate(const std::string& scene, const std::vector<std::string>& set);
 int cmd_integrators(bool json);
 
+struct ReferenceArgs {
+  std::string scene;
+  std::vector<std::string> set;
+  std::string kind = "lattice";  // lattice | scheme | membrane | water | ocean
+  std::string out;
+  bool quiet = false;
+  // water / ocean: grid units -> metres and seconds (reference/linear_reference.hpp)
+  double metres_per_h = 0.01;
+  double seconds_per_unit = 0;   // 0: water matched to the lattice; ocean: 1
+  double depth_m = 0;            // 0: water 0.5 m, ocean deep
+  double match_wavelength_h = 0; // 0: 2 pi x first disturbance radius
+  // ocean
+  std::string spectrum = "phillips";
+  double wind_speed = 5.0, wind_dir_deg = 0.0, fetch_m = 10000.0;
+  unsigned long seed = 1;
+};
+int cmd_reference(const ReferenceArgs& a);
+// Prints (and with out non-empty writes CSV) per-snapshot errors of a vs b.
+int cmd_compare(const std::string& a, const std::string& b, const std::string& out);
+
 }  // namespace wavetank

@@ -28,6 +28,30 @@ int main(int argc, char** argv) {
   v->add_option("scene", vscene, "scene TOML file")->required();
   v->add_option("--set", vset, "override a scene key: key=value");
 
+  ReferenceArgs ref;
+  auto* r = app.add_subcommand("reference", "compute an exact/spectral reference for a scene (same result format)");
+  r->add_option("scene", ref.scene, "scene TOML file")->required();
+  r->add_option("--set", ref.set, "override a scene key: key=value (repeatable)");
+  r->add_option("--kind", ref.kind, "lattice | scheme | membrane | water | ocean");
+  r->add_option("--out", ref.out, "result directory")->required();
+  r->add_option("--metres-per-h", ref.metres_per_h, "water/ocean: metres per grid step h");
+  r->add_option("--seconds-per-unit", ref.seconds_per_unit,
+                "water/ocean: seconds per scene time unit (water: 0 = match the lattice)");
+  r->add_option("--depth", ref.depth_m, "water/ocean: depth in metres (water default 0.5, ocean deep)");
+  r->add_option("--match-wavelength", ref.match_wavelength_h, "water: wavelength (in h) where time is matched");
+  r->add_option("--spectrum", ref.spectrum, "ocean: phillips | jonswap");
+  r->add_option("--wind-speed", ref.wind_speed, "ocean: wind speed U10 in m/s");
+  r->add_option("--wind-dir", ref.wind_dir_deg, "ocean: wind direction in degrees from +x");
+  r->add_option("--fetch", ref.fetch_m, "ocean (jonswap): fetch in metres");
+  r->add_option("--seed", ref.seed, "ocean: random seed (std::mt19937_64)");
+  r->add_flag("--quiet", ref.quiet, "no progress line");
+
+  std::string ca, cb, cout_csv;
+  auto* c = app.add_subcommand("compare", "per-snapshot error norms of RESULT_A against RESULT_B");
+  c->add_option("result_a", ca, "result directory A")->required();
+  c->add_option("result_b", cb, "result directory B (the reference)")->required();
+  c->add_option("--out", cout_csv, "also write the table as CSV");
+
   bool ijson = false;
   auto* il = app.add_subcommand("integrators", "list the registered integrators");
   il->add_flag("--json", ijson, "machine-readable");
@@ -41,5 +65,7 @@ int main(int argc, char** argv) {
   if (s->parsed()) return cmd_simulate(sim);
   if (v->parsed()) return cmd_validate(vscene, vset);
   if (il->parsed()) return cmd_integrators(ijson);
+  if (r->parsed()) return cmd_reference(ref);
+  if (c->parsed()) return cmd_compare(ca, cb, cout_csv);
   return 2;
 }
