@@ -47,7 +47,7 @@ OceanSurface::OceanSurface(const Scene& sc, const OceanParams& op) : scene_(sc),
       const std::complex<double> xi(rad * std::cos(2 * M_PI * u2), rad * std::sin(2 * M_PI * u2));
       const std::size_t m = static_cast<std::size_t>(q) * nx + pp;
       const double k = std::hypot(kx, ky);
-      h0_[m] = k > 0 ? xi * std::sqrt(spectrum(kx, ky) * dkx_ * dky_ / 2) : 0.0;
+      h0_[m] = k > 0 ? xi * std::sqrt(spectrum(kx, ky) * dkx_ * dky_ / 4) : 0.0;  // E|xi|^2 = 2
       omega_[m] = k > 0 ? water_omega(k, op.depth_m, op.water) : 0.0;
     }
 }

@@ -1,7 +1,7 @@
 // Open-water spectral synthesis (Tessendorf, "Simulating Ocean Water"): the
 // method the paper contrasts itself with. On a periodic nx x ny grid of step
 // metres_per_h (metres), wavenumbers k = 2 pi (p/Lx, q/Ly) rad/m:
-//   h0(k) = (xi_r + i xi_i) sqrt(F(k) dkx dky / 2),  xi ~ N(0, 1) from
+//   h0(k) = (xi_r + i xi_i)/sqrt(2) sqrt(F(k) dkx dky / 2),  xi ~ N(0, 1) from
 //           std::mt19937_64(seed) via Box-Muller (bit-reproducible),
 //   hhat(k, t) = h0(k) e^{-i w t} + conj(h0(-k)) e^{+i w t},
 //   eta(x, t) = sum_k hhat(k, t) e^{i k.x}       (inverse DFT, FFTW),

@@ -18,7 +18,7 @@ add_test(NAME cli.bad_input COMMAND ${CMAKE_COMMAND}
 add_test(NAME cli.simulate_paper COMMAND ${CMAKE_COMMAND}
   -DCLI=$<TARGET_FILE:wavetank-cli> -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_sim
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/simulate.cmake)
-wavetank_test(reference_test reference/lattice_test.cpp)
+wavetank_test(reference_test reference/lattice_test.cpp reference/nonlinear_test.cpp reference/water_test.cpp)
 target_link_libraries(reference_test PRIVATE wavetank::reference)
 add_test(NAME cli.reference_compare COMMAND ${CMAKE_COMMAND}
   -DCLI=$<TARGET_FILE:wavetank-cli> -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_ref

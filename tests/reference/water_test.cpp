@@ -1,0 +1,159 @@
+// Water and ocean references: the 2-D FFT synthesis of a Gaussian hump
+// against the direct Hankel quadrature (GSL), standing-wave periods in a
+// reflecting basin, the gravity-capillary minimum phase speed, and the
+// Tessendorf ocean's sampled spectrum and seeding.
+#include <gtest/gtest.h>
+
+#include "reference/cauchy_poisson.hpp"
+#include "reference/fftw_plan.hpp"
+#include "reference/linear_reference.hpp"
+#include "reference/ocean.hpp"
+#include "tests/reference/ref_util.hpp"
+
+namespace wavetank {
+namespace {
+
+TEST(Water, FftSynthesisOfGaussianHumpMatchesHankelQuadrature) {
+  // 128^2 periodic, 1 cm per h, R = 3 cm, depth 5 cm; hump at rest. The
+  // periodic synthesis is the sum of the free-space solution's images 1.28 m
+  // apart; the finite-depth kernel of omega^2 ~ k tanh(k d) decays like
+  // e^{-pi r / (2 d)}, so a shallow basin (d = 5 cm: e^-40 at the images)
+  // makes the image sum negligible (at d = 0.5 m it is ~1e-3).
+  const Scene sc = test::scene_from(
+      "[grid]\nnx = 128\nny = 128\n[model]\nkind = \"height\"\n[boundary]\nkind = \"periodic\"\n"
+      "[[constraint]]\nkind = \"vertical\"\nshape = \"all\"\n[time]\nt_end = 1.0\n"
+      "[[disturbance]]\nkind = \"position\"\ncenter = [64.0, 64.0]\nradius = 3.0\namplitude = 1.0\ncutoff = 30.0\n");
+  WaterMapping wm;
+  wm.metres_per_h = 0.01;
+  wm.seconds_per_unit = 1.0;
+  wm.depth_m = 0.05;
+  LinearReference ref(sc, ReferenceKind::water, wm);
+  std::vector<double> z(sc.params.nodes()), vz(z);
+  for (double t : {0.0, 0.1, 0.25}) {
+    ref.state_at(t, z.data(), vz.data());
+    double err = 0;
+    for (int i = 64; i < 104; i += 2) {  // r <= 0.4 m: >= 0.88 m from every image
+      const double r = (i - 64) * 0.01;
+      const double hq = cauchy_poisson_gaussian(r, t, 1.0, 0.03, 0.05);
+      err = std::max(err, std::abs(z[64 * 128 + i] - hq));
+    }
+    std::printf("[cauchy-poisson] t = %.2f s: max |fft - hankel| / A = %.2e\n", t, err);
+    // The sampled Gaussian's DFT equals its Fourier transform to
+    // e^{-(pi R/h)^2/2} ~ 1e-19; images negligible (above); quadrature epsrel 1e-11.
+    EXPECT_LT(err, 1e-8) << "t " << t;
+  }
+}
+
+TEST(Water, StandingWavesHaveAnalyticPeriods) {
+  // reflecting basin, walls through the edge nodes: 33 x 17 nodes, 2 cm per h
+  const Scene sc = test::scene_from(
+      "[grid]\nnx = 33\nny = 17\n[model]\nkind = \"height\"\n[boundary]\nkind = \"vertical\"\n"
+      "[[constraint]]\nkind = \"vertical\"\nshape = \"all\"\n[time]\nt_end = 100.0\n");
+  WaterMapping wm;
+  wm.metres_per_h = 0.02;
+  wm.seconds_per_unit = 1.0;
+  wm.depth_m = 0.1;
+  LinearReference ref(sc, ReferenceKind::water, wm);
+  const int nx = 33, ny = 17;
+  for (auto [p, q] : {std::pair{1, 0}, std::pair{2, 1}, std::pair{7, 3}}) {
+    std::vector<double> x(nx * ny), v(nx * ny, 0.0), z(x), vz(x);
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) x[j * nx + i] = std::cos(M_PI * p * i / (nx - 1)) * std::cos(M_PI * q * j / (ny - 1));
+    ref.set_initial_state(x.data(), v.data());
+    // basin 0.64 m x 0.32 m: k = pi sqrt((p/Lx)^2 + (q/Ly)^2)
+    const double k = M_PI * std::hypot(p / 0.64, q / 0.32);
+    const double T = 2 * M_PI / water_omega(k, 0.1);
+    auto corner = [&](double t) {
+      ref.state_at(t, z.data(), vz.data());
+      return z[0];
+    };
+    // first zero of cos(w t) at T/4: bisection on the synthesized corner height
+    double a = 0.1 * T, b = 0.4 * T;
+    for (int it = 0; it < 80; ++it) {
+      const double mid = 0.5 * (a + b);
+      (corner(mid) > 0 ? a : b) = mid;
+    }
+    EXPECT_NEAR(4 * a / T, 1.0, 1e-10) << p << "," << q;
+    EXPECT_NEAR(corner(T), 1.0, 1e-12) << p << "," << q;  // back to the start after one period
+  }
+}
+
+TEST(Water, GravityCapillaryMinimumPhaseSpeed) {
+  const WaterConstants w;
+  const auto mn = water_min_phase_speed(INFINITY, w);
+  // deep water: c^2 = g/k + (sigma/rho) k, minimum at k* = sqrt(rho g / sigma),
+  // c* = (4 g sigma / rho)^(1/4)
+  const double ks = std::sqrt(w.rho * w.g / w.sigma), cs = std::pow(4 * w.g * w.sigma / w.rho, 0.25);
+  EXPECT_NEAR(mn.k / ks, 1.0, 1e-6);
+  EXPECT_NEAR(mn.c / cs, 1.0, 1e-10);
+  EXPECT_NEAR(mn.k, 367, 1.0);
+  EXPECT_NEAR(mn.c, 0.231, 0.001);
+  // group speed equals phase speed at the minimum (d(omega/k)/dk = 0)
+  EXPECT_NEAR(water_group_speed(mn.k, INFINITY) / mn.c, 1.0, 1e-6);
+}
+
+Scene ocean_scene() {
+  return test::scene_from("[grid]\nnx = 128\nny = 128\n[model]\nkind = \"height\"\n[boundary]\nkind = \"periodic\"\n"
+                          "[[constraint]]\nkind = \"vertical\"\nshape = \"all\"\n[time]\nt_end = 10.0\n");
+}
+
+TEST(Ocean, SampledSpectrumMatchesRequested) {
+  for (auto spec : {OceanSpectrum::phillips, OceanSpectrum::jonswap}) {
+    OceanParams op;
+    op.spectrum = spec;
+    op.metres_per_h = 0.5;
+    op.wind_dir_deg = 30;
+    op.seed = 7;
+    const Scene sc = ocean_scene();
+    OceanSurface oc(sc, op);
+    std::vector<double> z(sc.params.nodes()), vz(z);
+    oc.state_at(0.0, z.data(), vz.data());
+    SpectralGrid<double> g(128, 128, AxisTransform::dft, AxisTransform::dft);
+    for (std::size_t m = 0; m < z.size(); ++m) g.data()[m] = z[m] * op.metres_per_h;  // metres (h = 1)
+    g.forward();
+    double sum = 0, pmax = 0;
+    long count = 0;
+    auto kof = [](int p) { return (p <= 64 ? p : p - 128) * 2 * M_PI / 64.0; };
+    for (int q = 0; q < 128; ++q)
+      for (int p = 0; p < 128; ++p) pmax = std::max(pmax, oc.spectrum(kof(p), kof(q)));
+    for (int q = 1; q < 64; ++q)  // half-plane: hhat(-k) = conj(hhat(k)); skip Nyquist and k = 0 rows
+      for (int p = 0; p < 128; ++p) {
+        if (p == 64) continue;
+        const double kx = kof(p), ky = kof(q);
+        const double P = 0.5 * (oc.spectrum(kx, ky) + oc.spectrum(-kx, -ky)) * oc.dkx() * oc.dky();
+        if (P < 1e-6 * pmax * oc.dkx() * oc.dky()) continue;
+        const double a2 = std::norm(g.data()[q * 128 + p] / 16384.0);
+        sum += a2 / P;
+        ++count;
+      }
+    // |hhat|^2 / E|hhat|^2 is Exp(1) for each independent mode: the mean of
+    // `count` of them has standard deviation 1/sqrt(count); allow 5 sigma.
+    const double mean = sum / count;
+    std::printf("[ocean %s] %ld modes: mean |hhat|^2 / expected = %.4f (5 sigma = %.4f)\n",
+                spec == OceanSpectrum::phillips ? "phillips" : "jonswap", count, mean, 5 / std::sqrt(double(count)));
+    EXPECT_GT(count, 500);
+    EXPECT_NEAR(mean, 1.0, 5 / std::sqrt(double(count)));
+  }
+}
+
+TEST(Ocean, SameSeedSameSurface) {
+  OceanParams op;
+  const Scene sc = ocean_scene();
+  OceanSurface a(sc, op), b(sc, op);
+  op.seed = 2;
+  OceanSurface c(sc, op);
+  std::vector<double> za(sc.params.nodes()), zb(za), zc(za), v(za);
+  a.state_at(3.0, za.data(), v.data());
+  b.state_at(3.0, zb.data(), v.data());
+  c.state_at(3.0, zc.data(), v.data());
+  EXPECT_EQ(za, zb);
+  EXPECT_GT(test::max_diff(za, zc), 0.1 * test::max_abs(za));
+}
+
+TEST(Ocean, RefusesWalls) {
+  const Scene sc = test::scene_from(test::lattice_toml("half_cell", 0.0));
+  EXPECT_THROW(OceanSurface(sc, OceanParams{}), SceneError);
+}
+
+}  // namespace
+}  // namespace wavetank
