@@ -2,3 +2,4 @@
 add_subdirectory(cli)
 add_subdirectory(common)
 wavetank_experiment(paper_scene paper_scene/main.cpp)
+wavetank_experiment(propagation propagation/main.cpp)

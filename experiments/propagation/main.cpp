@@ -1,0 +1,339 @@
+// propagation: circular waves from a central Gaussian velocity kick.
+// Front (outermost node above 10% of the grid's max |height|, front.hpp)
+// along an axis and a diagonal against time; its speed (least-squares slope
+// over radii [r_lo, r_stop], the run stops when the front reaches r_stop,
+// before any wall). Groups of cases:
+//   isotropy   axis vs diagonal, diagonals on/off, s = 1 and s = 0.9;
+//   amplitude  s = 1 (no linear vertical stiffness, physics.md s.1): speed
+//              against amplitude, with Table 1 damping and without; a
+//              velocity kick A scales u ~ sqrt(A), t ~ 1/sqrt(A) in the
+//              cubic limit, so undamped speed ~ A^(1/2);
+//   pretension s < 1, tiny amplitude, beside c0 = h sqrt(3 c (1-s) / m) and
+//              the max group velocity (lattice_theory.hpp);
+//   inv_sqrt   s = 1, tiny amplitude: exact 1/l against the paper's fast 1/l
+//              with the paper's stretch c (1 - L/l) (hidden pre-tension).
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "experiments/common/experiment.hpp"
+#include "experiments/common/field_run.hpp"
+#include "experiments/common/fit.hpp"
+#include "experiments/common/lattice_theory.hpp"
+#include "experiments/propagation/front.hpp"
+#include "models/npy.hpp"
+#include "models/scene_io.hpp"
+
+using namespace wavetank;
+
+namespace {
+
+const char* kName = "propagation";
+
+struct Case {
+  std::string group, name;
+  double s = 1, amp = 1, gamma = 0.05;
+  bool diag = true;
+  std::string inv_sqrt = "exact", stretch = "stable", precision = "double";
+  double t_max = 200;
+  bool snapshots = false;
+};
+
+struct Setup {
+  int n = 101;           // grid nodes per side
+  double sigma = 2.0;    // Gaussian radius of the kick
+  double r_lo = 10.0;    // fit radii [r_lo, r_stop]
+  double r_stop = 40.0;  // stop before the front reaches the wall (at n/2)
+  double threshold = 0.1;
+  double sample_dt = 0.8;  // every 2 steps of dt = 0.4
+};
+
+std::string scene_toml(const Setup& S, const Case& c) {
+  std::ostringstream t;
+  const double mid = 0.5 * (S.n - 1);
+  t << "name = \"" << kName << "_" << c.name << "\"\n"
+    << "[grid]\nnx = " << S.n << "\nny = " << S.n << "\ndiagonals = " << (c.diag ? "true" : "false") << "\n"
+    << "[model]\ns = " << c.s << "\ngamma = " << c.gamma << "\ninv_sqrt = \"" << c.inv_sqrt << "\"\nstretch = \""
+    << c.stretch << "\"\nprecision = \"" << c.precision << "\"\n"
+    << "[boundary]\nkind = \"fixed\"\n[time]\ndt = 0.4\nt_end = " << c.t_max << "\n"
+    << "[[disturbance]]\nkind = \"velocity\"\ncenter = [" << mid << ", " << mid << "]\nradius = " << S.sigma
+    << "\namplitude = " << c.amp << "\n";
+  return t.str();
+}
+
+struct Sample {
+  double t, r_axis, r_diag, max_abs;
+};
+
+struct CaseResult {
+  exp::FieldRunResult run;
+  std::vector<Sample> samples;
+  std::vector<std::vector<double>> frames;
+  std::vector<double> frame_t;
+  exp::LineFit axis, diag;
+};
+
+exp::LineFit fit_front(const std::vector<Sample>& s, bool diagonal, const Setup& S) {
+  std::vector<double> t, r;
+  for (const auto& q : s) {
+    const double v = diagonal ? q.r_diag : q.r_axis;
+    if (std::isfinite(v) && v >= S.r_lo && v <= S.r_stop) {
+      t.push_back(q.t);
+      r.push_back(v);
+    }
+  }
+  return exp::fit_line(t, r);
+}
+
+template <class T>
+CaseResult run_case(const Scene& sc, const Setup& S, const Case& c) {
+  CaseResult res;
+  const int n = S.n, ic = (n - 1) / 2;
+  std::vector<double> z(static_cast<std::size_t>(n) * n);
+  std::vector<std::vector<double>> all;
+  const exp::Ray axis{1, 0, "axis"}, diag{1, 1, "diagonal"};
+  res.run = exp::run_fields<T>(sc, S.sample_dt, c.t_max, [&](double t, const Model<T>& m, const T* x) {
+    if (t == 0) return true;  // a velocity kick: heights are still zero
+    m.heights(x, z.data());
+    double mx = 0;
+    for (double v : z) mx = std::max(mx, std::abs(v));
+    const double thr = S.threshold * mx;
+    Sample q{t, exp::front_radius(z, n, n, ic, ic, axis, sc.params.h, thr),
+             exp::front_radius(z, n, n, ic, ic, diag, sc.params.h, thr), mx};
+    res.samples.push_back(q);
+    if (c.snapshots) all.push_back(z);
+    return !(q.r_axis >= S.r_stop || q.r_diag >= S.r_stop);
+  });
+  if (c.snapshots && !all.empty()) {  // four frames at 1/4 .. 4/4 of the run
+    for (int f = 1; f <= 4; ++f) {
+      const std::size_t k = std::min(all.size() - 1, (all.size() * f) / 4 - (f == 4 ? 1 : 0));
+      res.frames.push_back(all[k]);
+      res.frame_t.push_back(res.samples[k].t);
+    }
+  }
+  res.axis = fit_front(res.samples, false, S);
+  res.diag = fit_front(res.samples, true, S);
+  return res;
+}
+
+std::vector<Case> make_cases(bool quick) {
+  std::vector<Case> cs;
+  // isotropy: axis vs diagonal, with and without diagonal springs
+  for (bool d : {true, false}) {
+    const std::string tag = d ? "diag_on" : "diag_off";
+    cs.push_back({"isotropy", "s1_a1_" + tag, 1.0, 1.0, 0.05, d, "exact", "stable", "double", 300, d});
+    cs.push_back({"isotropy", "s0.9_" + tag, 0.9, 1e-3, 0.05, d, "exact", "stable", "double", 300, d});
+  }
+  // s = 1: speed against amplitude, Table 1 damping and undamped
+  const std::vector<double> amps = quick ? std::vector<double>{0.5, 1, 2} : std::vector<double>{0.1, 0.2, 0.5, 1, 2, 4};
+  for (double g : {0.05, 0.0})
+    for (double a : amps) {
+      std::ostringstream nm;
+      nm << "s1_g" << g << "_a" << a;
+      cs.push_back({"amplitude", nm.str(), 1.0, a, g, true, "exact", "stable", "double", quick ? 120.0 : 600.0});
+    }
+  // s < 1: speed against pre-tension at tiny amplitude
+  const std::vector<double> ss =
+      quick ? std::vector<double>{0.9, 0.7} : std::vector<double>{0.99, 0.97, 0.95, 0.9, 0.8, 0.7, 0.5};
+  for (double s : ss) {
+    std::ostringstream nm;
+    nm << "s" << s;
+    cs.push_back({"pretension", nm.str(), s, 1e-3, 0.05, true, "exact", "stable", "double", 400});
+  }
+  // 1/l: exact against the paper's fast inverse square root, s = 1, tiny amplitude
+  // (undamped, so the hidden c0 is measured without the damping's slowing of the
+  // slow long waves, gamma / 2m = 0.006 against omega ~ 0.03; the Table 1 damping as one more row)
+  const double tm = quick ? 300 : 500;
+  cs.push_back({"inv_sqrt", "exact_stable", 1.0, 1e-3, 0.0, true, "exact", "stable", "double", tm});
+  cs.push_back({"inv_sqrt", "fast_paper_double", 1.0, 1e-3, 0.0, true, "fast", "paper", "double", tm, true});
+  if (!quick) {
+    cs.push_back({"inv_sqrt", "exact_paper", 1.0, 1e-3, 0.0, true, "exact", "paper", "double", tm});
+    cs.push_back({"inv_sqrt", "fast_stable_double", 1.0, 1e-3, 0.0, true, "fast", "stable", "double", tm});
+    cs.push_back({"inv_sqrt", "fast_paper_float", 1.0, 1e-3, 0.0, true, "fast", "paper", "float", tm});
+    cs.push_back({"inv_sqrt", "fast_paper_double_g0.05", 1.0, 1e-3, 0.05, true, "fast", "paper", "double", tm});
+  }
+  return cs;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const auto a = exp::parse_args(argc, argv, kName,
+                                 "front speed of circular waves: isotropy, amplitude (s = 1), pre-tension (s < 1) "
+                                 "beside linear theory, exact vs fast 1/l; symplectic Euler, dt = 0.4");
+  exp::Output out(a.out);
+  Setup S;
+  if (a.quick) {
+    S.n = 61;
+    S.r_lo = 8;
+    S.r_stop = 22;
+  }
+  const auto cases = make_cases(a.quick);
+  exp::Table fronts({"case", "t", "r_axis", "r_diag", "max_abs_height"});
+  exp::Table summary({"group", "case", "s", "diagonals", "amplitude", "gamma", "inv_sqrt", "stretch", "precision",
+                      "integrator", "dt", "grid", "status", "message", "t_stop", "steps", "n_fit_axis",
+                      "speed_axis", "speed_axis_se", "intercept_axis", "rms_axis", "n_fit_diag", "speed_diag",
+                      "speed_diag_se", "intercept_diag", "rms_diag", "final_r_axis", "s_eff_side", "s_eff_diag",
+                      "c0_theory", "vg_max_axis_theory", "vg_max_diag_theory", "vg_max_theory",
+                      "vg_band_axis_theory", "s_equivalent_measured"});
+  exp::Table snaps({"case", "frame", "t"});
+  bool ok = true;
+  nlohmann::json checks = nlohmann::json::array();
+  auto check = [&](bool cond, const std::string& what) {
+    checks.push_back({{"check", what}, {"passed", cond}});
+    exp::progress(kName, std::string(cond ? "check ok: " : "CHECK FAILED: ") + what);
+    if (!cond) ok = false;
+  };
+  struct Row {
+    Case c;
+    CaseResult r;
+    theory::Lattice L;
+  };
+  std::vector<Row> rows;
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    const Case& c = cases[k];
+    exp::progress(kName, "case " + std::to_string(k + 1) + "/" + std::to_string(cases.size()) + ": " + c.group +
+                             " " + c.name);
+    const Scene sc = parse_scene(scene_toml(S, c), c.name);
+    CaseResult r = c.precision == "float" ? run_case<float>(sc, S, c) : run_case<double>(sc, S, c);
+    const theory::Lattice L = !sc.params.paper_stretch ? theory::lattice(sc.params)
+                              : c.precision == "float" ? theory::lattice_paper_stretch<float>(sc.params)
+                                                       : theory::lattice_paper_stretch<double>(sc.params);
+    const double seff_side = sc.params.paper_stretch ? (c.precision == "float"
+                                                            ? theory::effective_s<float>(sc.params, 1.0)
+                                                            : theory::effective_s<double>(sc.params, 1.0))
+                                                     : c.s;
+    const double seff_diag = sc.params.paper_stretch
+                                 ? (c.precision == "float" ? theory::effective_s<float>(sc.params, std::sqrt(2.0))
+                                                           : theory::effective_s<double>(sc.params, std::sqrt(2.0)))
+                                 : c.s;
+    for (const auto& q : r.samples) fronts.row().add(c.name).add(q.t).add(q.r_axis).add(q.r_diag).add(q.max_abs);
+    const double c0 = L.c0();
+    // group speed at k sigma = 2 along the axis: the e^-2 point of the kick's spectrum
+    double vbx = 0, vby = 0;
+    L.group_velocity(2.0 / S.sigma, 0.0, vbx, vby);
+    std::string status = r.run.status, msg = r.run.message;
+    if (status == "completed" && !r.axis.ok()) {
+      status = "front_not_resolved";
+      std::ostringstream m;
+      m << "fewer than 3 samples with front radius in [" << S.r_lo << ", " << S.r_stop << "] by t = " << r.run.t_stop;
+      msg = m.str();
+    }
+    const double final_r = r.samples.empty() ? NAN : r.samples.back().r_axis;
+    summary.row()
+        .add(c.group).add(c.name).add(c.s).add(c.diag ? "on" : "off").add(c.amp).add(c.gamma).add(c.inv_sqrt)
+        .add(c.stretch).add(c.precision).add(sc.time.integrator).add(sc.time.dt)
+        .add(std::to_string(S.n) + "x" + std::to_string(S.n)).add(status).add(msg).add(r.run.t_stop)
+        .add(r.run.steps).add(static_cast<long>(r.axis.n)).add(r.axis.slope).add(r.axis.slope_se)
+        .add(r.axis.intercept).add(r.axis.rms).add(static_cast<long>(r.diag.n)).add(r.diag.slope)
+        .add(r.diag.slope_se).add(r.diag.intercept).add(r.diag.rms).add(final_r).add(seff_side).add(seff_diag)
+        .add(c0).add(L.max_group_speed_along(1, 0)).add(L.max_group_speed_along(M_SQRT1_2, M_SQRT1_2))
+        .add(L.max_group_speed(a.quick ? 100 : 400)).add(std::hypot(vbx, vby))
+        .add(r.axis.ok() ? theory::equivalent_s(sc.params, r.axis.slope) : NAN);
+    if (!r.frames.empty()) {
+      std::vector<double> flat;
+      for (std::size_t f = 0; f < r.frames.size(); ++f) {
+        flat.insert(flat.end(), r.frames[f].begin(), r.frames[f].end());
+        snaps.row().add(c.name).add(static_cast<long>(f)).add(r.frame_t[f]);
+      }
+      write_npy(out.path("snapshots_" + c.name + ".npy"),
+                {r.frames.size(), static_cast<std::size_t>(S.n), static_cast<std::size_t>(S.n)}, flat.data());
+    }
+    rows.push_back({c, std::move(r), L});
+    rows.back().c.group = c.group;
+    if (status != "completed") rows.back().r.axis = exp::LineFit{};  // never used as a speed
+  }
+  fronts.write(out.path("fronts.csv"));
+  summary.write(out.path("summary.csv"));
+  snaps.write(out.path("snapshots.csv"));
+
+  // power law speed ~ A^p for s = 1 (log-log least squares over resolved amplitudes)
+  exp::Table law({"gamma", "n_amplitudes", "exponent_p", "exponent_se", "prefactor", "rms_log"});
+  nlohmann::json laws = nlohmann::json::object();
+  for (double g : {0.05, 0.0}) {
+    std::vector<double> la, lv;
+    for (const auto& w : rows)
+      if (w.c.group == "amplitude" && w.c.gamma == g && w.r.axis.ok() && w.r.axis.slope > 0) {
+        la.push_back(std::log(w.c.amp));
+        lv.push_back(std::log(w.r.axis.slope));
+      }
+    const auto f = exp::fit_line(la, lv);
+    law.row().add(g).add(static_cast<long>(f.n)).add(f.slope).add(f.slope_se).add(std::exp(f.intercept)).add(f.rms);
+    laws[g == 0 ? "undamped" : "table1"] = {{"p", f.slope}, {"n", f.n}};
+    if (g == 0.0)  // cubic-limit scaling (header): p = 1/2; tolerance 0.1 covers the finite-amplitude
+                   // corrections of the largest kicks (slopes ~ 1, the expansion's small parameter)
+      check(f.ok() && std::abs(f.slope - 0.5) < 0.1, "undamped s = 1 front speed ~ A^p with p = 0.5 +- 0.1");
+  }
+  law.write(out.path("amplitude_law.csv"));
+
+  // ---- invariants -----------------------------------------------------------
+  for (double g : {0.05, 0.0}) {
+    std::vector<double> v;
+    bool all = true;
+    for (const auto& w : rows)
+      if (w.c.group == "amplitude" && w.c.gamma == g) {
+        if (w.r.axis.ok()) v.push_back(w.r.axis.slope);
+        else all = false;
+      }
+    bool incr = v.size() >= 2;
+    for (std::size_t k = 1; k < v.size(); ++k) incr = incr && v[k] > v[k - 1];
+    std::ostringstream what;
+    what << "s = 1, gamma = " << g << ": front speed increases with amplitude (" << v.size() << " resolved"
+         << (all ? "" : ", some unresolved") << ")";
+    check(incr, what.str());
+  }
+  for (const auto& w : rows) {
+    if (w.c.group == "pretension" ||
+        (w.c.group == "inv_sqrt" && w.c.inv_sqrt == "fast" && w.c.stretch == "paper" && w.c.gamma == 0)) {
+      // The 10% front is carried by the kick's wavenumbers, |k| sigma <~ 2 (spectrum exp(-k^2 sigma^2/2)
+      // at e^-2): its speed lies between the group speed there and c0 (= max group speed), with a 3%
+      // margin for the straight-line fit through the t^(1/3) Airy widening of the leading edge.
+      double vbx, vby;
+      w.L.group_velocity(2.0 / S.sigma, 0.0, vbx, vby);
+      const double c0 = w.L.c0(), lo = std::hypot(vbx, vby) / c0 - 0.03, hi = 1.03, r = w.r.axis.slope / c0;
+      std::ostringstream what;
+      what << w.c.name << ": axis front speed / c0 = " << r << " in [" << lo << ", " << hi << "]";
+      check(w.r.axis.ok() && r >= lo && r <= hi, what.str());
+    }
+    if (w.c.diag && w.c.s < 1 && (w.c.group == "isotropy" || w.c.group == "pretension") && w.r.axis.ok()) {
+      // diagonals on, s < 1: long waves are isotropic (omega^2 ~ 3 c (1-s) |k|^2 / m); the band
+      // |k| sigma <~ 2 of the kick differs by the lattice anisotropy, a few %: 5% allowed. (s = 1 has
+      // no linear theory to promise isotropy: its anisotropy is measured and reported, not checked.)
+      const double d = std::abs(w.r.diag.slope / w.r.axis.slope - 1);
+      std::ostringstream what;
+      what << w.c.name << ": diagonal / axis front speed - 1 = " << d << " < 0.05";
+      check(w.r.diag.ok() && d < 0.05, what.str());
+    }
+  }
+  {  // hidden pre-tension: at A = 1e-3 the s = 1 front barely leaves the kick (speed ~ 0.2 A^(1/2)
+     // ~ 0.007, undamped law above) while the fast-1/l lattice carries it at c0 ~ 0.06: 9x the
+     // distance predicted, at least 3x required
+    double r_exact = NAN, r_fast = NAN;
+    for (const auto& w : rows) {
+      if (w.c.name == "exact_stable" && !w.r.samples.empty()) r_exact = w.r.samples.back().r_axis - S.sigma * 3;
+      if (w.c.name == "fast_paper_double" && !w.r.samples.empty()) r_fast = w.r.samples.back().r_axis - S.sigma * 3;
+    }
+    std::ostringstream what;
+    what << "A = 1e-3, s = 1: fast 1/l front travels " << r_fast << " h beyond the kick (3 sigma), exact "
+         << r_exact << " h: at least 3x";
+    check(std::isfinite(r_fast) && std::isfinite(r_exact) && r_fast > 3 * std::max(r_exact, 0.0) && r_fast > 0,
+          what.str());
+  }
+  exp::write_meta(out, kName, a.quick,
+                  {{"checks", checks},
+                   {"setup",
+                    {{"grid", S.n}, {"sigma", S.sigma}, {"r_fit_lo", S.r_lo}, {"r_stop", S.r_stop},
+                     {"threshold_of_max", S.threshold}, {"sample_dt", S.sample_dt}, {"integrator", "symplectic_euler"},
+                     {"dt", 0.4}, {"h", 1.0}, {"m", 4.0}, {"c", 7.0}, {"boundary", "fixed"},
+                     {"disturbance", "Gaussian velocity kick at the centre node"}}},
+                   {"amplitude_law", laws}});
+  if (!a.quick) {
+    exp::progress(kName, "plots");
+    if (exp::run_plot_script(a, "experiments/propagation/plot.py", out.partial_dir()) != 0) {
+      exp::progress(kName, "plot script failed; nothing written");
+      return 1;
+    }
+  }
+  out.commit();
+  return ok ? 0 : 1;
+}
