@@ -18,6 +18,8 @@ import time
 # Run order; the report follows it.
 EXPERIMENTS = [
     "paper_scene",
+    "propagation",
+    "superposition",
 ]
 
 

@@ -1,0 +1,232 @@
+// superposition: two Gaussian velocity kicks whose rings cross. Runs A, B and
+// A+B and measures the linearity residual on the heights (physics.md s.7)
+//   R(t) = ||z_AB - z_A - z_B||_2 / ||z_A + z_B||_2
+// against time and kick amplitude for
+//   (a) the paper's full model, s = 1;
+//   (b) s = 1, vertical-only on ALL nodes (the paper's Fig. 6 setting; the
+//       heights-only model, equal to the full model under that constraint);
+//   (c) the pre-tensioned full model, s = 0.9: linear at leading order, the
+//       first correction is cubic in the heights, so R ~ A^2 as A -> 0.
+// s = 1 has no linear part: under u -> lambda u the cubic forces scale as
+// lambda^3, so a velocity kick A evolves as sqrt(A) U(t sqrt(A)) (undamped,
+// small A). R then depends on t sqrt(A) only and does NOT vanish with A: the
+// s = 1 runs end at the same rescaled time tau = t sqrt(A), the s < 1 runs
+// at the same t. Heights only: in the full model the in-plane displacement
+// is itself quadratic in A (no linear part), so its residual is O(1) always.
+#include <cmath>
+#include <sstream>
+
+#include "experiments/common/experiment.hpp"
+#include "experiments/common/field_run.hpp"
+#include "experiments/common/fit.hpp"
+#include "models/npy.hpp"
+#include "models/scene_io.hpp"
+
+using namespace wavetank;
+
+namespace {
+
+const char* kName = "superposition";
+
+struct Case {
+  std::string name, what;
+  double s;
+  bool all_vertical;
+  std::vector<double> amps;
+  bool scale_time;  // s = 1: end at fixed tau = t sqrt(A)
+};
+
+struct Setup {
+  int n = 81;
+  double half_sep = 8;   // sources at centre +- half_sep along x
+  double sigma = 2;
+  double tau_end = 80;   // s = 1: t_end = tau_end / sqrt(A)
+  double t_lin = 40;     // s < 1: t_end
+  int samples = 200;
+};
+
+std::string scene_toml(const Setup& S, const Case& c, double amp, double gamma, double t_end, int which) {
+  std::ostringstream t;
+  const double mid = 0.5 * (S.n - 1);
+  t << "name = \"" << kName << "_" << c.name << "\"\n[grid]\nnx = " << S.n << "\nny = " << S.n << "\n"
+    << "[model]\nkind = \"" << (c.all_vertical ? "height" : "spring_mass") << "\"\ns = " << c.s
+    << "\ngamma = " << gamma << "\n[boundary]\nkind = \"" << (c.all_vertical ? "vertical" : "fixed") << "\"\n"
+    << "[time]\ndt = 0.4\nt_end = " << t_end << "\n";
+  if (c.all_vertical) t << "[[constraint]]\nkind = \"vertical\"\nshape = \"all\"\n";
+  for (int src = 0; src < 2; ++src) {
+    if (!(which & (1 << src))) continue;
+    t << "[[disturbance]]\nkind = \"velocity\"\ncenter = [" << (mid + (src ? 1 : -1) * S.half_sep) << ", " << mid
+      << "]\nradius = " << S.sigma << "\namplitude = " << amp << "\n";
+  }
+  return t.str();
+}
+
+using Frames = std::vector<std::vector<double>>;
+
+exp::FieldRunResult run_one(const Scene& sc, double sample_dt, double t_end, Frames& frames,
+                            const std::function<void(std::size_t, const std::vector<double>&)>& also = {}) {
+  std::vector<double> z(static_cast<std::size_t>(sc.params.nodes()));
+  return exp::run_fields<double>(sc, sample_dt, t_end, [&](double, const Model<double>& m, const double* x) {
+    m.heights(x, z.data());
+    if (also) also(frames.size(), z);
+    frames.push_back(z);
+    return true;
+  });
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const auto a = exp::parse_args(argc, argv, kName,
+                                 "linearity residual ||z_AB - z_A - z_B|| / ||z_A + z_B|| of two crossing kicks "
+                                 "against time and amplitude: s = 1 full, s = 1 all vertical-only (Fig. 6), s = 0.9");
+  exp::Output out(a.out);
+  Setup S;
+  std::vector<double> a1 = {0.01, 0.03, 0.1, 0.3, 1.0}, a09 = {1e-3, 3e-3, 0.01, 0.03, 0.1, 0.3, 1.0};
+  if (a.quick) {
+    S.n = 51;
+    S.half_sep = 6;
+    S.tau_end = 50;
+    S.t_lin = 25;
+    S.samples = 60;
+    a1 = {0.03, 0.1, 0.3};
+    a09 = {1e-3, 1e-2, 0.1};
+  }
+  const std::vector<Case> cases = {
+      {"full_s1", "(a) full model, s = 1 (paper)", 1.0, false, a1, true},
+      {"all_vertical_s1", "(b) s = 1, all nodes vertical-only (paper Fig. 6)", 1.0, true, a1, true},
+      {"full_s0.9", "(c) full model, s = 0.9 (pre-tensioned)", 0.9, false, a09, false}};
+  const std::vector<double> gammas = {0.0, 0.05};
+  exp::Table series({"case", "gamma", "amplitude", "t", "tau", "residual", "norm_sum"});
+  exp::Table summary({"case", "description", "s", "model", "gamma", "amplitude", "integrator", "dt", "grid", "status",
+                      "message", "t_end", "tau_end", "steps_ab", "residual_end", "residual_max", "t_residual_max"});
+  exp::Table slopes({"case", "gamma", "n_amplitudes", "amplitude_max_fitted", "slope", "slope_se"});
+  exp::Table snapmeta({"case", "frame", "t"});
+  bool ok = true;
+  nlohmann::json checks = nlohmann::json::array();
+  auto check = [&](bool cond, const std::string& what) {
+    checks.push_back({{"check", what}, {"passed", cond}});
+    exp::progress(kName, std::string(cond ? "check ok: " : "CHECK FAILED: ") + what);
+    if (!cond) ok = false;
+  };
+  struct End {
+    std::string c;
+    double g, amp, r_end;
+    bool ok;
+  };
+  std::vector<End> ends;
+  int k_case = 0, n_case = 0;
+  for (const auto& c : cases) n_case += static_cast<int>(c.amps.size() * gammas.size());
+  for (const auto& c : cases) {
+    for (double g : gammas) {
+      for (double amp : c.amps) {
+        ++k_case;
+        std::ostringstream pm;
+        pm << "case " << k_case << "/" << n_case << ": " << c.name << " gamma " << g << " A " << amp;
+        exp::progress(kName, pm.str());
+        const double t_end = c.scale_time ? S.tau_end / std::sqrt(amp) : S.t_lin;
+        const double sdt = 0.4 * std::max(1.0, std::round(t_end / S.samples / 0.4));  // on the step grid
+        Frames fa, fb, fab;
+        const auto ra = run_one(parse_scene(scene_toml(S, c, amp, g, t_end, 1), c.name), sdt, t_end, fa);
+        const auto rb = run_one(parse_scene(scene_toml(S, c, amp, g, t_end, 2), c.name), sdt, t_end, fb);
+        double r_end = NAN, r_max = 0, t_max = NAN;
+        std::vector<std::size_t> snap_k;
+        const bool snaps = g == 0 && amp == c.amps[c.amps.size() / 2];
+        const auto rab = run_one(
+            parse_scene(scene_toml(S, c, amp, g, t_end, 3), c.name), sdt, t_end, fab,
+            [&](std::size_t k, const std::vector<double>& z) {
+              if (k >= fa.size() || k >= fb.size() || k == 0) return;  // k = 0: heights still zero
+              double num = 0, den = 0;
+              for (std::size_t q = 0; q < z.size(); ++q) {
+                const double lin = fa[k][q] + fb[k][q];
+                num += (z[q] - lin) * (z[q] - lin);
+                den += lin * lin;
+              }
+              const double t = k * sdt, r = std::sqrt(num / den);
+              series.row().add(c.name).add(g).add(amp).add(t).add(t * std::sqrt(amp)).add(r).add(std::sqrt(den));
+              r_end = r;
+              if (r > r_max) {
+                r_max = r;
+                t_max = t;
+              }
+            });
+        std::string status = "completed", msg;
+        for (const auto* r : {&ra, &rb, &rab})
+          if (r->status != "completed") {
+            status = r->status;
+            msg = (r == &ra ? "run A: " : r == &rb ? "run B: " : "run A+B: ") + r->message;
+          }
+        if (status != "completed") r_end = NAN;
+        if (snaps && status == "completed") {  // A+B and the residual field at 4 times
+          std::vector<double> flat;
+          for (int f = 1; f <= 4; ++f) {
+            const std::size_t k = std::min(fab.size() - 1, fab.size() * f / 5);
+            for (std::size_t q = 0; q < fab[k].size(); ++q) flat.push_back(fab[k][q]);
+            for (std::size_t q = 0; q < fab[k].size(); ++q) flat.push_back(fab[k][q] - fa[k][q] - fb[k][q]);
+            snapmeta.row().add(c.name).add(f - 1).add(k * sdt);
+          }
+          write_npy(out.path("snapshots_" + c.name + ".npy"),
+                    {4, 2, static_cast<std::size_t>(S.n), static_cast<std::size_t>(S.n)}, flat.data());
+        }
+        summary.row()
+            .add(c.name).add(c.what).add(c.s).add(c.all_vertical ? "height (all vertical-only)" : "spring_mass")
+            .add(g).add(amp).add("symplectic_euler").add(0.4).add(std::to_string(S.n) + "x" + std::to_string(S.n))
+            .add(status).add(msg).add(t_end).add(c.scale_time ? S.tau_end : NAN).add(rab.steps).add(r_end)
+            .add(status == "completed" ? r_max : NAN).add(t_max);
+        ends.push_back({c.name, g, amp, r_end, status == "completed"});
+      }
+    }
+  }
+  series.write(out.path("residual_series.csv"));
+  summary.write(out.path("summary.csv"));
+  snapmeta.write(out.path("snapshots.csv"));
+
+  // slope of log R_end against log A for s < 1 at small amplitude (A <= 0.1, where the
+  // A^2 leading term dominates; A = 1 is outside the weakly nonlinear regime)
+  for (double g : gammas) {
+    std::vector<double> la, lr;
+    for (const auto& e : ends)
+      if (e.c == "full_s0.9" && e.g == g && e.ok && e.amp <= 0.1 + 1e-12) {
+        la.push_back(std::log(e.amp));
+        lr.push_back(std::log(e.r_end));
+      }
+    const auto f = exp::fit_line(la, lr);
+    slopes.row().add("full_s0.9").add(g).add(static_cast<long>(f.n)).add(0.1).add(f.slope).add(f.slope_se);
+    std::ostringstream what;
+    // leading residual ~ A^2 (cubic term), next ~ A^4: over A <= 0.1 the slope may drift from 2 by
+    // about 2 x (relative A^2 correction at 0.1); 0.2 allowed
+    what << "s = 0.9, gamma = " << g << ": residual ~ A^" << f.slope << " over A <= 0.1, |slope - 2| < 0.2";
+    check(f.ok() && std::abs(f.slope - 2) < 0.2, what.str());
+  }
+  slopes.write(out.path("slopes.csv"));
+  for (const auto& name : {"full_s1", "all_vertical_s1"}) {
+    double r_small = NAN, a_small = 1e9;
+    for (const auto& e : ends)
+      if (e.c == name && e.g == 0 && e.ok && e.amp < a_small) {
+        a_small = e.amp;
+        r_small = e.r_end;
+      }
+    std::ostringstream what;
+    // O(1): at the smallest amplitude the s = 1 residual is at least 10% (the s = 0.9 lattice at a
+    // comparable amplitude is at the 1e-4 level); scale invariance forbids it from vanishing
+    what << name << ", gamma = 0: residual at the smallest amplitude A = " << a_small << " is " << r_small
+         << " >= 0.1 (does not vanish)";
+    check(std::isfinite(r_small) && r_small >= 0.1, what.str());
+  }
+  exp::write_meta(out, kName, a.quick,
+                  {{"checks", checks},
+                   {"setup",
+                    {{"grid", S.n}, {"half_separation", S.half_sep}, {"sigma", S.sigma}, {"tau_end", S.tau_end},
+                     {"t_end_linear", S.t_lin}, {"integrator", "symplectic_euler"}, {"dt", 0.4}, {"m", 4.0},
+                     {"c", 7.0}, {"h", 1.0}, {"norm", "L2 over all node heights"},
+                     {"disturbance", "two Gaussian velocity kicks of equal amplitude"}}}});
+  if (!a.quick) {
+    exp::progress(kName, "plots");
+    if (exp::run_plot_script(a, "experiments/superposition/plot.py", out.partial_dir()) != 0) {
+      exp::progress(kName, "plot script failed; nothing written");
+      return 1;
+    }
+  }
+  out.commit();
+  return ok ? 0 : 1;
+}
