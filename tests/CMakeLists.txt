@@ -18,3 +18,6 @@ add_test(NAME cli.bad_input COMMAND ${CMAKE_COMMAND}
 add_test(NAME cli.simulate_paper COMMAND ${CMAKE_COMMAND}
   -DCLI=$<TARGET_FILE:wavetank-cli> -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_sim
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/simulate.cmake)
+
+# Theory the experiments compare with, checked against the model.
+wavetank_test(experiments_test experiments/lattice_theory_test.cpp)
