@@ -18,7 +18,9 @@ import time
 # Run order; the report follows it.
 EXPERIMENTS = [
     "paper_scene",
+    "propagation",
     "reflection",
+    "superposition",
     "dispersion",
     "stability",
     "surface_lod",

@@ -35,3 +35,5 @@ target_link_libraries(reference_test PRIVATE wavetank::reference)
 add_test(NAME cli.reference_compare COMMAND ${CMAKE_COMMAND}
   -DCLI=$<TARGET_FILE:wavetank-cli> -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_ref
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/reference.cmake)
+# Theory the experiments compare with, checked against the model.
+wavetank_test(experiments_test experiments/lattice_theory_test.cpp)
