@@ -31,7 +31,7 @@ class FixedStepIntegrator : public Integrator<T> {
                                                std::to_string(t_)};
       double h = cfg_.dt;
       if (t_ + h > t_out - eps) h = t_out - t_;
-      step(h);
+      if (!step(h)) return fail_;
       t_ += h;
       ++this->stats_.steps;
       model_->project(t_, y_, y_ + nd_);
@@ -40,13 +40,16 @@ class FixedStepIntegrator : public Integrator<T> {
     t_ = t_out;
     return {};
   }
-  void reset() override {}
+  void reset() override { invalidate(); }
   double time() const override { return t_; }
 
  protected:
   virtual void allocate() {}
-  // One step of size h from (t_, y_) in place.
-  virtual void step(double h) = 0;
+  // The caller changed y: drop anything cached from the previous step (FSAL).
+  virtual void invalidate() {}
+  // One step of size h from (t_, y_) in place; false (with fail_ set) when
+  // the step could not be taken (e.g. Newton did not converge).
+  virtual bool step(double h) = 0;
   bool finite() const {
     // cheap: a NaN/Inf anywhere propagates into the sum
     T s = T(0);
@@ -61,6 +64,7 @@ class FixedStepIntegrator : public Integrator<T> {
   double t_ = 0;
   IntegratorConfig cfg_;
   std::size_t nd_ = 0;
+  Outcome fail_;
 };
 
 }  // namespace wavetank

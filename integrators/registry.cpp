@@ -1,6 +1,8 @@
 // The registry: every integrator the testbed knows, in one table.
 #include "integrators/registry.hpp"
 
+#include "integrators/explicit_methods.hpp"
+#include "integrators/implicit_methods.hpp"
 #include "integrators/symplectic_euler.hpp"
 
 namespace wavetank {
@@ -29,8 +31,16 @@ IntegratorInfo own(std::string name, int order, bool implicit, bool symplectic, 
 
 const std::vector<IntegratorInfo>& integrator_registry() {
   static const std::vector<IntegratorInfo> table = {
+      own<ForwardEuler>("forward_euler", 1, false, false, "explicit Euler on y = [x; v]: y += dt f(y)"),
       own<SymplecticEuler>("symplectic_euler", 1, false, true,
                            "the paper's step: v += a dt, then x += v dt (kick-drift)"),
+      own<VelocityVerlet>("velocity_verlet", 2, false, true,
+                          "kick-drift-kick; damping split off exactly (Strang), so 2nd order with gamma > 0"),
+      own<RungeKutta4>("rk4", 4, false, false, "classic 4-stage Runge-Kutta on y = [x; v]"),
+      own<BackwardEuler>("backward_euler", 1, true, false,
+                         "Newton on v1 with sparse LDLT of M + dt gamma - dt^2 K (Eigen, pattern analysed once)"),
+      own<ImplicitMidpoint>("implicit_midpoint", 2, true, true,
+                            "Newton on the midpoint velocity, sparse LDLT of M + dt/2 gamma - dt^2/4 K (Eigen)"),
   };
   return table;
 }

@@ -13,7 +13,7 @@ class SymplecticEuler final : public FixedStepIntegrator<T> {
 
  protected:
   void allocate() override { a_.assign(this->nd_, T(0)); }
-  void step(double h) override {
+  bool step(double h) override {
     T* x = this->x();
     T* v = this->v();
     this->model_->accel(this->t_, x, v, a_.data());
@@ -23,6 +23,7 @@ class SymplecticEuler final : public FixedStepIntegrator<T> {
       v[d] += a_[d] * dt;
       x[d] += v[d] * dt;
     }
+    return true;
   }
 
  private:

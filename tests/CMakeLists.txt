@@ -18,3 +18,9 @@ add_test(NAME cli.bad_input COMMAND ${CMAKE_COMMAND}
 add_test(NAME cli.simulate_paper COMMAND ${CMAKE_COMMAND}
   -DCLI=$<TARGET_FILE:wavetank-cli> -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_sim
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/simulate.cmake)
+
+# Integrators: orders, tolerances, conservation, constraints, failures, agreement.
+wavetank_test(integrators_test
+  integrators/convergence_test.cpp
+  integrators/conservation_test.cpp
+  integrators/registry_test.cpp)

@@ -1,0 +1,111 @@
+// Empirical orders of accuracy against the exact linear-mode solution
+// (tests/integrators/linear_mode.hpp): every fixed-step method in the
+// registry, and error-versus-tolerance for every adaptive one.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "integrators/registry.hpp"
+#include "tests/integrators/linear_mode.hpp"
+
+namespace wavetank {
+namespace {
+
+using test::LinearModeProblem;
+
+// error at t = 10 of method `name` with step dt (or tolerance rtol)
+double run_error(const std::string& name, IntegratorConfig cfg, double t_end = 10.0) {
+  const Scene sc = LinearModeProblem::scene();
+  auto model = make_model<double>(sc);
+  auto integ = make_integrator<double>(name);
+  AlignedVector<double> y(model->state_size(), 0.0);
+  LinearModeProblem::initial(y.data());
+  integ->init(*model, y.data(), 0.0, cfg);
+  const Outcome o = integ->advance_to(t_end);
+  EXPECT_TRUE(o.ok()) << name << ": " << o.message;
+  return LinearModeProblem::error(y.data(), t_end);
+}
+
+TEST(LinearMode, ModelAccelerationIsMinusOmegaSquaredTimesTheMode) {
+  // Checks the exact solution's premise: each plane wave is an eigenvector
+  // of the model's (linearised) operator with the physics.md s.2 omega^2.
+  const Scene sc = LinearModeProblem::scene(0.0);
+  auto model = make_model<double>(sc);
+  const int N = LinearModeProblem::n * LinearModeProblem::n;
+  for (const auto& md : LinearModeProblem::modes) {
+    AlignedVector<double> x(N), v(N, 0.0), a(N);
+    for (int k = 0; k < N; ++k) x[k] = LinearModeProblem::amp * LinearModeProblem::shape(md, k);
+    model->accel(0.0, x.data(), v.data(), a.data());
+    const double w2 = LinearModeProblem::omega2(md);
+    // nonlinear part relative ~1e-11 (see linear_mode.hpp), round-off 1e-16 of the tension
+    for (int k = 0; k < N; ++k) EXPECT_NEAR(a[k], -w2 * x[k], 1e-9 * w2 * LinearModeProblem::amp);
+  }
+}
+
+class FixedStepOrder : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(FixedStepOrder, MeasuredOrderMatchesTheMethod) {
+  const auto* info = find_integrator(GetParam());
+  ASSERT_NE(info, nullptr);
+  // Base steps put omega_max dt (omega_max = 1.07) in the asymptotic range
+  // while keeping the error above the 1e-9 floor of the exact solution.
+  const int p = info->order;
+  const double dt0 = p == 1 ? 0.05 : p == 2 ? 0.2 : p <= 4 ? 0.4 : p <= 5 ? 0.625 : 1.25;
+  double e[3];
+  for (int r = 0; r < 3; ++r) {
+    IntegratorConfig cfg;
+    cfg.dt = dt0 / (1 << r);
+    e[r] = run_error(info->name, cfg);
+  }
+  const double p01 = std::log2(e[0] / e[1]), p12 = std::log2(e[1] / e[2]);
+  std::printf("[order] %-32s order %d  dt %.4g..%.4g  err %.3e %.3e %.3e  measured %.3f %.3f\n", info->name.c_str(),
+              p, dt0, dt0 / 4, e[0], e[1], e[2], p01, p12);
+  ASSERT_GT(e[2], 1e-7) << "finest error too close to the exact solution's floor";
+  // The leading error term dominates once omega dt is small; the next term is
+  // O(omega dt) relative, so over one halving the measured order is within
+  // 0.3 of the method's (the finer pair is the one judged).
+  EXPECT_NEAR(p12, p, 0.3) << info->name;
+}
+
+std::vector<std::string> fixed_step_names() {
+  std::vector<std::string> v;
+  for (const auto& i : integrator_registry())
+    if (!i.adaptive) v.push_back(i.name);
+  return v;
+}
+std::vector<std::string> adaptive_names() {
+  std::vector<std::string> v;
+  for (const auto& i : integrator_registry())
+    if (i.adaptive) v.push_back(i.name);
+  return v;
+}
+
+INSTANTIATE_TEST_SUITE_P(Registry, FixedStepOrder, ::testing::ValuesIn(fixed_step_names()),
+                         [](const auto& p) { return p.param; });
+
+class AdaptiveTolerance : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(AdaptiveTolerance, ErrorFallsAsTheToleranceFalls) {
+  // atol is scaled to the amplitude so that it is the relative tolerance of
+  // the motion; 4 decades of tolerance must buy at least 1 decade of error
+  // (local control does not bound the global error, but it must shrink it).
+  double e[2];
+  const double tol[2] = {1e-4, 1e-8};
+  for (int r = 0; r < 2; ++r) {
+    IntegratorConfig cfg;
+    cfg.dt = 0.4;
+    cfg.rtol = tol[r];
+    cfg.atol = tol[r] * LinearModeProblem::amp;
+    e[r] = run_error(GetParam(), cfg);
+  }
+  std::printf("[tolerance] %-32s err(1e-4) %.3e  err(1e-8) %.3e\n", GetParam().c_str(), e[0], e[1]);
+  EXPECT_LT(e[1], 0.1 * e[0]) << GetParam();
+  EXPECT_LT(e[1], 1e-4) << GetParam();
+}
+
+INSTANTIATE_TEST_SUITE_P(Registry, AdaptiveTolerance, ::testing::ValuesIn(adaptive_names()),
+                         [](const auto& p) { return p.param; });
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(AdaptiveTolerance);
+
+}  // namespace
+}  // namespace wavetank
