@@ -3,6 +3,7 @@
 
 #include "integrators/explicit_methods.hpp"
 #include "integrators/implicit_methods.hpp"
+#include "integrators/sundials_adapters.hpp"
 #include "integrators/symplectic_euler.hpp"
 
 namespace wavetank {
@@ -27,10 +28,25 @@ IntegratorInfo own(std::string name, int order, bool implicit, bool symplectic, 
   if (with_float) info.make_float = [] { return std::unique_ptr<Integrator<float>>(new M<float>()); };
   return info;
 }
-}  // namespace
+IntegratorInfo sundials(std::string name, int order, bool implicit, bool adaptive, std::string summary,
+                        SundialsSpec spec) {
+  spec.name = name;
+  return {std::move(name), order, implicit, adaptive, false, "sundials", std::move(summary),
+          [spec] { return make_sundials(spec); }, {}};
+}
 
-const std::vector<IntegratorInfo>& integrator_registry() {
-  static const std::vector<IntegratorInfo> table = {
+// ERKStep with a named table: adaptive (embedded pair) and fixed-step variants
+void add_erk(std::vector<IntegratorInfo>& t, const std::string& name, int order, const std::string& table) {
+  const int id = arkode_erk_table(table);
+  t.push_back(sundials("arkode_erk_" + name, order, false, true, "ARKODE ERKStep " + table + ", error-controlled",
+                       {"", SundialsKind::arkode_erk, SundialsLinSol::spgmr, id, false}));
+  t.push_back(sundials("arkode_erk_" + name + "_fixed", order, false, false,
+                       "ARKODE ERKStep " + table + ", fixed step dt (no error control)",
+                       {"", SundialsKind::arkode_erk, SundialsLinSol::spgmr, id, true}));
+}
+
+std::vector<IntegratorInfo> build_table() {
+  std::vector<IntegratorInfo> t = {
       own<ForwardEuler>("forward_euler", 1, false, false, "explicit Euler on y = [x; v]: y += dt f(y)"),
       own<SymplecticEuler>("symplectic_euler", 1, false, true,
                            "the paper's step: v += a dt, then x += v dt (kick-drift)"),
@@ -41,7 +57,31 @@ const std::vector<IntegratorInfo>& integrator_registry() {
                          "Newton on v1 with sparse LDLT of M + dt gamma - dt^2 K (Eigen, pattern analysed once)"),
       own<ImplicitMidpoint>("implicit_midpoint", 2, true, true,
                             "Newton on the midpoint velocity, sparse LDLT of M + dt/2 gamma - dt^2/4 K (Eigen)"),
+      sundials("cvode_adams", 12, true, true,
+               "CVODE Adams-Moulton, variable order 1-12 (order = max); Newton + matrix-free SPGMR, exact J v",
+               {"", SundialsKind::cvode_adams, SundialsLinSol::spgmr, -1, false}),
+      sundials("cvode_bdf", 5, true, true,
+               "CVODE BDF, variable order 1-5 (order = max); Newton + matrix-free SPGMR, exact J v",
+               {"", SundialsKind::cvode_bdf, SundialsLinSol::spgmr, -1, false}),
+      sundials("cvode_bdf_dense", 5, true, true,
+               "CVODE BDF 1-5, Newton + dense LU of the exact Jacobian: small grids only (8 (6n)^2 bytes)",
+               {"", SundialsKind::cvode_bdf, SundialsLinSol::dense, -1, false}),
   };
+  add_erk(t, "heun_euler", 2, "ARKODE_HEUN_EULER_2_1_2");
+  add_erk(t, "bogacki_shampine", 3, "ARKODE_BOGACKI_SHAMPINE_4_2_3");
+  add_erk(t, "zonneveld", 4, "ARKODE_ZONNEVELD_5_3_4");
+  add_erk(t, "dormand_prince", 5, "ARKODE_DORMAND_PRINCE_7_4_5");
+  add_erk(t, "fehlberg", 8, "ARKODE_FEHLBERG_13_7_8");
+  t.push_back(sundials("arkode_dirk_sdirk534", 4, true, true,
+                       "ARKODE ARKStep implicit-only ARKODE_SDIRK_5_3_4 (L-stable), Newton + SPGMR, exact J v",
+                       {"", SundialsKind::arkode_dirk, SundialsLinSol::spgmr, arkode_dirk_table("ARKODE_SDIRK_5_3_4"),
+                        false}));
+  return t;
+}
+}  // namespace
+
+const std::vector<IntegratorInfo>& integrator_registry() {
+  static const std::vector<IntegratorInfo> table = build_table();
   return table;
 }
 

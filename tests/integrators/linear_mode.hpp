@@ -5,8 +5,8 @@
 //   omega^2 = (2 c (1-s) / m) (4 - Cx - Cy - 2 Cx Cy),
 // solved in closed form (under-damped). The model is nonlinear (geometric
 // stiffening), but its relative nonlinear correction is O((A/h)^2 s/(1-s))
-// ~ 1e-11 at A = 1e-6 h: that is the error floor of this "exact" solution,
-// and every error measured against it is kept well above 1e-9 A.
+// ~ 1e-15 at A = 1e-8 h: that is the error floor of this "exact" solution
+// (with round-off, ~1e-14 of A), and errors judged against it stay above 1e-13 A.
 #pragma once
 #include <cmath>
 #include <numbers>
@@ -18,7 +18,7 @@ namespace wavetank::test {
 
 struct LinearModeProblem {
   static constexpr int n = 8;
-  static constexpr double amp = 1e-6;
+  static constexpr double amp = 1e-8;
   static constexpr double c = 7.0, m = 4.0, s = 0.9, gamma = 0.4;
   struct Mode {
     int p, q;

@@ -1,0 +1,335 @@
+// SUNDIALS adapters. The state is the caller's buffer wrapped by
+// N_VMake_Serial (no copy); y' = [v; a] and the Jacobian of that first-order
+// form is
+//   d(y')/dy = [[0, I], [d a/d x, -C]],  C = diag(gamma / m) on free dofs,
+// given to SPGMR as an exact product (accel_jac_vec) and to the dense solver
+// assembled from the model's sparse accel_jacobian (small grids only: 8 N^2
+// bytes). Every SUNDIALS object has one RAII owner; every return flag goes
+// through check(); library messages are captured by an error handler.
+#include "integrators/sundials_adapters.hpp"
+
+#include <arkode/arkode_arkstep.h>
+#include <arkode/arkode_erkstep.h>
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunlinsol/sunlinsol_spgmr.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace wavetank {
+
+namespace {
+
+struct CtxDel { void operator()(SUNContext c) const { SUNContext_Free(&c); } };
+struct VecDel { void operator()(N_Vector v) const { N_VDestroy(v); } };
+struct LsDel { void operator()(SUNLinearSolver s) const { SUNLinSolFree(s); } };
+struct MatDel { void operator()(SUNMatrix m) const { SUNMatDestroy(m); } };
+using CtxPtr = std::unique_ptr<std::remove_pointer_t<SUNContext>, CtxDel>;
+using VecPtr = std::unique_ptr<std::remove_pointer_t<N_Vector>, VecDel>;
+using LsPtr = std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LsDel>;
+using MatPtr = std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatDel>;
+
+class SundialsIntegrator final : public Integrator<double> {
+ public:
+  explicit SundialsIntegrator(SundialsSpec spec) : spec_(std::move(spec)) {}
+  ~SundialsIntegrator() override { free_mem(); }
+  std::string name() const override { return spec_.name; }
+
+  void init(const Model<double>& model, double* y, double t0, const IntegratorConfig& cfg) override {
+    free_mem();
+    model_ = &model;
+    y_ = y;
+    t_ = t0;
+    cfg_ = cfg;
+    nd_ = model.ndof();
+    stats_ = {};
+    base_ = {};
+    setup_error_.clear();
+    rate_.resize(nd_);
+    for (std::size_t d = 0; d < nd_; ++d) rate_[d] = model.damping_rate(d);
+    SUNContext c = nullptr;
+    if (SUNContext_Create(nullptr, &c) != 0) throw std::runtime_error("SUNContext_Create failed");
+    ctx_.reset(c);
+    yv_.reset(N_VMake_Serial(static_cast<sunindextype>(2 * nd_), y, ctx_.get()));
+    create();
+  }
+
+  Outcome advance_to(double t_out) override {
+    if (!setup_error_.empty()) return {OutcomeStatus::library_error, setup_error_};
+    const long left = cfg_.max_steps - stats_.steps;
+    if (left <= 0)
+      return {OutcomeStatus::step_limit, "step limit of " + std::to_string(cfg_.max_steps) + " reached"};
+    last_msg_.clear();
+    double tret = t_;
+    int flag = 0;
+    // stop exactly at t_out: never step across an event (object, force window)
+    switch (spec_.kind) {
+      case SundialsKind::cvode_adams:
+      case SundialsKind::cvode_bdf:
+        CVodeSetMaxNumSteps(mem_, left);
+        CVodeSetStopTime(mem_, t_out);
+        flag = CVode(mem_, t_out, yv_.get(), &tret, CV_NORMAL);
+        break;
+      case SundialsKind::arkode_erk:
+        ERKStepSetMaxNumSteps(mem_, left);
+        ERKStepSetStopTime(mem_, t_out);
+        flag = ERKStepEvolve(mem_, t_out, yv_.get(), &tret, ARK_NORMAL);
+        break;
+      case SundialsKind::arkode_dirk:
+        ARKStepSetMaxNumSteps(mem_, left);
+        ARKStepSetStopTime(mem_, t_out);
+        flag = ARKStepEvolve(mem_, t_out, yv_.get(), &tret, ARK_NORMAL);
+        break;
+    }
+    t_ = tret;
+    collect();
+    if (flag < 0) return to_outcome(flag);
+    for (std::size_t d = 0; d < 2 * nd_; ++d)
+      if (!std::isfinite(y_[d])) return {OutcomeStatus::non_finite, "state became non-finite"};
+    t_ = t_out;
+    return {};
+  }
+
+  // The caller changed y at t_: restart the method from it (history and
+  // counters are reset by ReInit; the counters are accumulated first).
+  void reset() override {
+    if (!mem_) return;
+    collect();
+    base_ = stats_;
+    int flag = 0;
+    switch (spec_.kind) {
+      case SundialsKind::cvode_adams:
+      case SundialsKind::cvode_bdf: flag = CVodeReInit(mem_, t_, yv_.get()); break;
+      case SundialsKind::arkode_erk: flag = ERKStepReInit(mem_, rhs, t_, yv_.get()); break;
+      case SundialsKind::arkode_dirk: flag = ARKStepReInit(mem_, nullptr, rhs, t_, yv_.get()); break;
+    }
+    if (flag < 0) setup_error_ = "ReInit failed (flag " + std::to_string(flag) + "): " + last_msg_;
+    if (spec_.fixed) set_fixed();
+  }
+  double time() const override { return t_; }
+
+ private:
+  static int rhs(double t, N_Vector y, N_Vector ydot, void* ud) {
+    auto* self = static_cast<SundialsIntegrator*>(ud);
+    self->model_->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+    return 0;
+  }
+  // Jv = [w_v; (d a/d x) w_x - C w_v]
+  static int jtimes(N_Vector w, N_Vector Jw, double, N_Vector y, N_Vector, void* ud, N_Vector) {
+    auto* self = static_cast<SundialsIntegrator*>(ud);
+    const std::size_t nd = self->nd_;
+    const double* wp = N_VGetArrayPointer(w);
+    double* out = N_VGetArrayPointer(Jw);
+    self->model_->accel_jac_vec(N_VGetArrayPointer(y), wp, out + nd);
+    for (std::size_t d = 0; d < nd; ++d) {
+      out[d] = wp[nd + d];
+      out[nd + d] -= self->rate_[d] * wp[nd + d];
+    }
+    return 0;
+  }
+  static int dense_jac(double, N_Vector y, N_Vector, SUNMatrix J, void* ud, N_Vector, N_Vector, N_Vector) {
+    auto* self = static_cast<SundialsIntegrator*>(ud);
+    const auto nd = static_cast<sunindextype>(self->nd_);
+    SUNMatZero(J);
+    self->model_->accel_jacobian(N_VGetArrayPointer(y), self->jx_);
+    for (sunindextype d = 0; d < nd; ++d) {
+      SM_ELEMENT_D(J, d, nd + d) = 1.0;
+      SM_ELEMENT_D(J, nd + d, nd + d) = -self->rate_[d];
+    }
+    for (int c = 0; c < self->jx_.outerSize(); ++c)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(self->jx_, c); it; ++it)
+        SM_ELEMENT_D(J, nd + it.row(), it.col()) += it.value();
+    return 0;
+  }
+  static void on_error(int code, const char* module, const char* function, char* msg, void* ud) {
+    auto* self = static_cast<SundialsIntegrator*>(ud);
+    if (code < 0)  // warnings (code > 0) are not failures
+      self->last_msg_ = std::string(module ? module : "") + "::" + (function ? function : "") + ": " + (msg ? msg : "");
+  }
+
+  void check(int flag, const char* what) {
+    if (flag < 0 && setup_error_.empty())
+      setup_error_ = std::string(what) + " failed (flag " + std::to_string(flag) + "): " + last_msg_;
+  }
+
+  void create() {
+    const auto N = static_cast<sunindextype>(2 * nd_);
+    switch (spec_.kind) {
+      case SundialsKind::cvode_adams:
+      case SundialsKind::cvode_bdf: {
+        mem_ = CVodeCreate(spec_.kind == SundialsKind::cvode_adams ? CV_ADAMS : CV_BDF, ctx_.get());
+        if (!mem_) throw std::runtime_error("CVodeCreate failed");
+        CVodeSetErrHandlerFn(mem_, on_error, this);
+        check(CVodeInit(mem_, rhs, t_, yv_.get()), "CVodeInit");
+        check(CVodeSStolerances(mem_, cfg_.rtol, cfg_.atol), "CVodeSStolerances");
+        check(CVodeSetUserData(mem_, this), "CVodeSetUserData");
+        make_linsol(N);
+        check(CVodeSetLinearSolver(mem_, ls_.get(), A_.get()), "CVodeSetLinearSolver");
+        if (spec_.linsol == SundialsLinSol::dense) check(CVodeSetJacFn(mem_, dense_jac), "CVodeSetJacFn");
+        else check(CVodeSetJacTimes(mem_, nullptr, jtimes), "CVodeSetJacTimes");
+        break;
+      }
+      case SundialsKind::arkode_erk: {
+        mem_ = ERKStepCreate(rhs, t_, yv_.get(), ctx_.get());
+        if (!mem_) throw std::runtime_error("ERKStepCreate failed");
+        ERKStepSetErrHandlerFn(mem_, on_error, this);
+        check(ERKStepSetUserData(mem_, this), "ERKStepSetUserData");
+        check(ERKStepSetTableNum(mem_, static_cast<ARKODE_ERKTableID>(spec_.table)), "ERKStepSetTableNum");
+        check(ERKStepSStolerances(mem_, cfg_.rtol, cfg_.atol), "ERKStepSStolerances");
+        break;
+      }
+      case SundialsKind::arkode_dirk: {
+        mem_ = ARKStepCreate(nullptr, rhs, t_, yv_.get(), ctx_.get());
+        if (!mem_) throw std::runtime_error("ARKStepCreate failed");
+        ARKStepSetErrHandlerFn(mem_, on_error, this);
+        check(ARKStepSetUserData(mem_, this), "ARKStepSetUserData");
+        check(ARKStepSetTableNum(mem_, static_cast<ARKODE_DIRKTableID>(spec_.table), ARKODE_ERK_NONE),
+              "ARKStepSetTableNum");
+        check(ARKStepSStolerances(mem_, cfg_.rtol, cfg_.atol), "ARKStepSStolerances");
+        make_linsol(N);
+        check(ARKStepSetLinearSolver(mem_, ls_.get(), A_.get()), "ARKStepSetLinearSolver");
+        check(ARKStepSetJacTimes(mem_, nullptr, jtimes), "ARKStepSetJacTimes");
+        break;
+      }
+    }
+    if (spec_.fixed) set_fixed();
+  }
+  void set_fixed() {
+    if (spec_.kind == SundialsKind::arkode_erk) check(ERKStepSetFixedStep(mem_, cfg_.dt), "ERKStepSetFixedStep");
+    if (spec_.kind == SundialsKind::arkode_dirk) check(ARKStepSetFixedStep(mem_, cfg_.dt), "ARKStepSetFixedStep");
+  }
+  void make_linsol(sunindextype N) {
+    if (spec_.linsol == SundialsLinSol::dense) {
+      A_.reset(SUNDenseMatrix(N, N, ctx_.get()));
+      ls_.reset(SUNLinSol_Dense(yv_.get(), A_.get(), ctx_.get()));
+    } else {
+      ls_.reset(SUNLinSol_SPGMR(yv_.get(), SUN_PREC_NONE, 0, ctx_.get()));
+    }
+    if (!ls_) throw std::runtime_error("SUNDIALS linear solver creation failed");
+  }
+
+  // counters since the last (Re)Init, added to the accumulated ones
+  void collect() {
+    IntegratorStats s;
+    long nfi = 0;
+    switch (spec_.kind) {
+      case SundialsKind::cvode_adams:
+      case SundialsKind::cvode_bdf: {
+        long lin_rhs = 0;
+        CVodeGetNumSteps(mem_, &s.steps);
+        CVodeGetNumRhsEvals(mem_, &s.rhs_evals);
+        CVodeGetNumLinRhsEvals(mem_, &lin_rhs);
+        s.rhs_evals += lin_rhs;
+        CVodeGetNumJacEvals(mem_, &s.jac_evals);
+        CVodeGetNumJtimesEvals(mem_, &s.jv_evals);
+        CVodeGetNumLinIters(mem_, &s.lin_iters);
+        CVodeGetNumNonlinSolvIters(mem_, &s.nonlin_iters);
+        CVodeGetNumErrTestFails(mem_, &s.rejected);
+        CVodeGetNumNonlinSolvConvFails(mem_, &s.failures);
+        break;
+      }
+      case SundialsKind::arkode_erk:
+        ERKStepGetNumSteps(mem_, &s.steps);
+        ERKStepGetNumRhsEvals(mem_, &s.rhs_evals);
+        ERKStepGetNumErrTestFails(mem_, &s.rejected);
+        break;
+      case SundialsKind::arkode_dirk: {
+        long fe = 0, lin_rhs = 0;
+        ARKStepGetNumSteps(mem_, &s.steps);
+        ARKStepGetNumRhsEvals(mem_, &fe, &nfi);
+        ARKStepGetNumLinRhsEvals(mem_, &lin_rhs);
+        s.rhs_evals = fe + nfi + lin_rhs;
+        ARKStepGetNumJacEvals(mem_, &s.jac_evals);
+        ARKStepGetNumJtimesEvals(mem_, &s.jv_evals);
+        ARKStepGetNumLinIters(mem_, &s.lin_iters);
+        ARKStepGetNumNonlinSolvIters(mem_, &s.nonlin_iters);
+        ARKStepGetNumErrTestFails(mem_, &s.rejected);
+        ARKStepGetNumNonlinSolvConvFails(mem_, &s.failures);
+        break;
+      }
+    }
+    stats_.steps = base_.steps + s.steps;
+    stats_.rhs_evals = base_.rhs_evals + s.rhs_evals;
+    stats_.jac_evals = base_.jac_evals + s.jac_evals;
+    stats_.jv_evals = base_.jv_evals + s.jv_evals;
+    stats_.lin_iters = base_.lin_iters + s.lin_iters;
+    stats_.nonlin_iters = base_.nonlin_iters + s.nonlin_iters;
+    stats_.rejected = base_.rejected + s.rejected;
+    stats_.failures = base_.failures + s.failures;
+  }
+
+  // The one place where SUNDIALS flags become outcomes (CV_* and ARK_* share values).
+  Outcome to_outcome(int flag) const {
+    static_assert(CV_TOO_MUCH_WORK == ARK_TOO_MUCH_WORK && CV_ERR_FAILURE == ARK_ERR_FAILURE &&
+                  CV_CONV_FAILURE == ARK_CONV_FAILURE);
+    const std::string msg = last_msg_.empty() ? "flag " + std::to_string(flag) : last_msg_;
+    switch (flag) {
+      case CV_TOO_MUCH_WORK: return {OutcomeStatus::step_limit, msg};
+      case CV_ERR_FAILURE:
+      case CV_CONV_FAILURE:
+      case CV_LSETUP_FAIL:
+      case CV_LSOLVE_FAIL: return {OutcomeStatus::convergence_failure, msg};
+      default: return {OutcomeStatus::library_error, msg};
+    }
+  }
+
+  void free_mem() {
+    if (!mem_) return;
+    switch (spec_.kind) {
+      case SundialsKind::cvode_adams:
+      case SundialsKind::cvode_bdf: CVodeFree(&mem_); break;
+      case SundialsKind::arkode_erk: ERKStepFree(&mem_); break;
+      case SundialsKind::arkode_dirk: ARKStepFree(&mem_); break;
+    }
+    mem_ = nullptr;
+    ls_.reset();
+    A_.reset();
+    yv_.reset();
+    ctx_.reset();
+  }
+
+  SundialsSpec spec_;
+  const Model<double>* model_ = nullptr;
+  double* y_ = nullptr;
+  double t_ = 0;
+  IntegratorConfig cfg_;
+  std::size_t nd_ = 0;
+  std::vector<double> rate_;
+  Eigen::SparseMatrix<double> jx_;
+  IntegratorStats base_;
+  std::string last_msg_, setup_error_;
+  // declaration order = reverse destruction order: the context outlives the rest
+  CtxPtr ctx_;
+  VecPtr yv_;
+  MatPtr A_;
+  LsPtr ls_;
+  void* mem_ = nullptr;
+};
+
+}  // namespace
+
+std::unique_ptr<Integrator<double>> make_sundials(const SundialsSpec& spec) {
+  return std::make_unique<SundialsIntegrator>(spec);
+}
+
+int arkode_erk_table(const std::string& id) {
+  if (id == "ARKODE_HEUN_EULER_2_1_2") return ARKODE_HEUN_EULER_2_1_2;
+  if (id == "ARKODE_BOGACKI_SHAMPINE_4_2_3") return ARKODE_BOGACKI_SHAMPINE_4_2_3;
+  if (id == "ARKODE_ZONNEVELD_5_3_4") return ARKODE_ZONNEVELD_5_3_4;
+  if (id == "ARKODE_DORMAND_PRINCE_7_4_5") return ARKODE_DORMAND_PRINCE_7_4_5;
+  if (id == "ARKODE_VERNER_8_5_6") return ARKODE_VERNER_8_5_6;
+  if (id == "ARKODE_FEHLBERG_13_7_8") return ARKODE_FEHLBERG_13_7_8;
+  throw std::invalid_argument("unknown ERK table " + id);
+}
+
+int arkode_dirk_table(const std::string& id) {
+  if (id == "ARKODE_SDIRK_5_3_4") return ARKODE_SDIRK_5_3_4;
+  if (id == "ARKODE_SDIRK_2_1_2") return ARKODE_SDIRK_2_1_2;
+  throw std::invalid_argument("unknown DIRK table " + id);
+}
+
+}  // namespace wavetank
