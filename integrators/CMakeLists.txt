@@ -7,3 +7,5 @@ target_sources(wavetank_integrators PRIVATE sundials_adapters.cpp)
 target_link_libraries(wavetank_integrators PRIVATE
   SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
   SUNDIALS::sunlinsolspgmr_shared SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)
+target_sources(wavetank_integrators PRIVATE gsl_adapters.cpp)
+target_link_libraries(wavetank_integrators PRIVATE GSL::gsl)

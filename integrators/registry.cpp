@@ -2,6 +2,7 @@
 #include "integrators/registry.hpp"
 
 #include "integrators/explicit_methods.hpp"
+#include "integrators/gsl_adapters.hpp"
 #include "integrators/implicit_methods.hpp"
 #include "integrators/sundials_adapters.hpp"
 #include "integrators/symplectic_euler.hpp"
@@ -76,6 +77,24 @@ std::vector<IntegratorInfo> build_table() {
                        "ARKODE ARKStep implicit-only ARKODE_SDIRK_5_3_4 (L-stable), Newton + SPGMR, exact J v",
                        {"", SundialsKind::arkode_dirk, SundialsLinSol::spgmr, arkode_dirk_table("ARKODE_SDIRK_5_3_4"),
                         false}));
+  auto gsl = [&](const std::string& n, GslStepper st, int order, bool implicit, bool jac, bool fixed,
+                 const std::string& summary) {
+    const GslSpec spec{"gsl_" + n, st, fixed, jac};
+    t.push_back({"gsl_" + n, order, implicit, !fixed, false, "gsl",
+                 summary + (jac ? "; dense Jacobian: small grids only (<= 2400 unknowns)" : ""),
+                 [spec] { return make_gsl(spec); }, {}});
+  };
+  gsl("rk4", GslStepper::rk4, 4, false, false, true, "GSL odeiv2 classic RK4, fixed step dt");
+  gsl("rkf45", GslStepper::rkf45, 5, false, false, false, "GSL odeiv2 Runge-Kutta-Fehlberg 4(5), adaptive");
+  gsl("rkck", GslStepper::rkck, 5, false, false, false, "GSL odeiv2 Cash-Karp 4(5), adaptive");
+  gsl("rk8pd", GslStepper::rk8pd, 8, false, false, false, "GSL odeiv2 Prince-Dormand 8(9), adaptive");
+  gsl("rk2imp", GslStepper::rk2imp, 2, true, true, false, "GSL odeiv2 implicit Gauss RK2 (midpoint), adaptive");
+  gsl("rk4imp", GslStepper::rk4imp, 4, true, true, false, "GSL odeiv2 implicit Gauss RK4, adaptive");
+  gsl("bsimp", GslStepper::bsimp, 6, true, true, false,
+      "GSL odeiv2 Bader-Deuflhard semi-implicit extrapolation (order = its typical 6), adaptive");
+  gsl("msadams", GslStepper::msadams, 12, true, false, false,
+      "GSL odeiv2 variable-order Adams 1-12 (order = max), functional iteration, adaptive");
+  gsl("msbdf", GslStepper::msbdf, 5, true, true, false, "GSL odeiv2 variable-order BDF 1-5 (order = max), adaptive");
   return t;
 }
 }  // namespace

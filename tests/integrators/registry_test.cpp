@@ -15,39 +15,39 @@ namespace {
 
 using test::scene_from;
 
-// 10 x 10 keeps the dense-Jacobian methods (N = 600) cheap.
+// 8 x 8 keeps the dense-Jacobian methods (N = 384 unknowns) cheap.
 Scene constrained_scene(const std::string& integrator) {
   return scene_from(R"(
 [grid]
-nx = 10
-ny = 10
+nx = 8
+ny = 8
 [boundary]
 kind = "fixed"
 east = "vertical"
 [time]
 dt = 0.2
-t_end = 4.0
+t_end = 1.0
 rtol = 1e-6
 atol = 1e-9
 [[constraint]]
 kind = "fixed"
 shape = "disc"
-center = [6.0, 6.0]
-radius = 1.0
+center = [5.0, 5.0]
+radius = 0.5
 [[constraint]]
 kind = "vertical"
 shape = "rect"
-min = [2.0, 6.0]
-max = [3.0, 8.0]
+min = [1.0, 4.0]
+max = [2.0, 6.0]
 [[disturbance]]
-center = [3.0, 3.0]
-radius = 1.5
+center = [2.0, 2.0]
+radius = 1.0
 amplitude = 0.5
 direction = [0.3, 0.2, 1.0]
 [[object]]
 shape = "sphere"
-radius = 2.0
-path = [[0.0, 4.5, 4.5, 3.0], [4.0, 4.5, 4.5, 0.5]]
+radius = 1.5
+path = [[0.0, 3.5, 3.0, 1.5], [1.0, 3.5, 3.0, 1.0]]
 )",
                     {"time.integrator=\"" + integrator + "\""});
 }
@@ -77,9 +77,9 @@ void check_constraints_hold(const std::string& name) {
   int touching = 0;
   const auto& obj = c.objects().at(0);
   const double t_end = sc.time.t_end, h = m->params().h;
-  for (int j = 0; j < 10; ++j)
-    for (int i = 0; i < 10; ++i) {
-      const int k = j * 10 + i;
+  for (int j = 0; j < 8; ++j)
+    for (int i = 0; i < 8; ++i) {
+      const int k = j * 8 + i;
       if (c.kind(k) == NodeKind::fixed) continue;  // held nodes stay put under objects too
       double zlo, zhi;
       if (!obj.lower_surface(t_end, i * h + double(y[k]), j * h + double(y[n + k]), zlo, zhi)) continue;
@@ -92,7 +92,7 @@ void check_constraints_hold(const std::string& name) {
   EXPECT_GT(rep.stats.steps, 0) << name;
   EXPECT_GT(rep.stats.rhs_evals, 0) << name;
   const auto* info = find_integrator(name);
-  if (info->implicit) {
+  if (info->implicit && info->library != "gsl") {  // GSL exposes no Newton counters
     EXPECT_GT(rep.stats.nonlin_iters, 0) << name;
   }
   for (std::size_t d = 0; d < y.size(); ++d) ASSERT_TRUE(std::isfinite(double(y[d]))) << name;

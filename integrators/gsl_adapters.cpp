@@ -1,0 +1,171 @@
+// GSL odeiv2 adapters: the caller's y is GSL's state array (no copy). The
+// Jacobian of y' = [v; a] is [[0, I], [d a/d x, -C]], C = diag(gamma / m),
+// filled densely from the model's sparse accel_jacobian; d f/d t = 0 because
+// external forces are piecewise constant and switch only on event times,
+// where the driver restarts the integrator.
+#include "integrators/gsl_adapters.hpp"
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_odeiv2.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace wavetank {
+
+namespace {
+
+const gsl_odeiv2_step_type* step_type(GslStepper s) {
+  switch (s) {
+    case GslStepper::rk4: return gsl_odeiv2_step_rk4;
+    case GslStepper::rkf45: return gsl_odeiv2_step_rkf45;
+    case GslStepper::rkck: return gsl_odeiv2_step_rkck;
+    case GslStepper::rk8pd: return gsl_odeiv2_step_rk8pd;
+    case GslStepper::rk2imp: return gsl_odeiv2_step_rk2imp;
+    case GslStepper::rk4imp: return gsl_odeiv2_step_rk4imp;
+    case GslStepper::bsimp: return gsl_odeiv2_step_bsimp;
+    case GslStepper::msadams: return gsl_odeiv2_step_msadams;
+    case GslStepper::msbdf: return gsl_odeiv2_step_msbdf;
+  }
+  return nullptr;
+}
+
+struct DriverDel { void operator()(gsl_odeiv2_driver* d) const { gsl_odeiv2_driver_free(d); } };
+struct StepDel { void operator()(gsl_odeiv2_step* s) const { gsl_odeiv2_step_free(s); } };
+
+class GslIntegrator final : public Integrator<double> {
+ public:
+  explicit GslIntegrator(GslSpec spec) : spec_(std::move(spec)) {}
+  std::string name() const override { return spec_.name; }
+
+  void init(const Model<double>& model, double* y, double t0, const IntegratorConfig& cfg) override {
+    gsl_set_error_handler_off();  // GSL returns codes instead of aborting
+    model_ = &model;
+    y_ = y;
+    t_ = t0;
+    cfg_ = cfg;
+    nd_ = model.ndof();
+    dim_ = 2 * nd_;
+    stats_ = {};
+    base_steps_ = base_rejected_ = 0;
+    setup_error_.clear();
+    driver_.reset();
+    step_.reset();
+    rate_.resize(nd_);
+    for (std::size_t d = 0; d < nd_; ++d) rate_[d] = model.damping_rate(d);
+    if (spec_.needs_jacobian && dim_ > kGslDenseMaxDim) {
+      setup_error_ = spec_.name + " needs a dense " + std::to_string(dim_) + "^2 Jacobian (" +
+                     std::to_string(dim_ * dim_ * 8 / (1 << 20)) + " MiB): small grids only (<= " +
+                     std::to_string(kGslDenseMaxDim) + " unknowns)";
+      return;
+    }
+    sys_ = {func, spec_.needs_jacobian ? jac : nullptr, dim_, this};
+    if (spec_.fixed) {
+      step_.reset(gsl_odeiv2_step_alloc(step_type(spec_.stepper), dim_));
+      gsl_odeiv2_step_set_driver(step_.get(), nullptr);
+      yerr_.assign(dim_, 0.0);
+    } else {
+      driver_.reset(gsl_odeiv2_driver_alloc_y_new(&sys_, step_type(spec_.stepper), cfg.dt, cfg.atol, cfg.rtol));
+    }
+    if (!driver_ && !step_) setup_error_ = "GSL could not allocate the " + spec_.name + " stepper";
+  }
+
+  Outcome advance_to(double t_out) override {
+    if (!setup_error_.empty()) return {OutcomeStatus::library_error, setup_error_};
+    const long left = cfg_.max_steps - stats_.steps;
+    if (left <= 0) return {OutcomeStatus::step_limit, "step limit of " + std::to_string(cfg_.max_steps) + " reached"};
+    int status = GSL_SUCCESS;
+    if (step_) {
+      const double eps = 1e-9 * cfg_.dt;
+      while (t_out - t_ > eps) {
+        if (stats_.steps >= cfg_.max_steps) {
+          status = GSL_EMAXITER;
+          break;
+        }
+        const double h = t_ + cfg_.dt > t_out - eps ? t_out - t_ : cfg_.dt;
+        status = gsl_odeiv2_step_apply(step_.get(), t_, h, y_, yerr_.data(), nullptr, nullptr, &sys_);
+        if (status != GSL_SUCCESS) break;
+        t_ += h;
+        ++stats_.steps;
+      }
+      if (status == GSL_SUCCESS) t_ = t_out;
+    } else {
+      gsl_odeiv2_driver_set_nmax(driver_.get(), static_cast<unsigned long>(left));
+      status = gsl_odeiv2_driver_apply(driver_.get(), &t_, t_out, y_);
+      // evolve counts attempts, failed ones included; steps are the accepted ones
+      stats_.steps = base_steps_ + static_cast<long>(driver_->e->count - driver_->e->failed_steps);
+      stats_.rejected = base_rejected_ + static_cast<long>(driver_->e->failed_steps);
+    }
+    if (status != GSL_SUCCESS) return to_outcome(status);
+    for (std::size_t d = 0; d < dim_; ++d)
+      if (!std::isfinite(y_[d])) return {OutcomeStatus::non_finite, "state became non-finite"};
+    return {};
+  }
+
+  // y changed: multistep history and FSAL values are stale
+  void reset() override {
+    if (driver_) {
+      base_steps_ = stats_.steps;
+      base_rejected_ = stats_.rejected;
+      gsl_odeiv2_driver_reset(driver_.get());
+    }
+    if (step_) gsl_odeiv2_step_reset(step_.get());
+  }
+  double time() const override { return t_; }
+
+ private:
+  static int func(double t, const double y[], double dydt[], void* p) {
+    auto* self = static_cast<GslIntegrator*>(p);
+    self->model_->rhs(t, y, dydt);
+    ++self->stats_.rhs_evals;
+    return GSL_SUCCESS;
+  }
+  static int jac(double, const double y[], double* dfdy, double dfdt[], void* p) {
+    auto* self = static_cast<GslIntegrator*>(p);
+    const std::size_t nd = self->nd_, N = self->dim_;
+    std::fill(dfdy, dfdy + N * N, 0.0);
+    std::fill(dfdt, dfdt + N, 0.0);
+    self->model_->accel_jacobian(y, self->jx_);
+    for (std::size_t d = 0; d < nd; ++d) {
+      dfdy[d * N + nd + d] = 1.0;                      // d x' / d v
+      dfdy[(nd + d) * N + nd + d] = -self->rate_[d];   // d a / d v
+    }
+    for (int c = 0; c < self->jx_.outerSize(); ++c)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(self->jx_, c); it; ++it)
+        dfdy[(nd + static_cast<std::size_t>(it.row())) * N + static_cast<std::size_t>(it.col())] += it.value();
+    ++self->stats_.jac_evals;
+    return GSL_SUCCESS;
+  }
+  // The one place where GSL status codes become outcomes.
+  Outcome to_outcome(int status) const {
+    const std::string msg = spec_.name + ": " + gsl_strerror(status) + " (GSL status " + std::to_string(status) +
+                            ") at t = " + std::to_string(t_);
+    switch (status) {
+      case GSL_EMAXITER: return {OutcomeStatus::step_limit, msg};
+      case GSL_ENOPROG:
+      case GSL_FAILURE: return {OutcomeStatus::convergence_failure, msg};
+      case GSL_EBADFUNC: return {OutcomeStatus::non_finite, msg};
+      default: return {OutcomeStatus::library_error, msg};
+    }
+  }
+
+  GslSpec spec_;
+  const Model<double>* model_ = nullptr;
+  double* y_ = nullptr;
+  double t_ = 0;
+  IntegratorConfig cfg_;
+  std::size_t nd_ = 0, dim_ = 0;
+  std::vector<double> rate_, yerr_;
+  Eigen::SparseMatrix<double> jx_;
+  gsl_odeiv2_system sys_{};
+  std::unique_ptr<gsl_odeiv2_driver, DriverDel> driver_;
+  std::unique_ptr<gsl_odeiv2_step, StepDel> step_;
+  long base_steps_ = 0, base_rejected_ = 0;
+  std::string setup_error_;
+};
+
+}  // namespace
+
+std::unique_ptr<Integrator<double>> make_gsl(const GslSpec& spec) { return std::make_unique<GslIntegrator>(spec); }
+
+}  // namespace wavetank

@@ -1,0 +1,28 @@
+// GSL 2.7 odeiv2 adapters (double only). Adaptive steppers run through
+// gsl_odeiv2_driver (standard error control on y with atol/rtol); gsl_rk4 is
+// fixed-step (gsl_odeiv2_step_apply with dt). Steppers that need a Jacobian
+// (rk2imp, rk4imp, bsimp, msbdf) get the model's, as a DENSE row-major
+// (2 ndof)^2 matrix: small grids only (refused above 2400 unknowns).
+#pragma once
+#include <memory>
+#include <string>
+
+#include "integrators/integrator.hpp"
+
+namespace wavetank {
+
+enum class GslStepper { rk4, rkf45, rkck, rk8pd, rk2imp, rk4imp, bsimp, msadams, msbdf };
+
+struct GslSpec {
+  std::string name;
+  GslStepper stepper = GslStepper::rk8pd;
+  bool fixed = false;
+  bool needs_jacobian = false;
+};
+
+std::unique_ptr<Integrator<double>> make_gsl(const GslSpec& spec);
+
+// the largest first-order system a dense-Jacobian GSL stepper accepts
+constexpr std::size_t kGslDenseMaxDim = 2400;
+
+}  // namespace wavetank
