@@ -66,6 +66,7 @@ class GslIntegrator final : public Integrator<double> {
       yerr_.assign(dim_, 0.0);
     } else {
       driver_.reset(gsl_odeiv2_driver_alloc_y_new(&sys_, step_type(spec_.stepper), cfg.dt, cfg.atol, cfg.rtol));
+      h_ = cfg.dt;
     }
     if (!driver_ && !step_) setup_error_ = "GSL could not allocate the " + spec_.name + " stepper";
   }
@@ -90,10 +91,22 @@ class GslIntegrator final : public Integrator<double> {
       }
       if (status == GSL_SUCCESS) t_ = t_out;
     } else {
-      gsl_odeiv2_driver_set_nmax(driver_.get(), static_cast<unsigned long>(left));
-      status = gsl_odeiv2_driver_apply(driver_.get(), &t_, t_out, y_);
-      // evolve counts attempts, failed ones included; steps are the accepted ones
-      stats_.steps = base_steps_ + static_cast<long>(driver_->e->count - driver_->e->failed_steps);
+      // the driver's own objects, stepped here so that the step limit is
+      // exact over the whole run (the driver's nmax counts differently)
+      gsl_odeiv2_evolve* e = driver_->e;
+      while (t_ < t_out) {
+        if (stats_.steps >= cfg_.max_steps) {
+          status = GSL_EMAXITER;
+          break;
+        }
+        status = gsl_odeiv2_evolve_apply(e, driver_->c, driver_->s, &sys_, &t_, t_out, &h_, y_);
+        stats_.steps = base_steps_ + static_cast<long>(e->count - e->failed_steps);
+        if (status != GSL_SUCCESS) break;
+        if (std::abs(h_) < 1e-14 * std::max(1.0, std::abs(t_))) {
+          status = GSL_ENOPROG;
+          break;
+        }
+      }
       stats_.rejected = base_rejected_ + static_cast<long>(driver_->e->failed_steps);
     }
     if (status != GSL_SUCCESS) return to_outcome(status);
@@ -161,6 +174,7 @@ class GslIntegrator final : public Integrator<double> {
   std::unique_ptr<gsl_odeiv2_driver, DriverDel> driver_;
   std::unique_ptr<gsl_odeiv2_step, StepDel> step_;
   long base_steps_ = 0, base_rejected_ = 0;
+  double h_ = 0;  // current adaptive step (kept across calls and resets)
   std::string setup_error_;
 };
 

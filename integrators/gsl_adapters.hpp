@@ -1,5 +1,6 @@
-// GSL 2.7 odeiv2 adapters (double only). Adaptive steppers run through
-// gsl_odeiv2_driver (standard error control on y with atol/rtol); gsl_rk4 is
+// GSL 2.7 odeiv2 adapters (double only). Adaptive steppers use the objects of a
+// gsl_odeiv2_driver (standard control on y with atol/rtol), stepped by
+// gsl_odeiv2_evolve_apply so that the run-wide step limit is exact; gsl_rk4 is
 // fixed-step (gsl_odeiv2_step_apply with dt). Steppers that need a Jacobian
 // (rk2imp, rk4imp, bsimp, msbdf) get the model's, as a DENSE row-major
 // (2 ndof)^2 matrix: small grids only (refused above 2400 unknowns).
