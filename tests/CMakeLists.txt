@@ -23,4 +23,5 @@ add_test(NAME cli.simulate_paper COMMAND ${CMAKE_COMMAND}
 wavetank_test(integrators_test
   integrators/convergence_test.cpp
   integrators/conservation_test.cpp
-  integrators/registry_test.cpp)
+  integrators/registry_test.cpp
+  integrators/cross_library_test.cpp)
