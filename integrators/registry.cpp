@@ -65,7 +65,7 @@ std::vector<IntegratorInfo> build_table() {
                "CVODE BDF, variable order 1-5 (order = max); Newton + matrix-free SPGMR, exact J v",
                {"", SundialsKind::cvode_bdf, SundialsLinSol::spgmr, -1, false}),
       sundials("cvode_bdf_dense", 5, true, true,
-               "CVODE BDF 1-5, Newton + dense LU of the exact Jacobian: small grids only (8 (6n)^2 bytes)",
+               "CVODE BDF 1-5, Newton + dense LU of the exact Jacobian: small grids only (<= 2400 unknowns)",
                {"", SundialsKind::cvode_bdf, SundialsLinSol::dense, -1, false}),
   };
   add_erk(t, "heun_euler", 2, "ARKODE_HEUN_EULER_2_1_2");

@@ -33,6 +33,9 @@ using VecPtr = std::unique_ptr<std::remove_pointer_t<N_Vector>, VecDel>;
 using LsPtr = std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LsDel>;
 using MatPtr = std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatDel>;
 
+// dense direct solves are for small grids: (2 ndof)^2 doubles and an O(N^3) LU
+constexpr std::size_t kDenseMaxDim = 2400;
+
 class SundialsIntegrator final : public Integrator<double> {
  public:
   explicit SundialsIntegrator(SundialsSpec spec) : spec_(std::move(spec)) {}
@@ -55,6 +58,12 @@ class SundialsIntegrator final : public Integrator<double> {
     if (SUNContext_Create(nullptr, &c) != 0) throw std::runtime_error("SUNContext_Create failed");
     ctx_.reset(c);
     yv_.reset(N_VMake_Serial(static_cast<sunindextype>(2 * nd_), y, ctx_.get()));
+    if (spec_.linsol == SundialsLinSol::dense && 2 * nd_ > kDenseMaxDim) {
+      setup_error_ = spec_.name + " needs a dense " + std::to_string(2 * nd_) + "^2 matrix (" +
+                     std::to_string(4 * nd_ * nd_ * 8 / (1 << 20)) + " MiB): small grids only (<= " +
+                     std::to_string(kDenseMaxDim) + " unknowns)";
+      return;
+    }
     create();
   }
 

@@ -139,6 +139,32 @@ TEST(Registry, NamesAreUniqueAndPropertiesConsistent) {
   EXPECT_THROW(make_integrator<double>("no_such_method"), std::invalid_argument);
 }
 
+TEST(Failure, DenseJacobianOnALargeGridIsRefusedAsAnOutcome) {
+  // 30 x 30 full model: 5400 unknowns > 2400, a 222 MiB dense matrix
+  for (const char* name : {"cvode_bdf_dense", "gsl_msbdf", "gsl_bsimp"}) {
+    auto sc = constrained_scene(name);
+    sc.params.nx = sc.params.ny = 30;
+    sc.objects.clear();
+    sc.constraints.clear();
+    auto m = make_model<double>(sc);
+    auto integ = make_integrator<double>(name);
+    const auto rep = run_scene(sc, *m, *integ, integrator_config(sc), nullptr);
+    EXPECT_EQ(rep.status, RunStatus::failed) << name;
+    EXPECT_NE(rep.message.find("small grids only"), std::string::npos) << rep.message;
+  }
+}
+
+TEST(Failure, LibraryMessageIsCapturedIntoTheOutcome) {
+  auto sc = constrained_scene("cvode_bdf");
+  auto m = make_model<double>(sc);
+  auto integ = make_integrator<double>("cvode_bdf");
+  auto cfg = integrator_config(sc);
+  cfg.max_steps = 5;
+  const auto rep = run_scene(sc, *m, *integ, cfg, nullptr);
+  EXPECT_EQ(rep.status, RunStatus::failed);
+  EXPECT_NE(rep.message.find("CVODE"), std::string::npos) << rep.message;  // the handler's module::function: text
+}
+
 TEST(Failure, UnstableStepIsReportedAsUnstable) {
   // forward Euler amplifies every undamped mode by |1 + i omega dt| > 1 per
   // step; at dt = 1.0 the fast in-plane modes blow up within a few hundred steps
