@@ -1,6 +1,10 @@
 // The registry: every integrator the testbed knows, in one table.
 #include "integrators/registry.hpp"
 
+#include "integrators/explicit_methods.hpp"
+#include "integrators/gsl_adapters.hpp"
+#include "integrators/implicit_methods.hpp"
+#include "integrators/sundials_adapters.hpp"
 #include "integrators/symplectic_euler.hpp"
 
 namespace wavetank {
@@ -25,13 +29,78 @@ IntegratorInfo own(std::string name, int order, bool implicit, bool symplectic, 
   if (with_float) info.make_float = [] { return std::unique_ptr<Integrator<float>>(new M<float>()); };
   return info;
 }
+IntegratorInfo sundials(std::string name, int order, bool implicit, bool adaptive, std::string summary,
+                        SundialsSpec spec) {
+  spec.name = name;
+  return {std::move(name), order, implicit, adaptive, false, "sundials", std::move(summary),
+          [spec] { return make_sundials(spec); }, {}};
+}
+
+// ERKStep with a named table: adaptive (embedded pair) and fixed-step variants
+void add_erk(std::vector<IntegratorInfo>& t, const std::string& name, int order, const std::string& table) {
+  const int id = arkode_erk_table(table);
+  t.push_back(sundials("arkode_erk_" + name, order, false, true, "ARKODE ERKStep " + table + ", error-controlled",
+                       {"", SundialsKind::arkode_erk, SundialsLinSol::spgmr, id, false}));
+  t.push_back(sundials("arkode_erk_" + name + "_fixed", order, false, false,
+                       "ARKODE ERKStep " + table + ", fixed step dt (no error control)",
+                       {"", SundialsKind::arkode_erk, SundialsLinSol::spgmr, id, true}));
+}
+
+std::vector<IntegratorInfo> build_table() {
+  std::vector<IntegratorInfo> t = {
+      own<ForwardEuler>("forward_euler", 1, false, false, "explicit Euler on y = [x; v]: y += dt f(y)"),
+      own<SymplecticEuler>("symplectic_euler", 1, false, true,
+                           "the paper's step: v += a dt, then x += v dt (kick-drift)"),
+      own<VelocityVerlet>("velocity_verlet", 2, false, true,
+                          "kick-drift-kick; damping split off exactly (Strang), so 2nd order with gamma > 0"),
+      own<RungeKutta4>("rk4", 4, false, false, "classic 4-stage Runge-Kutta on y = [x; v]"),
+      own<BackwardEuler>("backward_euler", 1, true, false,
+                         "Newton on v1 with sparse LDLT of M + dt gamma - dt^2 K (Eigen, pattern analysed once)"),
+      own<ImplicitMidpoint>("implicit_midpoint", 2, true, true,
+                            "Newton on the midpoint velocity, sparse LDLT of M + dt/2 gamma - dt^2/4 K (Eigen)"),
+      sundials("cvode_adams", 12, true, true,
+               "CVODE Adams-Moulton, variable order 1-12 (order = max); Newton + matrix-free SPGMR, exact J v",
+               {"", SundialsKind::cvode_adams, SundialsLinSol::spgmr, -1, false}),
+      sundials("cvode_bdf", 5, true, true,
+               "CVODE BDF, variable order 1-5 (order = max); Newton + matrix-free SPGMR, exact J v",
+               {"", SundialsKind::cvode_bdf, SundialsLinSol::spgmr, -1, false}),
+      sundials("cvode_bdf_dense", 5, true, true,
+               "CVODE BDF 1-5, Newton + dense LU of the exact Jacobian: small grids only (<= 2400 unknowns)",
+               {"", SundialsKind::cvode_bdf, SundialsLinSol::dense, -1, false}),
+  };
+  add_erk(t, "heun_euler", 2, "ARKODE_HEUN_EULER_2_1_2");
+  add_erk(t, "bogacki_shampine", 3, "ARKODE_BOGACKI_SHAMPINE_4_2_3");
+  add_erk(t, "zonneveld", 4, "ARKODE_ZONNEVELD_5_3_4");
+  add_erk(t, "dormand_prince", 5, "ARKODE_DORMAND_PRINCE_7_4_5");
+  add_erk(t, "fehlberg", 8, "ARKODE_FEHLBERG_13_7_8");
+  t.push_back(sundials("arkode_dirk_sdirk534", 4, true, true,
+                       "ARKODE ARKStep implicit-only ARKODE_SDIRK_5_3_4 (L-stable), Newton + SPGMR, exact J v",
+                       {"", SundialsKind::arkode_dirk, SundialsLinSol::spgmr, arkode_dirk_table("ARKODE_SDIRK_5_3_4"),
+                        false}));
+  auto gsl = [&](const std::string& n, GslStepper st, int order, bool implicit, bool jac, bool fixed,
+                 const std::string& summary) {
+    const GslSpec spec{"gsl_" + n, st, fixed, jac};
+    t.push_back({"gsl_" + n, order, implicit, !fixed, false, "gsl",
+                 summary + (jac ? "; dense Jacobian: small grids only (<= 2400 unknowns)" : ""),
+                 [spec] { return make_gsl(spec); }, {}});
+  };
+  gsl("rk4", GslStepper::rk4, 4, false, false, true, "GSL odeiv2 classic RK4, fixed step dt");
+  gsl("rkf45", GslStepper::rkf45, 5, false, false, false, "GSL odeiv2 Runge-Kutta-Fehlberg 4(5), adaptive");
+  gsl("rkck", GslStepper::rkck, 5, false, false, false, "GSL odeiv2 Cash-Karp 4(5), adaptive");
+  gsl("rk8pd", GslStepper::rk8pd, 8, false, false, false, "GSL odeiv2 Prince-Dormand 8(9), adaptive");
+  gsl("rk2imp", GslStepper::rk2imp, 2, true, true, false, "GSL odeiv2 implicit Gauss RK2 (midpoint), adaptive");
+  gsl("rk4imp", GslStepper::rk4imp, 4, true, true, false, "GSL odeiv2 implicit Gauss RK4, adaptive");
+  gsl("bsimp", GslStepper::bsimp, 6, true, true, false,
+      "GSL odeiv2 Bader-Deuflhard semi-implicit extrapolation (order = its typical 6), adaptive");
+  gsl("msadams", GslStepper::msadams, 12, true, false, false,
+      "GSL odeiv2 variable-order Adams 1-12 (order = max), functional iteration, adaptive");
+  gsl("msbdf", GslStepper::msbdf, 5, true, true, false, "GSL odeiv2 variable-order BDF 1-5 (order = max), adaptive");
+  return t;
+}
 }  // namespace
 
 const std::vector<IntegratorInfo>& integrator_registry() {
-  static const std::vector<IntegratorInfo> table = {
-      own<SymplecticEuler>("symplectic_euler", 1, false, true,
-                           "the paper's step: v += a dt, then x += v dt (kick-drift)"),
-  };
+  static const std::vector<IntegratorInfo> table = build_table();
   return table;
 }
 

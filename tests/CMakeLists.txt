@@ -37,3 +37,9 @@ add_test(NAME cli.reference_compare COMMAND ${CMAKE_COMMAND}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/reference.cmake)
 # Theory the experiments compare with, checked against the model.
 wavetank_test(experiments_test experiments/lattice_theory_test.cpp)
+# Integrators: orders, tolerances, conservation, constraints, failures, agreement.
+wavetank_test(integrators_test
+  integrators/convergence_test.cpp
+  integrators/conservation_test.cpp
+  integrators/registry_test.cpp
+  integrators/cross_library_test.cpp)
