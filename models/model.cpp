@@ -36,7 +36,7 @@ bool Model<T>::is_free(std::size_t d) const {
 template <class T>
 double Model<T>::damping_rate(std::size_t d) const {
   if (!is_free(d)) return 0.0;
-  return params_.gamma / node_mass(static_cast<int>(d % nodes()));
+  return params_.gamma / params_.m;  // half-cell nodes carry half mass AND half damping
 }
 
 template <class T>
@@ -75,7 +75,10 @@ void Model<T>::accel(double t, const T* x, const T* v, T* a) const {
     for (int c = 0; c < nc; ++c)
       for (std::size_t k = 0; k < n; ++k) {
         const std::size_t d = c * n + k;
-        a[d] = (a[d] - gamma * v[d]) / static_cast<T>(node_mass(static_cast<int>(k)));
+        // a half-cell edge node is half a node of the mirrored lattice: half
+        // its mass and half its damping, so the rate gamma/m stays uniform
+        const int kk = static_cast<int>(k);
+        a[d] = (a[d] - static_cast<T>(params_.gamma * mass_factor(kk)) * v[d]) / static_cast<T>(node_mass(kk));
       }
   }
   for (int k : constraints_.fixed_nodes())

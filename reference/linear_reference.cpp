@@ -197,9 +197,6 @@ LinearReference::LinearReference(const Scene& sc, ReferenceKind kind, const Wate
     case ReferenceKind::ocean: break;
   }
   info_["damping_rate"] = g_;
-  if (g_ > 0 && has_half_cell(p))
-    info_["damping_note"] = "uniform rate gamma/m on every node (mirror-consistent); the spring model's half-mass "
-                            "edge nodes use gamma/(m f)";
   // disturbances -> mode space, grouped by time
   const Forcing forcing(p, sc);
   const std::size_t n = static_cast<std::size_t>(p.nodes());

@@ -9,9 +9,8 @@
 //             transform (c0 = h sqrt(3 c (1-s)/m) with diagonals);
 //   water     linear gravity-capillary waves, omega^2 = (g k + sigma/rho k^3)
 //             tanh(k d), in metres and seconds through WaterMapping, no damping.
-// Damping: rate g = gamma/m on every node. On half-cell edges this is the
-// mirror-consistent choice (the image lattice has uniform gamma/m); the
-// spring model's half-mass edge nodes instead get gamma/(m/2) (see report).
+// Damping: rate g = gamma/m on every node, as in the model, whose half-cell
+// edge nodes carry half mass and half damping (the mirror-consistent choice).
 // Initial heights/velocities come from the scene's position/velocity
 // disturbances (Gaussian tables of models/forcing.hpp, z component); later
 // disturbances are superposed from their own times.

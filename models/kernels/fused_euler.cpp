@@ -26,7 +26,7 @@ struct FusedImpl final : FusedSymplecticEuler<T>::Impl {
   Sweep<T, NC, INV, PAPER> sw;
   std::size_t n;
   T gamma, inv_m;
-  AlignedVector<T> mass;            // per node, only with half-cell edges (then a = (...) / m_k)
+  AlignedVector<T> mass, damp;      // per node, only with half-cell edges (then a = (f - g_k v) / m_k)
   std::vector<int> row_ptr, col;    // held nodes per row (CSR)
   std::vector<unsigned char> kind;  // 1 vertical-only, 2 fixed
   std::vector<Work<T, NC>> works;
@@ -38,7 +38,11 @@ struct FusedImpl final : FusedSymplecticEuler<T>::Impl {
     inv_m = static_cast<T>(1.0 / p.m);
     if (has_half_cell(p)) {
       mass.resize(n);
-      for (std::size_t k = 0; k < n; ++k) mass[k] = static_cast<T>(m.node_mass(static_cast<int>(k)));
+      damp.resize(n);
+      for (std::size_t k = 0; k < n; ++k) {
+        mass[k] = static_cast<T>(m.node_mass(static_cast<int>(k)));
+        damp[k] = static_cast<T>(p.gamma * m.mass_factor(static_cast<int>(k)));  // as Model::accel
+      }
     }
     row_ptr.assign(1, 0);
     for (int j = 0; j < p.ny; ++j) {
@@ -69,9 +73,10 @@ struct FusedImpl final : FusedSymplecticEuler<T>::Impl {
         }
       } else {
         const T* __restrict mr = mass.data() + off;
+        const T* __restrict gr = damp.data() + off;
 #pragma omp simd
         for (int i = 0; i < nx; ++i) {
-          const T a = (fr[i] - g * vr[i]) / mr[i];
+          const T a = (fr[i] - gr[i] * vr[i]) / mr[i];
           const T vn = vr[i] + a * dt;
           vr[i] = vn;
           xr[i] = xr[i] + vn * dt;

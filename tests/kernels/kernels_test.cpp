@@ -152,7 +152,8 @@ void reference_steps(const M& m, T* x, T* v, double dt, int nsteps) {
     const T gamma = static_cast<T>(m.params().gamma);
     for (std::size_t d = 0; d < nd; ++d) {
       const int k = static_cast<int>(d % m.nodes());
-      a[d] = has_half_cell(m.params()) ? (a[d] - gamma * v[d]) / static_cast<T>(m.node_mass(k))
+      a[d] = has_half_cell(m.params()) ? (a[d] - static_cast<T>(m.params().gamma * m.mass_factor(k)) * v[d]) /
+                                             static_cast<T>(m.node_mass(k))
                                        : (a[d] - gamma * v[d]) * static_cast<T>(1.0 / m.params().m);
       if (!m.is_free(d)) a[d] = T(0);
     }

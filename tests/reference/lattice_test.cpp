@@ -116,10 +116,9 @@ TEST(LatticeReference, MatchesSmallStepRK4OfTheModelOperator) {
     std::vector<double> x, v;
     test::initial_state(model, x, v);
     const int n = static_cast<int>(model.ndof());
-    // damping rate gamma/m on free nodes: the reference's mirror-consistent
-    // convention (equal to the model's except on half-cell edge nodes)
+    // the model's own damping rate (gamma/m on free nodes, half-cell edges included)
     Eigen::VectorXd g(n);
-    for (int k = 0; k < n; ++k) g[k] = model.is_free(k) ? cs.gamma / sc.params.m : 0.0;
+    for (int k = 0; k < n; ++k) g[k] = model.damping_rate(static_cast<std::size_t>(k));
     Eigen::VectorXd X = Eigen::Map<Eigen::VectorXd>(x.data(), n), V = Eigen::Map<Eigen::VectorXd>(v.data(), n);
     LinearReference ref(sc, ReferenceKind::lattice);
     std::vector<double> z(n), vz(n);
