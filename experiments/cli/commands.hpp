@@ -3,6 +3,7 @@
 // written with its status), 1 other errors.
 #pragma once
 #include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,10 @@ namespace wavetank {
 // Loads and validates a scene (integrator name and precision included); on
 // error prints "wavetank: scene error: KEY: problem" and returns false.
 bool load_checked(const std::string& path, const std::vector<std::string>& overrides, Scene& out);
+// Runs a command body and maps what it throws to the exit statuses above:
+// SceneError -> "wavetank: scene error: KEY: ..." and 2; any other exception
+// -> "wavetank: error: ..." and 1.
+int run_guarded(const std::function<int()>& body);
 
 struct SimulateArgs {
   std::string scene;

@@ -21,7 +21,7 @@ int cmd_reference(const ReferenceArgs& a) {
     std::cerr << "wavetank: --kind: '" << a.kind << "' is not one of: lattice, scheme, membrane, water, ocean\n";
     return 2;
   }
-  try {
+  return run_guarded([&] {
     // build (and validate) the reference before anything is written
     std::unique_ptr<LinearReference> lin;
     std::unique_ptr<OceanSurface> ocean;
@@ -68,13 +68,7 @@ int cmd_reference(const ReferenceArgs& a) {
       std::cerr << "[reference] " << sc.name << ": " << a.kind << " via " << info.value("route", "?") << " -> "
                 << a.out << "\n";
     return 0;
-  } catch (const SceneError& e) {
-    std::cerr << "wavetank: scene error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "wavetank: error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }
 
 }  // namespace wavetank

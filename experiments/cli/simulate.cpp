@@ -89,7 +89,7 @@ bool load_checked(const std::string& path, const std::vector<std::string>& ov, S
       throw SceneError("model.precision", "integrator '" + info->name + "' runs in double precision only");
     return true;
   } catch (const SceneError& e) {
-    std::cerr << "wavetank: scene error: " << e.what() << "\n";
+    std::cerr << "wavetank: scene error: " << e.what() << "\n";  // as run_guarded, but the caller decides
     return false;
   }
 }
@@ -101,8 +101,13 @@ int cmd_simulate(const SimulateArgs& a) {
     std::cerr << "wavetank: --out DIR is required\n";
     return 2;
   }
+  return run_guarded(
+      [&] { return sc.precision == Precision::float32 ? simulate_as<float>(sc, a) : simulate_as<double>(sc, a); });
+}
+
+int run_guarded(const std::function<int()>& body) {
   try {
-    return sc.precision == Precision::float32 ? simulate_as<float>(sc, a) : simulate_as<double>(sc, a);
+    return body();
   } catch (const SceneError& e) {
     std::cerr << "wavetank: scene error: " << e.what() << "\n";
     return 2;
