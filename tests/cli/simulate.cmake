@@ -41,3 +41,13 @@ string(FIND "${csv}" "inf" infpos)
 if(NOT nanpos EQUAL -1 OR NOT infpos EQUAL -1)
   message(FATAL_ERROR "series.csv of the unstable run has non-finite numbers")
 endif()
+# Reproducible: the same scene and build give byte-identical numbers.
+execute_process(COMMAND ${CLI} simulate ${SCENE} --set time.t_end=8.0 --set record.snapshots=[0.0,8.0] --out "${WORK}/again"
+  RESULT_VARIABLE rc ERROR_QUIET)
+foreach(f series.csv snapshots.csv heights.npy positions.npy)
+  file(SHA256 "${WORK}/ok/${f}" h1)
+  file(SHA256 "${WORK}/again/${f}" h2)
+  if(NOT h1 STREQUAL h2)
+    message(FATAL_ERROR "${f} differs between two identical runs")
+  endif()
+endforeach()
