@@ -30,6 +30,7 @@ struct SimulateArgs {
 int cmd_simulate(const SimulateArgs& a);
 int cmd_validate(const std::string& scene, const std::vector<std::string>& set);
 int cmd_integrators(bool json);
+int cmd_mesh(const std::string& result, long snapshot, const std::string& out, bool ascii);
 
 struct ReferenceArgs {
   std::string scene;

@@ -53,6 +53,15 @@ int main(int argc, char** argv) {
   c->add_option("result_b", cb, "result directory B (the reference)")->required();
   c->add_option("--out", cout_csv, "also write the table as CSV");
 
+  std::string mresult, mout;
+  long msnap = 0;
+  bool mascii = false;
+  auto* me = app.add_subcommand("mesh", "export a snapshot of a result directory as a PLY triangle mesh");
+  me->add_option("result", mresult, "result directory (with positions.npy)")->required();
+  me->add_option("--snapshot", msnap, "snapshot index (see snapshots.csv)");
+  me->add_option("--out", mout, "PLY file")->required();
+  me->add_flag("--ascii", mascii, "ASCII PLY (default binary little-endian)");
+
   bool ijson = false;
   auto* il = app.add_subcommand("integrators", "list the registered integrators");
   il->add_flag("--json", ijson, "machine-readable");
@@ -79,6 +88,7 @@ int main(int argc, char** argv) {
   if (s->parsed()) return cmd_simulate(sim);
   if (v->parsed()) return cmd_validate(vscene, vset);
   if (il->parsed()) return cmd_integrators(ijson);
+  if (me->parsed()) return cmd_mesh(mresult, msnap, mout, mascii);
   if (vw->parsed()) return cmd_view(view);
   if (r->parsed()) return cmd_reference(ref);
   if (c->parsed()) return cmd_compare(ca, cb, cout_csv);
