@@ -23,6 +23,7 @@ EXPERIMENTS = [
     "superposition",
     "dispersion",
     "stability",
+    "work_precision",
     "surface_lod",
 ]
 

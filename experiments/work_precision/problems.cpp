@@ -1,0 +1,166 @@
+// Scenes and references of the work-precision problems (problems.hpp).
+#include "experiments/work_precision/problems.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "integrators/registry.hpp"
+#include "integrators/run.hpp"
+#include "models/scene_io.hpp"
+
+namespace wavetank::wp {
+
+namespace {
+
+std::string num(double v) {
+  std::ostringstream o;
+  o.precision(17);
+  o << v;
+  std::string s = o.str();
+  if (s.find_first_of(".e") == std::string::npos) s += ".0";
+  return s;
+}
+
+// [grid] [model] [time] [record] shared by all three scenes
+std::string common_toml(const Sizes& s, double sv) {
+  std::ostringstream t;
+  t << "[grid]\nnx = " << s.n << "\nny = " << s.n << "\nh = 1.0\ndiagonals = true\n"
+    << "[model]\nm = 4.0\nc = 7.0\ngamma = 0.05\ns = " << num(sv) << "\n"
+    << "[time]\ndt = 0.4\nt_end = " << num(s.t_end) << "\n"
+    << "[record]\npositions = false\nseries_dt = " << num(s.t_end / s.snapshots) << "\nsnapshots = [";
+  for (int k = 1; k <= s.snapshots; ++k) t << (k > 1 ? ", " : "") << num(k * s.t_end / s.snapshots);
+  t << "]\n";
+  return t.str();
+}
+
+struct SnapSink : ResultSink {
+  std::size_t n = 0;
+  std::vector<std::vector<double>> z;
+  void series(const SeriesRow&) override {}
+  void snapshot(double, long, const double* h, const double*, const double*) override { z.emplace_back(h, h + n); }
+};
+
+}  // namespace
+
+Scene lattice_scene(const Sizes& s, double amplitude) {
+  const double c = 0.5 * s.n;
+  std::string toml = "name = \"wp_lattice\"\n" + common_toml(s, 0.8) + "[boundary]\nkind = \"periodic\"\n" +
+                     "[[disturbance]]\nkind = \"velocity\"\ncenter = [" + num(c) + ", " + num(c) +
+                     "]\nradius = 2.0\namplitude = " + num(amplitude) + "\n";
+  return parse_scene(toml, "wp_lattice");
+}
+
+Scene paper_scene(const Sizes& s) {
+  const double c = 0.5 * (s.n - 1);
+  std::string toml = "name = \"wp_paper\"\n" + common_toml(s, 1.0) + "[boundary]\nkind = \"fixed\"\n" +
+                     "[[disturbance]]\nkind = \"velocity\"\ncenter = [" + num(c) + ", " + num(c) +
+                     "]\nradius = 2.0\namplitude = 1.0\n";
+  return parse_scene(toml, "wp_paper");
+}
+
+Scene obstacle_scene(const Sizes& s) {
+  const double n = s.n;
+  // island west of centre; sphere (radius 2, dipping 0.5 below the rest
+  // plane) crossing south to north east of centre; a kick north-west.
+  std::string toml = "name = \"wp_obstacles\"\n" + common_toml(s, 1.0) + "[boundary]\nkind = \"vertical\"\n" +
+                     "[[constraint]]\nkind = \"fixed\"\nshape = \"disc\"\ncenter = [" + num(0.3 * n) + ", " +
+                     num(0.5 * n) + "]\nradius = 1.5\n" + "[[object]]\nshape = \"sphere\"\nradius = 2.0\npath = [[0.0, " +
+                     num(0.65 * n) + ", " + num(0.2 * n) + ", 1.5], [" + num(s.t_end) + ", " + num(0.65 * n) + ", " +
+                     num(0.8 * n) + ", 1.5]]\n" + "[[disturbance]]\nkind = \"velocity\"\ncenter = [" + num(0.3 * n) +
+                     ", " + num(0.75 * n) + "]\nradius = 2.0\namplitude = 1.0\n";
+  return parse_scene(toml, "wp_obstacles");
+}
+
+std::vector<std::vector<double>> run_heights(const Scene& sc0, const std::string& integ, double dt, double rtol,
+                                             double atol, std::string* why) {
+  Scene sc = sc0;
+  sc.time.integrator = integ;
+  auto model = make_model<double>(sc);
+  auto in = make_integrator<double>(integ);
+  IntegratorConfig cfg;
+  cfg.dt = dt;
+  cfg.rtol = rtol;
+  cfg.atol = atol;
+  cfg.max_steps = 2'000'000;
+  SnapSink sink;
+  sink.n = model->nodes();
+  const auto rep = run_scene(sc, *model, *in, cfg, &sink);
+  if (rep.status != RunStatus::completed || sink.z.size() != sc.record.snapshots.size()) {
+    if (why) *why = rep.message;
+    return {};
+  }
+  return sink.z;
+}
+
+double rel_l2(const std::vector<double>& a, const std::vector<double>& ref) {
+  double num2 = 0, den2 = 0;
+  for (std::size_t k = 0; k < ref.size(); ++k) {
+    num2 += (a[k] - ref[k]) * (a[k] - ref[k]);
+    den2 += ref[k] * ref[k];
+  }
+  return std::sqrt(num2 / den2);
+}
+
+double rel_max(const std::vector<double>& a, const std::vector<double>& ref) {
+  double d = 0, r = 0;
+  for (std::size_t k = 0; k < ref.size(); ++k) {
+    d = std::max(d, std::abs(a[k] - ref[k]));
+    r = std::max(r, std::abs(ref[k]));
+  }
+  return d / r;
+}
+
+Problem make_lattice_problem(const Sizes& s, double amplitude) {
+  Problem p;
+  p.name = "lattice";
+  p.scene = lattice_scene(s, amplitude);
+  p.description = std::to_string(s.n) + "x" + std::to_string(s.n) +
+                  " periodic, s = 0.8, m 4, c 7, gamma 0.05, diagonals, exact 1/l, velocity kick A = " + num(amplitude) +
+                  " radius 2, t_end " + num(s.t_end);
+  p.reference = "LinearReference kind lattice (exact linearised lattice, closed form per mode)";
+  p.exact = std::make_shared<LinearReference>(p.scene, ReferenceKind::lattice);
+  const std::size_t n = p.scene.params.nodes();
+  std::vector<double> z(n), vz(n);
+  for (double t : p.scene.record.snapshots) {
+    p.exact->state_at(t, z.data(), vz.data());
+    p.ref_z.push_back(z);
+  }
+  p.y_scale = amplitude;
+  return p;
+}
+
+Problem make_tight_problem(const std::string& name, const std::string& description, const Scene& sc) {
+  Problem p;
+  p.name = name;
+  p.scene = sc;
+  p.description = description;
+  p.y_scale = 1.0;  // kick amplitude 1
+  const double tol = 1e-12;
+  p.reference = "gsl_rk8pd rtol 1e-12 atol 1e-12 (cross-check arkode_erk_fehlberg, same tolerances)";
+  std::string why;
+  p.ref_z = run_heights(sc, "gsl_rk8pd", 0.4, tol, tol * p.y_scale, &why);
+  if (p.ref_z.empty()) throw std::runtime_error(name + ": reference run gsl_rk8pd failed: " + why);
+  const auto check = run_heights(sc, "arkode_erk_fehlberg", 0.4, tol, tol * p.y_scale, &why);
+  if (check.empty()) throw std::runtime_error(name + ": cross-check arkode_erk_fehlberg failed: " + why);
+  p.floor_rel_l2 = rel_l2(check.back(), p.ref_z.back());
+  for (std::size_t k = 0; k < check.size(); ++k)
+    p.floor_time_max = std::max(p.floor_time_max, rel_l2(check[k], p.ref_z[k]));
+  p.floor_how = "rel L2 difference gsl_rk8pd vs arkode_erk_fehlberg, both rtol 1e-12";
+  return p;
+}
+
+double nonlinear_rel_error(const Sizes& s, double amplitude, double dt) {
+  Scene sc = lattice_scene(s, amplitude);
+  sc.time.dt = dt;  // the scheme reference takes the driver's steps of scene dt
+  std::string why;
+  const auto z = run_heights(sc, "symplectic_euler", dt, 0, 0, &why);
+  if (z.empty()) return NAN;
+  LinearReference ref(sc, ReferenceKind::scheme);
+  const std::size_t n = sc.params.nodes();
+  std::vector<double> zr(n), vz(n);
+  ref.state_at(sc.time.t_end, zr.data(), vz.data());
+  return rel_l2(z.back(), zr);
+}
+
+}  // namespace wavetank::wp
