@@ -93,8 +93,15 @@ RunReport run_scene(const Scene& scene, const Model<T>& model, Integrator<T>& in
   std::vector<double> heights(n), pos, nrm;
   if (scene.record.positions) pos.resize(3 * n);
   if (scene.record.normals) nrm.resize(3 * n);
-  const double growth = 100.0;  // automatic bound: energy may not exceed growth x reference
+  // Automatic bound: the energy of MOTION (total minus the rest state's, which
+  // is the stored pre-tension energy when s < 1) may not exceed growth x its
+  // value right after the disturbances.
+  const double growth = 100.0;
   double e_ref = 0;
+  const double e_rest = [&] {
+    AlignedVector<T> zero(nd, T(0));
+    return model.potential_energy(zero.data());
+  }();
   const bool auto_bound = model.forcing().forces.empty();
   std::vector<bool> applied(model.forcing().impulses.size(), false);
   double step_s = 0;
@@ -146,7 +153,7 @@ RunReport run_scene(const Scene& scene, const Model<T>& model, Integrator<T>& in
       break;
     }
     const Energy en = model.energy(x, v);
-    if (changed) e_ref = std::max(e_ref, en.total());
+    if (changed) e_ref = std::max(e_ref, en.total() - e_rest);
     if (scene.time.energy_bound > 0 && en.total() > scene.time.energy_bound) {
       std::ostringstream m;
       m << "unstable at step " << integ.stats().steps << ", t = " << t << " (energy " << en.total()
@@ -154,10 +161,11 @@ RunReport run_scene(const Scene& scene, const Model<T>& model, Integrator<T>& in
       fail(RunStatus::unstable, m.str(), t);
       break;
     }
-    if (auto_bound && e_ref > 0 && en.total() > growth * e_ref) {
+    if (auto_bound && e_ref > 0 && en.total() - e_rest > growth * e_ref) {
       std::ostringstream m;
       m << "unstable at step " << integ.stats().steps << ", t = " << t << " (energy " << en.total() << " > "
-        << growth << " x its value " << e_ref << " after the disturbances)";
+        << growth << " x the motion energy " << e_ref << " after the disturbances, above the rest energy " << e_rest
+        << ")";
       fail(RunStatus::unstable, m.str(), t);
       break;
     }

@@ -23,7 +23,7 @@ struct RunReport {
   long steps = 0;
   double wall_step_s = 0;    // time inside the integrator only
   double wall_total_s = 0;   // including recording
-  double energy_reference = 0;  // energy right after the last disturbance (growth bound base)
+  double energy_reference = 0;  // motion energy (total - rest) after the disturbances (growth bound base)
   IntegratorStats stats;
 };
 

@@ -220,6 +220,33 @@ amplitude = 1.0
   EXPECT_LT(rep.t_stop, 300.0);
 }
 
+// The growth bound counts the energy of motion only: a pre-tensioned lattice
+// stores c (1-s)^2 |D|^2 / 2 per spring at rest, which at a small kick dwarfs
+// the kick's energy and would hide a blow-up behind a 100x margin of it.
+TEST(Dynamics, InstabilityDetectedAbovePretensionEnergy) {
+  auto sc = scene_from(R"(
+[grid]
+nx = 12
+ny = 12
+[model]
+s = 0.8
+gamma = 0.0
+[boundary]
+kind = "periodic"
+[time]
+integrator = "forward_euler"
+dt = 0.4
+t_end = 200.0
+[[disturbance]]
+center = [5.0, 5.0]
+amplitude = 1e-4
+)");
+  Capture cap;
+  const auto rep = run(sc, &cap);
+  EXPECT_EQ(rep.status, RunStatus::unstable) << rep.message;
+  EXPECT_LT(rep.t_stop, 200.0);
+}
+
 TEST(Dynamics, FloatTracksDoubleOnThePaperScene) {
   // 25 steps of the paper's scene: round-off 6e-8 relative per operation,
   // amplified at most linearly in the step count by a stable scheme -> the
