@@ -2,6 +2,7 @@
 #include "integrators/registry.hpp"
 
 #include "integrators/explicit_methods.hpp"
+#include "integrators/fused_symplectic_euler.hpp"
 #include "integrators/gsl_adapters.hpp"
 #include "integrators/implicit_methods.hpp"
 #include "integrators/sundials_adapters.hpp"
@@ -51,6 +52,9 @@ std::vector<IntegratorInfo> build_table() {
       own<ForwardEuler>("forward_euler", 1, false, false, "explicit Euler on y = [x; v]: y += dt f(y)"),
       own<SymplecticEuler>("symplectic_euler", 1, false, true,
                            "the paper's step: v += a dt, then x += v dt (kick-drift)"),
+      own<FusedSymplecticEulerIntegrator>("symplectic_euler_fused", 1, false, true,
+                                          "symplectic_euler by the fused one-pass kernel (same values); "
+                                          "refuses objects and force disturbances"),
       own<VelocityVerlet>("velocity_verlet", 2, false, true,
                           "kick-drift-kick; damping split off exactly (Strang), so 2nd order with gamma > 0"),
       own<RungeKutta4>("rk4", 4, false, false, "classic 4-stage Runge-Kutta on y = [x; v]"),

@@ -42,4 +42,5 @@ wavetank_test(integrators_test
   integrators/convergence_test.cpp
   integrators/conservation_test.cpp
   integrators/registry_test.cpp
-  integrators/cross_library_test.cpp)
+  integrators/cross_library_test.cpp
+  integrators/fused_adapter_test.cpp)

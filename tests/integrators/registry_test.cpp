@@ -118,9 +118,12 @@ TEST_P(EveryIntegrator, StepLimitIsAnOutcomeNotACrash) {
   EXPECT_LE(rep.stats.steps, 3) << GetParam();
 }
 
+// every integrator that runs scenes with objects; symplectic_euler_fused
+// refuses them by design (fused_adapter_test.cpp checks the refusal)
 std::vector<std::string> all_names() {
   std::vector<std::string> v;
-  for (const auto& i : integrator_registry()) v.push_back(i.name);
+  for (const auto& i : integrator_registry())
+    if (i.name != "symplectic_euler_fused") v.push_back(i.name);
   return v;
 }
 
