@@ -11,3 +11,14 @@ wavetank_experiment(dispersion dispersion/main.cpp)
 add_subdirectory(bench)
 wavetank_experiment(propagation propagation/main.cpp)
 wavetank_experiment(superposition superposition/main.cpp)
+# timing: Google Benchmark binary timing_bench (per step and per part of a
+# step, every model and a representative set of integrators) and the
+# experiment program that runs it and wavetank_bench and tidies their JSON.
+add_executable(timing_bench timing/timing_bench.cpp)
+target_link_libraries(timing_bench PRIVATE wavetank::integrators benchmark::benchmark)
+wavetank_experiment(timing timing/main.cpp)
+target_compile_definitions(timing PRIVATE WAVETANK_TIMING_BENCH="$<TARGET_FILE:timing_bench>"
+  WAVETANK_KERNEL_BENCH="$<TARGET_FILE:wavetank_bench>")
+add_dependencies(timing timing_bench wavetank_bench)
+wavetank_experiment(reduced_models reduced_models/main.cpp)
+target_link_libraries(reduced_models PRIVATE wavetank::reference)

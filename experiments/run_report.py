@@ -23,6 +23,8 @@ EXPERIMENTS = [
     "superposition",
     "dispersion",
     "stability",
+    "timing",
+    "reduced_models",
     "surface_lod",
 ]
 

@@ -1,0 +1,262 @@
+// timing_bench: per-step cost of each model and integrator against grid size
+// N x N, and the cost of each part of a step, for the timing experiment.
+//   BM_Step/<model>/<integrator>/<precision>/<N>: one iteration advances the
+//     state by `dt_adv` of simulated time through the registry integrator
+//     (Integrator::advance_to); counters give the internal steps, RHS
+//     evaluations and simulated time per iteration, so the experiment derives
+//     both cost per step and cost per unit of simulated time.
+//   BM_Part/<model>/<part>/<precision>/<N>: one call of the part
+//     (forces = Model::spring_forces, accel = forces + damping + held
+//     components, update = v += a dt, x += v dt, finite = the fixed-step
+//     methods' non-finite check, project = constraints, normals, heights,
+//     energy).
+// Scenes: "spring_mass" is the paper's (Table 1, fixed edges, central kick of
+// radius 2, full 3-component model); "height" is the paper's Fig. 6 setting
+// (every node vertical-only) on the height-only model.
+// Runs are single-threaded when OMP_NUM_THREADS=1 (the experiment sets it).
+// Flags (before Google Benchmark's): --timing_sizes=25,50,... --timing_quick
+// --timing_adaptive_max=N (adaptive methods only up to N x N; default 256)
+#include <benchmark/benchmark.h>
+
+#include <cstring>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "integrators/registry.hpp"
+#include "models/aligned.hpp"
+#include "models/model.hpp"
+#include "models/scene_io.hpp"
+
+namespace {
+
+using namespace wavetank;
+
+Scene grid_scene(const std::string& model, int N) {
+  std::ostringstream t;
+  t << "[grid]\nnx = " << N << "\nny = " << N << "\n[boundary]\nkind = \"fixed\"\n"
+    << "[[disturbance]]\nkind = \"velocity\"\nt = 0.0\ncenter = [" << 0.5 * (N - 1) << ", " << 0.5 * (N - 1)
+    << "]\nradius = 2.0\namplitude = 1.0\n";
+  std::vector<std::string> ov;
+  if (model == "height") {
+    t << "[[constraint]]\nkind = \"vertical\"\nshape = \"all\"\n";
+    ov.push_back("model.kind=\"height\"");
+  }
+  return parse_scene(t.str(), "timing.toml", ov);
+}
+
+struct Method {
+  std::string name;
+  double dt;      // fixed step, or the adaptive methods' initial-step hint
+  double dt_adv;  // simulated time per benchmark iteration
+};
+
+// Fixed-step methods: 10 steps per iteration (the driver advances between
+// samples, not one step at a time). forward_euler is unstable for undamped
+// modes at any dt; dt 0.05 keeps it finite for ~10^4 steps and the state is
+// re-initialised when it fails. Adaptive methods: 4.0 of simulated time per
+// iteration (10 paper steps) at rtol 1e-6, atol 1e-9.
+const std::vector<Method>& methods() {
+  static const std::vector<Method> m = {
+      {"symplectic_euler", 0.4, 4.0}, {"symplectic_euler_fused", 0.4, 4.0},
+      {"velocity_verlet", 0.4, 4.0},  {"rk4", 0.4, 4.0},
+      {"forward_euler", 0.05, 0.5},   {"cvode_bdf", 0.4, 4.0},
+      {"arkode_erk_dormand_prince", 0.4, 4.0}, {"gsl_rk8pd", 0.4, 4.0},
+  };
+  return m;
+}
+constexpr double kRtol = 1e-6, kAtol = 1e-9;
+// Runs restart from the kick every 100 time units so the waves stay
+// comparable (damping would leave a flat surface); the start-up transient
+// (adaptive methods' first small steps, t < 4) is run untimed.
+constexpr double kRestartTime = 100.0, kWarmTime = 4.0;
+
+template <class T>
+void bm_step(benchmark::State& st, const std::string& model_kind, const Method& me, int N) {
+  const Scene sc = grid_scene(model_kind, N);
+  auto model = make_model<T>(sc);
+  const std::size_t nd = model->ndof();
+  AlignedVector<T> y0(2 * nd, T(0));
+  model->apply_impulse(0, y0.data(), y0.data() + nd);
+  model->project(0.0, y0.data(), y0.data() + nd);
+  AlignedVector<T> y = y0;
+  IntegratorConfig cfg;
+  cfg.dt = me.dt;
+  cfg.rtol = kRtol;
+  cfg.atol = kAtol;
+  cfg.max_steps = 1L << 60;
+  auto integ = make_integrator<T>(me.name);
+  long steps = 0, rhs = 0, restarts = 0, iters = 0;
+  IntegratorStats base;
+  auto start = [&] {  // untimed: copy the kicked state, init, run the transient
+    y = y0;
+    integ->init(*model, y.data(), 0.0, cfg);
+    const Outcome o = integ->advance_to(kWarmTime);
+    base = integ->stats();
+    return o;
+  };
+  auto restart = [&] {
+    steps += integ->stats().steps - base.steps;
+    rhs += integ->stats().rhs_evals - base.rhs_evals;
+    ++restarts;
+    return start();
+  };
+  if (const Outcome o = start(); !o.ok()) {
+    st.SkipWithError(("integrator failed in the warm-up: " + o.message).c_str());
+    return;
+  }
+  for (auto _ : st) {
+    const Outcome o = integ->advance_to(integ->time() + me.dt_adv);
+    ++iters;
+    if (!o.ok() || integ->time() >= kRestartTime) {
+      st.PauseTiming();
+      if (!o.ok() && o.status != OutcomeStatus::non_finite) {
+        st.SkipWithError(("integrator failed: " + o.message).c_str());
+        break;
+      }
+      const Outcome o2 = restart();
+      st.ResumeTiming();
+      if (!o2.ok()) {
+        st.SkipWithError(("integrator failed in the warm-up: " + o2.message).c_str());
+        break;
+      }
+    }
+  }
+  steps += integ->stats().steps - base.steps;
+  rhs += integ->stats().rhs_evals - base.rhs_evals;
+  benchmark::DoNotOptimize(y.data());
+  using C = benchmark::Counter;
+  st.counters["steps_per_iter"] = C(double(steps) / double(std::max(1L, iters)));
+  st.counters["rhs_per_iter"] = C(double(rhs) / double(std::max(1L, iters)));
+  st.counters["sim_time_per_iter"] = me.dt_adv;
+  st.counters["dt"] = me.dt;
+  st.counters["restarts"] = double(restarts);
+  st.counters["nodes"] = double(model->nodes());
+  st.counters["ndof"] = double(nd);
+}
+
+template <class T>
+void bm_part(benchmark::State& st, const std::string& model_kind, const std::string& part, int N) {
+  const Scene sc = grid_scene(model_kind, N);
+  auto model = make_model<T>(sc);
+  const std::size_t nd = model->ndof(), n = model->nodes();
+  AlignedVector<T> y(2 * nd, T(0)), a(nd, T(0));
+  T* x = y.data();
+  T* v = y.data() + nd;
+  model->apply_impulse(0, x, v);
+  for (std::size_t d = 0; d < nd; ++d) x[d] = v[d] * T(0.4);  // a displaced, moving surface
+  model->project(0.0, x, v);
+  std::vector<double> out(3 * n);
+  const T dt = T(0.4);
+  if (part == "forces") {
+    for (auto _ : st) {
+      model->spring_forces(x, a.data());
+      benchmark::DoNotOptimize(a.data());
+    }
+  } else if (part == "accel") {
+    for (auto _ : st) {
+      model->accel(0.0, x, v, a.data());
+      benchmark::DoNotOptimize(a.data());
+    }
+  } else if (part == "update") {
+    model->accel(0.0, x, v, a.data());
+    for (auto& e : a) e *= T(1e-6);  // keep the state bounded over many calls
+    for (auto _ : st) {
+      for (std::size_t d = 0; d < nd; ++d) {
+        v[d] += a[d] * dt;
+        x[d] += v[d] * dt;
+      }
+      benchmark::DoNotOptimize(y.data());
+    }
+  } else if (part == "finite") {
+    // FixedStepIntegrator::finite(): a NaN/Inf test over y after every step,
+    // one dependent add per value (a latency chain, not a bandwidth pass)
+    for (auto _ : st) {
+      T s = T(0);
+      for (std::size_t d = 0; d < 2 * nd; ++d) s += y[d] * T(0);
+      benchmark::DoNotOptimize(s);
+    }
+  } else if (part == "project") {
+    for (auto _ : st) {
+      model->project(0.0, x, v);
+      benchmark::DoNotOptimize(y.data());
+    }
+  } else if (part == "normals") {
+    for (auto _ : st) {
+      model->normals(x, out.data());
+      benchmark::DoNotOptimize(out.data());
+    }
+  } else if (part == "heights") {
+    for (auto _ : st) {
+      model->heights(x, out.data());
+      benchmark::DoNotOptimize(out.data());
+    }
+  } else if (part == "energy") {
+    for (auto _ : st) {
+      const Energy e = model->energy(x, v);
+      benchmark::DoNotOptimize(e);
+    }
+  }
+  st.counters["nodes"] = double(n);
+  st.counters["ndof"] = double(nd);
+}
+
+bool adaptive(const std::string& name) {
+  const auto* i = find_integrator(name);
+  return i && i->adaptive;
+}
+
+void register_all(const std::vector<int>& sizes, double min_time, int adaptive_max) {
+  const char* parts[] = {"forces", "accel", "update", "finite", "project", "normals", "heights", "energy"};
+  for (const char* mk : {"spring_mass", "height"}) {
+    for (int N : sizes) {
+      for (const auto& me : methods()) {
+        if (adaptive(me.name) && N > adaptive_max) continue;  // seconds per step there: budget
+        const std::string base = std::string("BM_Step/") + mk + "/" + me.name + "/";
+        benchmark::RegisterBenchmark((base + "double/" + std::to_string(N)).c_str(),
+                                     [mk = std::string(mk), me, N](benchmark::State& s) { bm_step<double>(s, mk, me, N); })
+            ->MinTime(min_time)->Unit(benchmark::kMicrosecond);
+        if (find_integrator(me.name)->make_float && (me.name == "symplectic_euler" || me.name == "symplectic_euler_fused"))
+          benchmark::RegisterBenchmark((base + "float/" + std::to_string(N)).c_str(),
+                                       [mk = std::string(mk), me, N](benchmark::State& s) { bm_step<float>(s, mk, me, N); })
+              ->MinTime(min_time)->Unit(benchmark::kMicrosecond);
+      }
+      for (const char* p : parts)
+        benchmark::RegisterBenchmark((std::string("BM_Part/") + mk + "/" + p + "/double/" + std::to_string(N)).c_str(),
+                                     [mk = std::string(mk), p = std::string(p), N](benchmark::State& s) {
+                                       bm_part<double>(s, mk, p, N);
+                                     })
+            ->MinTime(min_time)->Unit(benchmark::kMicrosecond);
+    }
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<int> sizes = {25, 50, 100, 256, 512};
+  double min_time = 0.1;
+  int adaptive_max = 256;
+  std::vector<char*> args;
+  for (int i = 0; i < argc; ++i) {
+    if (std::strncmp(argv[i], "--timing_sizes=", 15) == 0) {
+      sizes.clear();
+      std::stringstream ss(argv[i] + 15);
+      for (std::string s; std::getline(ss, s, ',');) sizes.push_back(std::stoi(s));
+    } else if (std::strncmp(argv[i], "--timing_adaptive_max=", 22) == 0) {
+      adaptive_max = std::stoi(argv[i] + 22);
+    } else if (std::strcmp(argv[i], "--timing_quick") == 0) {
+      min_time = 0.002;
+    } else {
+      args.push_back(argv[i]);
+    }
+  }
+  int n = static_cast<int>(args.size());
+  benchmark::AddCustomContext("rtol", "1e-6");
+  benchmark::AddCustomContext("atol", "1e-9");
+  register_all(sizes, min_time, adaptive_max);
+  benchmark::Initialize(&n, args.data());
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
