@@ -54,7 +54,7 @@ def draw(col, ylabel, name, title):
         ax.set_title(model + (" (full model, fixed edges)" if model == "spring_mass" else
                               " (all nodes vertical-only, height-only model)"))
     axes[0].set_ylabel(ylabel)
-    axes[1].legend(fontsize=6.5, ncol=1, loc="upper left")
+    axes[1].legend(fontsize=6.5, ncol=1, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     fig.suptitle(title + "\n%s, 1 thread, CPU time; Table 1, s = 1, diagonals, exact 1/l; fixed-step dt 0.4 "
                          "(forward_euler 0.05); adaptive rtol 1e-6" % cpu, fontsize=8.5)
     footer(fig, meta)
@@ -87,8 +87,9 @@ for ax, n in zip(axes, show):
     ax.set_xticklabels(PARTS, rotation=30)
     ax.set_ylabel("CPU microseconds per call")
     ax.set_yscale("log")
+    ax.set_ylim(top=ax.get_ylim()[1] * 40)  # room for the legend above the bars
     ax.set_title("%d x %d" % (n, n))
-axes[0].legend(fontsize=6.5)
+axes[0].legend(fontsize=6, ncol=2, loc="upper left")
 fig.suptitle("Cost of each part of a step (double, 1 thread, %s). forces = spring_forces; accel = forces + "
              "damping + held components;\nupdate = v += a dt, x += v dt; finite = the fixed-step non-finite check; "
              "project = constraints; normals/heights/energy = output" % cpu, fontsize=8)
