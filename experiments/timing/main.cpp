@@ -154,11 +154,13 @@ int main(int argc, char** argv) {
   int missing = 0;
   for (const char* mk : {"spring_mass", "height"})
     for (const auto& n : split(sizes, ','))
-      for (const char* in : integs)
-        if ((std::stoi(n) <= kAdaptiveMax || !find_integrator(in)->adaptive) && !step_keys.count(std::string(mk) + "/" + in + "/double/" + n)) {
+      for (const char* in : integs) {
+        const bool asked = std::stoi(n) <= kAdaptiveMax || !find_integrator(in)->adaptive;
+        if (asked && !step_keys.count(std::string(mk) + "/" + in + "/double/" + n)) {
           ++missing;
           exp::progress(kName, std::string("missing or failed: ") + mk + " " + in + " " + n);
         }
+      }
   check(missing == 0, "a successful row for every model x integrator x grid size (" + std::to_string(missing) +
                           " missing)");
   check(n_parts == 2 * 8 * static_cast<int>(split(sizes, ',').size()), "a row for every part of a step");
