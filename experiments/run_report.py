@@ -24,6 +24,8 @@ EXPERIMENTS = [
     "dispersion",
     "stability",
     "work_precision",
+    "timing",
+    "reduced_models",
     "surface_lod",
 ]
 
