@@ -30,16 +30,18 @@ add_test(NAME cli.view_xvfb COMMAND ${CMAKE_COMMAND}
   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/view_work -P ${CMAKE_CURRENT_SOURCE_DIR}/surface/view.cmake)
 set_tests_properties(cli.view_xvfb PROPERTIES SKIP_REGULAR_EXPRESSION "VIEW_TEST_SKIPPED")
 wavetank_test(kernels_test kernels/kernels_test.cpp)
-wavetank_test(reference_test reference/lattice_test.cpp reference/nonlinear_test.cpp reference/water_test.cpp)
+wavetank_test(reference_test reference/lattice_test.cpp reference/nonlinear_test.cpp reference/water_test.cpp
+  reference/lattice_dispersion_test.cpp)
 target_link_libraries(reference_test PRIVATE wavetank::reference)
 add_test(NAME cli.reference_compare COMMAND ${CMAKE_COMMAND}
   -DCLI=$<TARGET_FILE:wavetank-cli> -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_ref
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/reference.cmake)
-# Theory the experiments compare with, checked against the model.
-wavetank_test(experiments_test experiments/lattice_theory_test.cpp)
 # Integrators: orders, tolerances, conservation, constraints, failures, agreement.
 wavetank_test(integrators_test
   integrators/convergence_test.cpp
   integrators/conservation_test.cpp
   integrators/registry_test.cpp
   integrators/cross_library_test.cpp)
+# The dispersion experiment's GSL fit of the lattice to water.
+wavetank_test(experiments_test experiments/water_fit_test.cpp ${PROJECT_SOURCE_DIR}/experiments/dispersion/water_fit.cpp)
+target_link_libraries(experiments_test PRIVATE wavetank::reference GSL::gsl)

@@ -142,4 +142,22 @@ int run_plot_script(const Args& a, const std::string& script_rel, const std::str
   return std::system(cmd.c_str());
 }
 
+int finish(const Args& a, Output& out, const std::string& name, const Checks& check) {
+  if (!a.quick) {  // plots from the files alone, before the directory is committed
+    progress(name, "plots");
+    if (run_plot_script(a, "experiments/" + name + "/plot.py", out.partial_dir()) != 0) {
+      progress(name, "plot script failed; nothing written");
+      return 1;
+    }
+  }
+  out.commit();
+  return check.ok() ? 0 : 1;
+}
+
+void Checks::operator()(bool cond, const std::string& what) {
+  list_.push_back({{"check", what}, {"passed", cond}});
+  if (!cond) ok_ = false;
+  if (!cond || print_passes_) progress(experiment_, std::string(cond ? "check ok: " : "CHECK FAILED: ") + what);
+}
+
 }  // namespace wavetank::exp

@@ -5,6 +5,7 @@
 #pragma once
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "models/scene.hpp"
@@ -55,11 +56,34 @@ class Table {
 };
 
 void progress(const std::string& experiment, const std::string& msg);
+
+// The invariants a run checks: each check(cond, what) is one {check, passed}
+// entry for meta.json; a failure prints "CHECK FAILED: what" (a pass prints
+// "check ok: what" when print_passes) and makes ok() false, so the program
+// returns non-zero and ctest sees it.
+class Checks {
+ public:
+  explicit Checks(std::string experiment, bool print_passes = false)
+      : experiment_(std::move(experiment)), print_passes_(print_passes) {}
+  void operator()(bool cond, const std::string& what);
+  bool ok() const { return ok_; }
+  const nlohmann::json& json() const { return list_; }
+
+ private:
+  std::string experiment_;
+  bool print_passes_;
+  bool ok_ = true;
+  nlohmann::json list_ = nlohmann::json::array();
+};
 // meta.json: provenance + experiment name + mode + whatever `extra` holds.
 void write_meta(const Output& out, const std::string& experiment, bool quick, const nlohmann::json& extra);
 // Loads a scene shipped in experiments/scenes/.
 Scene load_shipped_scene(const Args& a, const std::string& file, const std::vector<std::string>& overrides = {});
 // Runs /usr/bin/python3-or-equivalent on the experiment's plot script; returns its exit status.
 int run_plot_script(const Args& a, const std::string& script_rel, const std::string& dir);
+// The end of every experiment: in the default mode experiments/NAME/plot.py on
+// the partial directory (a failing script leaves nothing written: exit 1),
+// then commit; the exit status is 0 when every check passed, else 1.
+int finish(const Args& a, Output& out, const std::string& name, const Checks& check);
 
 }  // namespace wavetank::exp

@@ -40,6 +40,18 @@ def read_csv(path):
     return out
 
 
+def csv_rows(table):
+    """The rows of a read_csv table as a list of dicts (column -> value)."""
+    n = len(next(iter(table.values()))) if table else 0
+    return [{k: table[k][i] for k in table} for i in range(n)]
+
+
+def write_report(d, report):
+    """report.json of the experiment (title, figures with findings, claims)."""
+    with open(os.path.join(d, "report.json"), "w") as f:
+        json.dump(report, f, indent=2)
+
+
 def read_meta(d):
     with open(os.path.join(d, "meta.json")) as f:
         return json.load(f)

@@ -7,17 +7,18 @@
 // rest, gamma = 0; the mode amplitude q(t) = sum u_z cos(k.X) / sum cos^2 is
 // recorded every step; Omega = pi (n - 1) / (t_n - t_1) from its n zero
 // crossings (linear interpolation). Symplectic Euler turns omega into
-// 2 asin(omega dt / 2) / dt (experiments/common/dispersion_theory.hpp).
+// 2 asin(omega dt / 2) / dt (reference/dispersion.hpp).
 #include <cmath>
 #include <numbers>
 
 #include "experiments/common/direct_run.hpp"
-#include "experiments/common/dispersion_theory.hpp"
 #include "experiments/common/experiment.hpp"
+#include "experiments/dispersion/crossings.hpp"
+#include "experiments/dispersion/parts.hpp"
 #include "models/scene_io.hpp"
+#include "reference/dispersion.hpp"
 
 using namespace wavetank;
-namespace th = wavetank::theory;
 
 namespace {
 
@@ -47,22 +48,6 @@ Scene mode_scene(const ModeCase& c, double t_end) {
                                           "time.t_end=" + std::to_string(t_end)});
 }
 
-// Root in [0, 1] of the cubic through (-1, q0), (0, q1), (1, q2), (2, q3),
-// q1 and q2 of opposite sign, by bisection.
-double cubic_root(const double q[4]) {
-  auto f = [&](double x) {
-    return -q[0] * x * (x - 1) * (x - 2) / 6 + q[1] * (x + 1) * (x - 1) * (x - 2) / 2 -
-           q[2] * (x + 1) * x * (x - 2) / 2 + q[3] * (x + 1) * x * (x - 1) / 6;
-  };
-  double lo = 0, hi = 1, x = 0.5;
-  const bool rising = q[2] > q[1];
-  for (int it = 0; it < 60; ++it) {  // bisection: robust, 60 halvings reach machine precision
-    x = 0.5 * (lo + hi);
-    if ((f(x) > 0) == rising) hi = x; else lo = x;
-  }
-  return x;
-}
-
 ModeResult measure_mode(const ModeCase& c, double omega_guess) {
   ModeResult r;
   const double t_end = std::min(c.t_max, c.periods * 2 * kPi / omega_guess);
@@ -87,8 +72,7 @@ ModeResult measure_mode(const ModeCase& c, double omega_guess) {
     for (std::size_t k = 0; k < z.size(); ++k) s += z[k] * w[k];
     return s / ww;
   };
-  double t_first = NAN, t_last = NAN;
-  double hist[4] = {0, 0, 0, project()};  // q at steps st-3 .. st
+  exp::ZeroCrossings zc(project(), c.dt);
   const long steps = static_cast<long>(std::ceil(t_end / c.dt - 1e-9));
   for (long st = 1; st <= steps; ++st) {
     const double t = st * c.dt;
@@ -97,29 +81,20 @@ ModeResult measure_mode(const ModeCase& c, double omega_guess) {
       r.message = run.error();
       return r;
     }
-    const double qn = project();
-    hist[0] = hist[1], hist[1] = hist[2], hist[2] = hist[3], hist[3] = qn;
-    // the crossing between samples st-2 and st-1 (hist[1], hist[2]), refined by
-    // the cubic through 4 samples: the timing error is then O((Omega dt)^5)
-    // instead of the O((Omega dt)^3) of linear interpolation.
-    if (st >= 3 && (hist[1] > 0) != (hist[2] > 0)) {
-      const double tc = (st - 2) * c.dt + c.dt * cubic_root(hist);
-      if (r.crossings == 0) t_first = tc;
-      t_last = tc;
-      ++r.crossings;
-    }
+    zc.push(st, project());
   }
+  r.crossings = zc.count();
   if (r.crossings < 2) {
     r.status = "too_few_crossings";
     r.message = std::to_string(r.crossings) + " zero crossings in t = " + std::to_string(t_end);
     return r;
   }
-  r.omega = kPi * static_cast<double>(r.crossings - 1) / (t_last - t_first);
+  r.omega = zc.omega();
   return r;
 }
 
-th::LatticeParams lattice(const ModeCase& c) {
-  th::LatticeParams L;
+ModelParams lattice(const ModeCase& c) {
+  ModelParams L;
   L.s = c.s;
   L.diagonals = c.diagonals;
   return L;
@@ -132,31 +107,23 @@ int main(int argc, char** argv) {
                                  "omega(k) of standing lattice modes vs lattice theory, membrane and water; s = 1 "
                                  "amplitude dependence (symplectic Euler, periodic 32 x 32)");
   exp::Output out(a.out);
-  bool ok = true;
-  nlohmann::json checks = nlohmann::json::array();
-  auto check = [&](bool cond, const std::string& what) {
-    checks.push_back({{"check", what}, {"passed", cond}});
-    if (!cond) {
-      exp::progress("dispersion", "CHECK FAILED: " + what);
-      ok = false;
-    }
-  };
+  exp::Checks check("dispersion");
   const int n = a.quick ? 16 : 32;
   const double periods = a.quick ? 6 : 20;
   // Water mapping: metres per h and depth chosen for a small tank; seconds per
   // time unit fixed by matching the lattice (with diagonals, s = 0.8, axis) to
   // water at one wavelength.
   const double metres_per_h = 0.05, match_wavelength_h = 8.0;
-  th::Water water;
-  water.depth = 0.1;
-  th::LatticeParams ref;
+  const WaterConstants water;
+  const double depth_m = 0.1;
+  ModelParams ref;
   ref.s = 0.8;
   const double k_match = 2 * kPi / match_wavelength_h;  // rad per h
   const double seconds_per_time_unit =
-      th::water_omega(water, k_match / metres_per_h) > 0
-          ? th::lattice_omega(ref, k_match, 0) / th::water_omega(water, k_match / metres_per_h)
+      water_omega(k_match / metres_per_h, depth_m, water) > 0
+          ? lattice_omega(ref, k_match, 0) / water_omega(k_match / metres_per_h, depth_m, water)
           : NAN;
-  auto water_grid = [&](double k_h) { return th::water_omega(water, k_h / metres_per_h) * seconds_per_time_unit; };
+  auto water_grid = [&](double k_h) { return water_omega(k_h / metres_per_h, depth_m, water) * seconds_per_time_unit; };
 
   // ---- 1. modes along the axis and the diagonal, with and without diagonal springs
   exp::Table modes({"direction", "diagonals", "s", "amplitude", "dt", "n", "p", "q", "kx_h", "ky_h", "k_h",
@@ -181,8 +148,8 @@ int main(int argc, char** argv) {
         c.periods = periods;
         const auto L = lattice(c);
         const double kx = 2 * kPi * c.p / n, ky = 2 * kPi * c.q / n, kk = std::hypot(kx, ky);
-        const double om = th::lattice_omega(L, kx, ky), om_se = th::symplectic_euler_omega(om, c.dt);
-        const double om_mem = th::membrane_omega(L, kk), om_w = water_grid(kk);
+        const double om = lattice_omega(L, kx, ky), om_se = symplectic_euler_omega(om, c.dt);
+        const double om_mem = membrane_omega(L, kk), om_w = water_grid(kk);
         ++done;
         exp::progress("dispersion", "mode " + std::to_string(done) + "/" + std::to_string(total) + ": " + dir +
                                         " p = " + std::to_string(p) + (diag ? "" : " (no diagonals)"));
@@ -223,8 +190,8 @@ int main(int argc, char** argv) {
     c.dt = dt;
     c.periods = periods;
     const auto L = lattice(c);
-    const double kx = 2 * kPi * c.p / n, om = th::lattice_omega(L, kx, 0);
-    const double om_se = th::symplectic_euler_omega(om, dt);
+    const double kx = 2 * kPi * c.p / n, om = lattice_omega(L, kx, 0);
+    const double om_se = symplectic_euler_omega(om, dt);
     exp::progress("dispersion", "dt sweep: dt = " + std::to_string(dt));
     const ModeResult r = measure_mode(c, om);
     dts.row().add(dt).add(c.p).add(kx).add(r.omega).add(om).add(om_se).add(r.omega / om - 1)
@@ -256,7 +223,7 @@ int main(int argc, char** argv) {
       c.t_max = a.quick ? 300 : 1000;
       const auto L = lattice(c);
       const double kx = 2 * kPi * c.p / n;
-      const double om = s < 1 ? th::lattice_omega(L, kx, 0) : NAN;
+      const double om = s < 1 ? lattice_omega(L, kx, 0) : NAN;
       exp::progress("dispersion", "amplitude: s = " + std::to_string(s) + ", A = " + std::to_string(A));
       // s = 1: size the run by t_max (no linear frequency exists)
       const ModeResult r = measure_mode(c, s < 1 ? om : 2 * kPi * periods / c.t_max);
@@ -276,24 +243,23 @@ int main(int argc, char** argv) {
   check(std::isfinite(om08_lo) && std::isfinite(om08_hi) && std::abs(om08_hi / om08_lo - 1) < 0.25,
         "s = 0.8: the frequency changes by < 25 % over the same amplitudes");
 
+  // ---- 4. water: GSL fit of the lattice, circular waves in metres and seconds, ocean synthesis
+  nlohmann::json water_meta = nlohmann::json::object();
+  const exp::WaterMatch wm = exp::run_water_fit(a.quick, out, check, water_meta);
+  exp::run_circular(a.quick, wm, out, check, water_meta);
+  exp::run_ocean(a.quick, wm, out, check, water_meta);
+
   nlohmann::json extra = {
-      {"checks", checks},
+      {"checks", check.json()},
       {"model", {{"kind", "spring_mass (full 3-D)"}, {"m", 4.0}, {"c", 7.0}, {"gamma", 0.0}, {"inv_sqrt", "exact"},
                  {"boundary", "periodic"}, {"n", n}}},
       {"integrator", "symplectic_euler"},
       {"precision", "double"},
-      {"water_mapping", {{"metres_per_h", metres_per_h}, {"depth_m", water.depth},
+      {"water_mapping", {{"metres_per_h", metres_per_h}, {"depth_m", depth_m},
                          {"match_wavelength_h", match_wavelength_h}, {"match_direction", "axis"},
                          {"matched_lattice", "s = 0.8, diagonals"}, {"seconds_per_time_unit", seconds_per_time_unit},
                          {"g", water.g}, {"sigma", water.sigma}, {"rho", water.rho}}}};
+  extra.update(water_meta);
   exp::write_meta(out, "dispersion", a.quick, extra);
-  if (!a.quick) {
-    exp::progress("dispersion", "plots");
-    if (exp::run_plot_script(a, "experiments/dispersion/plot.py", out.partial_dir()) != 0) {
-      exp::progress("dispersion", "plot script failed; nothing written");
-      return 1;
-    }
-  }
-  out.commit();
-  return ok ? 0 : 1;
+  return exp::finish(a, out, "dispersion", check);
 }

@@ -1,13 +1,12 @@
 """dispersion plots: omega(k) measured vs lattice / membrane / water along the
 axis and the diagonal; relative errors; the dt sweep; the amplitude dependence
 (s = 1 vs s = 0.8). From modes.csv, dt_sweep.csv, amplitude.csv, meta.json."""
-import json
 import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "common"))
 import numpy as np  # noqa: E402
-from plot_style import footer, out_dir, plt, read_csv, read_meta, save  # noqa: E402
+from plot_style import csv_rows, footer, out_dir, plt, read_csv, read_meta, save, write_report  # noqa: E402
 
 d = out_dir()
 meta = read_meta(d)
@@ -111,6 +110,86 @@ ax.legend()
 footer(fig, meta)
 save(fig, d, "amplitude")
 
+# ---- water: GSL fit of the lattice, errors per band, measured modes and the ocean synthesis mapped
+WF = read_csv(os.path.join(d, "water_fit.csv"))
+WC = read_csv(os.path.join(d, "water_fit_curves.csv"))
+OC = read_csv(os.path.join(d, "ocean_modes.csv"))
+fits = csv_rows(WF)
+gs = [f for f in fits if f["band"] == "gravity_shallow"][0]
+Lm, Ts = gs["metres_per_h"], gs["seconds_per_unit_s08"]
+fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), constrained_layout=True)
+ax = axes[0]
+c = WC["band"] == "gravity_shallow"
+ax.loglog(WC["lambda_m"][c], WC["omega_water_rad_s"][c], "k-", lw=1.2, label="water, depth %g m" % gs["depth_m"])
+okc = c & (WC["status"] == "ok")
+ax.loglog(WC["lambda_m"][okc], WC["omega_lattice_fit_rad_s"][okc], "C0-", lw=1,
+          label="lattice fitted on %g-%g m (axis): L = %.4g m/h, kappa = %.4g /s^2"
+          % (gs["lambda_lo_m"], gs["lambda_hi_m"], Lm, gs["kappa_per_s2"]))
+ma = (M["direction"] == "axis") & (M["diagonals"] == "true") & (M["status"] == "ok")
+ax.loglog(2 * np.pi / M["k_h"][ma] * Lm, M["omega_measured"][ma] / Ts, "o", color="C0", mfc="none", ms=4,
+          label="lattice simulation modes (s 0.8, axis), mapped: T = %.4g s per unit" % Ts)
+oko = OC["status"] == "ok"
+ax.loglog(OC["lambda_m"][oko], OC["omega_ocean_rad_s"][oko], "^", color="C2", ms=3,
+          label="ocean spectral synthesis (Phillips), measured modes")
+ax.axvline(2 * Lm, color="C0", ls=":", lw=0.8)
+ax.text(2 * Lm, ax.get_ylim()[0] * 1.5, " 2L: Brillouin zone", fontsize=6, color="C0")
+ax.axvspan(gs["band5_lo_m"], gs["band5_hi_m"], color="C0", alpha=0.08, label="fit within 5 %")
+ax.set_xlabel("wavelength (m)")
+ax.set_ylabel("omega (rad/s)")
+ax.invert_xaxis()
+ax.legend(fontsize=6)
+ax.set_title("omega against wavelength: water, fitted lattice, simulation, ocean", fontsize=8)
+ax = axes[1]
+for f, col in zip(fits, ("C0", "C1", "C3", "C4")):
+    c = (WC["band"] == f["band"]) & (WC["status"] == "ok")
+    ax.loglog(WC["lambda_m"][c], np.abs(WC["rel_err"][c]) + 1e-12, "-", color=col, lw=1,
+              label="%s band %.3g-%.3g m: worst %.1f %%" % (f["band"], f["lambda_lo_m"], f["lambda_hi_m"],
+                                                            100 * f["max_rel_err"]))
+    ax.axvspan(f["lambda_lo_m"], f["lambda_hi_m"], color=col, alpha=0.06)
+ax.axhline(0.05, color="k", ls="--", lw=0.8, label="5 %")
+ax.set_ylim(1e-5, 10)
+ax.invert_xaxis()
+ax.set_xlabel("wavelength (m)  (curves end at 2L: no shorter lattice wave)")
+ax.set_ylabel("|omega_lattice / omega_water - 1|")
+ax.legend(fontsize=6)
+ax.set_title("GSL least-squares fit (gsl_multifit_nlinear) per band", fontsize=8)
+fig.suptitle("Lattice (diagonals, axis) fitted to linear gravity-capillary water, g 9.81, sigma 0.0728, rho 1000; "
+             "simulation: " + tag, fontsize=7)
+footer(fig, meta)
+save(fig, d, "water_fit")
+
+# ---- circular waves: simulation, exact lattice, water, in metres and seconds
+CF = read_csv(os.path.join(d, "circular_fronts.csv"))
+CP = read_csv(os.path.join(d, "circular_profiles.csv"))
+CS = csv_rows(read_csv(os.path.join(d, "circular_summary.csv")))
+cm = meta["circular"]
+fig, axes = plt.subplots(1, 2, figsize=(11, 3.9), constrained_layout=True)
+sty = {"lattice_simulation": ("C0", "-", "spring-mass simulation (SE dt 0.4)"),
+       "lattice_exact": ("k", "--", "exact linear lattice"),
+       "water": ("C2", "-", "linear water (LinearReference water)")}
+for src, (col, ls, lab) in sty.items():
+    m = (CF["source"] == src) & np.isfinite(CF["r_m"])
+    row = [r for r in CS if r["source"] == src][0]
+    axes[0].plot(CF["t_s"][m], CF["r_m"][m], ls, color=col, lw=1.2,
+                 label="%s: %.3g m/s" % (lab, row["front_speed_m_per_s"]) +
+                 ("" if row["status"] == "ok" else " (%s)" % row["status"]))
+    mp = CP["source"] == src
+    axes[1].plot(CP["x_m"][mp], CP["z"][mp], ls, color=col, lw=1.1, label=lab)
+axes[0].set_xlabel("t (s)")
+axes[0].set_ylabel("axis front radius (m)")
+axes[0].legend(fontsize=7)
+axes[0].set_title("Front (10 %% of max |z|) of a Gaussian hump, R = %g h = %.3g m" % (cm["hump_radius_h"],
+                  cm["hump_radius_h"] * cm["metres_per_h"]), fontsize=8)
+axes[1].set_xlabel("distance from the centre along x (m)")
+axes[1].set_ylabel("z (h)")
+axes[1].set_title("Profile at t = %.3g s" % (cm["t_profile"] * cm["seconds_per_unit"]), fontsize=8)
+axes[1].legend(fontsize=7)
+fig.suptitle("Cauchy-Poisson circular waves, s %g, gamma 0, periodic %dx%d, A %g; mapping L = %.4g m/h, T = %.4g s/unit, "
+             "depth %g m (gravity_shallow fit)" % (cm["s"], cm["grid"], cm["grid"], cm["amplitude"], cm["metres_per_h"],
+                                                   cm["seconds_per_unit"], cm["depth_m"]), fontsize=7)
+footer(fig, meta)
+save(fig, d, "circular")
+
 # ---- findings
 sel = (M["diagonals"] == "true") & (M["status"] == "ok")
 worst_se = np.nanmax(np.abs(M["rel_err_vs_lattice_se"][sel]))
@@ -146,6 +225,25 @@ report = {
          "finding": "Symplectic Euler raises the frequency by 2asin(w dt/2)/(w dt) - 1: %.2e at the paper's dt = 0.4; "
                     "after that correction the measured frequency agrees to %.1e."
                     % (float(D["rel_err_vs_lattice"][d04][0]), float(abs(D["rel_err_vs_lattice_se"][d04][0])))},
+        {"file": "water_fit.png",
+         "finding": "GSL fit of the lattice to water (depth %g m) on %g-%g m: L = %.4g m/h, kappa = c(1-s)/m = %.4g "
+                    "/s^2 (T = %.4g s per unit for s = 0.8), worst error %.2f %%, within 5 %% for wavelengths "
+                    "%.3g-%.3g m; it cannot match deep gravity waves (3-20 cm: %.0f %% left), capillary waves (2-17 mm: "
+                    "%.0f %%) nor the band "
+                    "5 mm-2 m (%.0f %%); no lattice wave is shorter than 2L = %.3g m. The ocean synthesis follows "
+                    "water to %.1e at every mode, capillary included."
+                    % (gs["depth_m"], gs["lambda_lo_m"], gs["lambda_hi_m"], Lm, gs["kappa_per_s2"], Ts, 100 * gs["max_rel_err"], gs["band5_lo_m"],
+                       gs["band5_hi_m"], 100 * [f for f in fits if f["band"] == "gravity_deep"][0]["max_rel_err"],
+                       100 * [f for f in fits if f["band"] == "capillary"][0]["max_rel_err"],
+                       100 * [f for f in fits if f["band"] == "gravity_capillary"][0]["max_rel_err"], 2 * Lm,
+                       meta["ocean"]["worst_rel_err_vs_water"])},
+        {"file": "circular.png",
+         "finding": "Gaussian hump R = %g h: front speed %.3g m/s simulated, %.3g m/s exact lattice, %.3g m/s water; "
+                    "arrival at r = %g h: simulation %+.2f %% vs exact lattice, %+.1f %% vs water."
+                    % (cm["hump_radius_h"], cm["sources"]["lattice_simulation"]["front_speed_m_per_s"],
+                       cm["sources"]["lattice_exact"]["front_speed_m_per_s"],
+                       cm["sources"]["water"]["front_speed_m_per_s"], cm["r_stop_h"],
+                       100 * cm["arrival_rel_diff_sim_vs_exact"], 100 * cm["arrival_rel_diff_sim_vs_water"])},
         {"file": "amplitude.png",
          "finding": "s = 1 (the paper): the 'frequency' of the same mode grows from %.3g to %.3g as A goes %g -> %g "
                     "(log-log slope %.2f, ~1 for a cubic force): no linear dispersion relation exists; s = 0.8 is within "
@@ -162,8 +260,15 @@ report = {
                      "within 10 %% of gravity-capillary water only for k h in [%.2f, %.2f] when matched at %g h"
                      % (wband[0], wband[1], wm["match_wavelength_h"]),
          "against": "lattice theory (physics.md s.2), omega^2 = (g k + sigma k^3/rho) tanh(k d)"},
+        {"claim": "The spring grid can stand in for water (contrasted with spectral ocean synthesis)",
+         "paper": "spring model preferred to spectral methods for interaction",
+         "measured": "best two-parameter fit within 5 %% of water for %.3g-%.3g m at depth %g m (L = %.3g m/h); "
+                     "capillary waves cannot be matched (%.0f %% left); the spectral synthesis follows water to %.0e"
+                     % (gs["band5_lo_m"], gs["band5_hi_m"], gs["depth_m"], Lm,
+                        100 * [f for f in fits if f["band"] == "capillary"][0]["max_rel_err"],
+                        meta["ocean"]["worst_rel_err_vs_water"]),
+         "against": "GSL gsl_multifit_nlinear fit to omega^2 = (g k + sigma k^3/rho) tanh(k d); ocean modes measured"},
     ],
 }
-with open(os.path.join(d, "report.json"), "w") as f:
-    json.dump(report, f, indent=2)
+write_report(d, report)
 print("dispersion plots written")

@@ -59,15 +59,7 @@ int main(int argc, char** argv) {
   exp::Table table({"case", "figure", "integrator", "precision", "dt", "status", "message", "steps", "wall_step_s",
                     "ms_per_step", "max_height", "min_height", "energy_initial", "energy_final",
                     "max_folded_triangles", "first_fold_t", "max_horizontal_displacement"});
-  bool ok = true;
-  nlohmann::json checks = nlohmann::json::array();
-  auto check = [&](bool cond, const std::string& what) {
-    checks.push_back({{"check", what}, {"passed", cond}});
-    if (!cond) {
-      exp::progress("paper_scene", "CHECK FAILED: " + what);
-      ok = false;
-    }
-  };
+  exp::Checks check("paper_scene");
   for (std::size_t c = 0; c < cases.size(); ++c) {
     const auto& cs = cases[c];
     std::vector<std::string> ov;
@@ -113,14 +105,6 @@ int main(int argc, char** argv) {
     if (cs.name == "fig6_all_vertical") check(tr.max_horizontal == 0.0, "Fig. 6 all-vertical: no horizontal motion");
   }
   table.write(out.path("summary.csv"));
-  exp::write_meta(out, "paper_scene", a.quick, {{"checks", checks}, {"cases", cases.size()}});
-  if (!a.quick) {  // plots from the files alone, before the directory is committed
-    exp::progress("paper_scene", "plots");
-    if (exp::run_plot_script(a, "experiments/paper_scene/plot.py", out.partial_dir()) != 0) {
-      exp::progress("paper_scene", "plot script failed; nothing written");
-      return 1;
-    }
-  }
-  out.commit();
-  return ok ? 0 : 1;
+  exp::write_meta(out, "paper_scene", a.quick, {{"checks", check.json()}, {"cases", cases.size()}});
+  return exp::finish(a, out, "paper_scene", check);
 }

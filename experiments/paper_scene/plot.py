@@ -6,7 +6,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "common"))
 import numpy as np  # noqa: E402
-from plot_style import footer, out_dir, plt, read_csv, read_meta, save  # noqa: E402
+from plot_style import footer, out_dir, plt, read_csv, read_meta, save, write_report  # noqa: E402
 
 d = out_dir()
 meta = read_meta(d)
@@ -83,7 +83,6 @@ save(fig, d, "energy")
 print("paper_scene plots written")
 
 # ---- findings for the report (computed from the files above) ----------------
-import json  # noqa: E402
 
 
 def row(case):
@@ -144,5 +143,4 @@ report = {
          "against": "wall time inside the integrator / steps, this machine, double"},
     ],
 }
-with open(os.path.join(d, "report.json"), "w") as f:
-    json.dump(report, f, indent=2)
+write_report(d, report)

@@ -9,7 +9,7 @@
 //              velocity kick A scales u ~ sqrt(A), t ~ 1/sqrt(A) in the
 //              cubic limit, so undamped speed ~ A^(1/2);
 //   pretension s < 1, tiny amplitude, beside c0 = h sqrt(3 c (1-s) / m) and
-//              the max group velocity (lattice_theory.hpp);
+//              the max group velocity (reference/dispersion.hpp);
 //   inv_sqrt   s = 1, tiny amplitude: exact 1/l against the paper's fast 1/l
 //              with the paper's stretch c (1 - L/l) (hidden pre-tension).
 #include <algorithm>
@@ -19,10 +19,11 @@
 #include "experiments/common/experiment.hpp"
 #include "experiments/common/field_run.hpp"
 #include "experiments/common/fit.hpp"
-#include "experiments/common/lattice_theory.hpp"
 #include "experiments/propagation/front.hpp"
 #include "models/npy.hpp"
 #include "models/scene_io.hpp"
+#include "reference/dispersion.hpp"
+#include "reference/linear_reference.hpp"
 
 using namespace wavetank;
 
@@ -85,21 +86,26 @@ exp::LineFit fit_front(const std::vector<Sample>& s, bool diagonal, const Setup&
   return exp::fit_line(t, r);
 }
 
+// The front of one height field (the definition shared by simulation and reference).
+Sample sample_of(double t, const std::vector<double>& z, const Setup& S, double h) {
+  const int n = S.n, ic = (n - 1) / 2;
+  const exp::Ray axis{1, 0, "axis"}, diag{1, 1, "diagonal"};
+  double mx = 0;
+  for (double v : z) mx = std::max(mx, std::abs(v));
+  const double thr = S.threshold * mx;
+  return {t, exp::front_radius(z, n, n, ic, ic, axis, h, thr), exp::front_radius(z, n, n, ic, ic, diag, h, thr), mx};
+}
+
 template <class T>
 CaseResult run_case(const Scene& sc, const Setup& S, const Case& c) {
   CaseResult res;
-  const int n = S.n, ic = (n - 1) / 2;
+  const int n = S.n;
   std::vector<double> z(static_cast<std::size_t>(n) * n);
   std::vector<std::vector<double>> all;
-  const exp::Ray axis{1, 0, "axis"}, diag{1, 1, "diagonal"};
   res.run = exp::run_fields<T>(sc, S.sample_dt, c.t_max, [&](double t, const Model<T>& m, const T* x) {
     if (t == 0) return true;  // a velocity kick: heights are still zero
     m.heights(x, z.data());
-    double mx = 0;
-    for (double v : z) mx = std::max(mx, std::abs(v));
-    const double thr = S.threshold * mx;
-    Sample q{t, exp::front_radius(z, n, n, ic, ic, axis, sc.params.h, thr),
-             exp::front_radius(z, n, n, ic, ic, diag, sc.params.h, thr), mx};
+    const Sample q = sample_of(t, z, S, sc.params.h);
     res.samples.push_back(q);
     if (c.snapshots) all.push_back(z);
     return !(q.r_axis >= S.r_stop || q.r_diag >= S.r_stop);
@@ -114,6 +120,20 @@ CaseResult run_case(const Scene& sc, const Setup& S, const Case& c) {
   res.axis = fit_front(res.samples, false, S);
   res.diag = fit_front(res.samples, true, S);
   return res;
+}
+
+// The exact linear lattice (LinearReference "lattice": per-mode closed form on
+// the DST basis of the fixed box, same damping) at the simulation's sample
+// times, through the same front definition.
+std::vector<Sample> reference_fronts(const Scene& sc, const Setup& S, const std::vector<Sample>& at) {
+  LinearReference ref(sc, ReferenceKind::lattice);
+  std::vector<double> z(static_cast<std::size_t>(S.n) * S.n), vz(z.size());
+  std::vector<Sample> out;
+  for (const auto& q : at) {
+    ref.state_at(q.t, z.data(), vz.data());
+    out.push_back(sample_of(q.t, z, S, sc.params.h));
+  }
+  return out;
 }
 
 std::vector<Case> make_cases(bool quick) {
@@ -175,19 +195,15 @@ int main(int argc, char** argv) {
                       "speed_axis", "speed_axis_se", "intercept_axis", "rms_axis", "n_fit_diag", "speed_diag",
                       "speed_diag_se", "intercept_diag", "rms_diag", "final_r_axis", "s_eff_side", "s_eff_diag",
                       "c0_theory", "vg_max_axis_theory", "vg_max_diag_theory", "vg_max_theory",
-                      "vg_band_axis_theory", "s_equivalent_measured"});
+                      "vg_band_axis_theory", "s_equivalent_measured", "speed_axis_exact", "speed_diag_exact",
+                      "speed_axis_rel_diff_exact", "rms_front_diff_axis_exact", "se_group_speed_shift"});
+  exp::Table fronts_exact({"case", "t", "r_axis", "r_diag", "max_abs_height"});
   exp::Table snaps({"case", "frame", "t"});
-  bool ok = true;
-  nlohmann::json checks = nlohmann::json::array();
-  auto check = [&](bool cond, const std::string& what) {
-    checks.push_back({{"check", what}, {"passed", cond}});
-    exp::progress(kName, std::string(cond ? "check ok: " : "CHECK FAILED: ") + what);
-    if (!cond) ok = false;
-  };
+  exp::Checks check(kName, true);
   struct Row {
     Case c;
     CaseResult r;
-    theory::Lattice L;
+    LatticeDispersion L;
   };
   std::vector<Row> rows;
   for (std::size_t k = 0; k < cases.size(); ++k) {
@@ -196,16 +212,16 @@ int main(int argc, char** argv) {
                              " " + c.name);
     const Scene sc = parse_scene(scene_toml(S, c), c.name);
     CaseResult r = c.precision == "float" ? run_case<float>(sc, S, c) : run_case<double>(sc, S, c);
-    const theory::Lattice L = !sc.params.paper_stretch ? theory::lattice(sc.params)
-                              : c.precision == "float" ? theory::lattice_paper_stretch<float>(sc.params)
-                                                       : theory::lattice_paper_stretch<double>(sc.params);
+    const LatticeDispersion L = !sc.params.paper_stretch ? lattice_dispersion(sc.params)
+                              : c.precision == "float" ? lattice_dispersion_paper_stretch<float>(sc.params)
+                                                       : lattice_dispersion_paper_stretch<double>(sc.params);
     const double seff_side = sc.params.paper_stretch ? (c.precision == "float"
-                                                            ? theory::effective_s<float>(sc.params, 1.0)
-                                                            : theory::effective_s<double>(sc.params, 1.0))
+                                                            ? effective_s<float>(sc.params, 1.0)
+                                                            : effective_s<double>(sc.params, 1.0))
                                                      : c.s;
     const double seff_diag = sc.params.paper_stretch
-                                 ? (c.precision == "float" ? theory::effective_s<float>(sc.params, std::sqrt(2.0))
-                                                           : theory::effective_s<double>(sc.params, std::sqrt(2.0)))
+                                 ? (c.precision == "float" ? effective_s<float>(sc.params, std::sqrt(2.0))
+                                                           : effective_s<double>(sc.params, std::sqrt(2.0)))
                                  : c.s;
     for (const auto& q : r.samples) fronts.row().add(c.name).add(q.t).add(q.r_axis).add(q.r_diag).add(q.max_abs);
     const double c0 = L.c0();
@@ -220,6 +236,27 @@ int main(int argc, char** argv) {
       msg = m.str();
     }
     const double final_r = r.samples.empty() ? NAN : r.samples.back().r_axis;
+    // pre-tensioned cases: the exact linear lattice's front at the same times, fitted the same way
+    exp::LineFit ex_axis, ex_diag;
+    double rms_diff = NAN, se_shift = NAN;
+    if (c.group == "pretension" && status == "completed") {
+      const auto ex = reference_fronts(sc, S, r.samples);
+      for (const auto& q : ex) fronts_exact.row().add(c.name).add(q.t).add(q.r_axis).add(q.r_diag).add(q.max_abs);
+      ex_axis = fit_front(ex, false, S);
+      ex_diag = fit_front(ex, true, S);
+      double ss = 0;
+      long m = 0;
+      for (std::size_t i = 0; i < ex.size(); ++i)
+        if (std::isfinite(ex[i].r_axis) && std::isfinite(r.samples[i].r_axis) && ex[i].r_axis >= S.r_lo) {
+          ss += std::pow(r.samples[i].r_axis - ex[i].r_axis, 2);
+          ++m;
+        }
+      rms_diff = m > 0 ? std::sqrt(ss / m) : NAN;
+      // symplectic Euler's Omega = 2 asin(omega dt/2)/dt has dOmega/domega = 1/sqrt(1 - (omega dt/2)^2):
+      // its group speed runs that much fast, evaluated at the kick's band edge k sigma = 2 on the axis
+      const double wb = L.omega(2.0 / S.sigma, 0.0) * sc.time.dt;
+      se_shift = 1 / std::sqrt(1 - 0.25 * wb * wb) - 1;
+    }
     summary.row()
         .add(c.group).add(c.name).add(c.s).add(c.diag ? "on" : "off").add(c.amp).add(c.gamma).add(c.inv_sqrt)
         .add(c.stretch).add(c.precision).add(sc.time.integrator).add(sc.time.dt)
@@ -229,7 +266,17 @@ int main(int argc, char** argv) {
         .add(r.diag.slope_se).add(r.diag.intercept).add(r.diag.rms).add(final_r).add(seff_side).add(seff_diag)
         .add(c0).add(L.max_group_speed_along(1, 0)).add(L.max_group_speed_along(M_SQRT1_2, M_SQRT1_2))
         .add(L.max_group_speed(a.quick ? 100 : 400)).add(std::hypot(vbx, vby))
-        .add(r.axis.ok() ? theory::equivalent_s(sc.params, r.axis.slope) : NAN);
+        .add(r.axis.ok() ? equivalent_s(sc.params, r.axis.slope) : NAN).add(ex_axis.slope).add(ex_diag.slope)
+        .add(r.axis.ok() && ex_axis.ok() ? r.axis.slope / ex_axis.slope - 1 : NAN).add(rms_diff).add(se_shift);
+    if (c.group == "pretension") {
+      // Same front definition and fit on both sides, so only the scheme differs (the A = 1e-3 cubic terms
+      // are ~1e-6): the speeds agree within symplectic Euler's group-speed shift at the band edge, plus 1 %
+      // for the fit through a front that moves by node-interpolated steps.
+      const double dd = r.axis.ok() && ex_axis.ok() ? r.axis.slope / ex_axis.slope - 1 : NAN;
+      std::ostringstream what;
+      what << c.name << ": axis front speed vs exact linear lattice - 1 = " << dd << ", |.| < " << se_shift + 0.01;
+      check(std::isfinite(dd) && std::abs(dd) < se_shift + 0.01, what.str());
+    }
     if (!r.frames.empty()) {
       std::vector<double> flat;
       for (std::size_t f = 0; f < r.frames.size(); ++f) {
@@ -244,6 +291,7 @@ int main(int argc, char** argv) {
     if (status != "completed") rows.back().r.axis = exp::LineFit{};  // never used as a speed
   }
   fronts.write(out.path("fronts.csv"));
+  fronts_exact.write(out.path("fronts_exact.csv"));
   summary.write(out.path("summary.csv"));
   snaps.write(out.path("snapshots.csv"));
 
@@ -320,20 +368,12 @@ int main(int argc, char** argv) {
           what.str());
   }
   exp::write_meta(out, kName, a.quick,
-                  {{"checks", checks},
+                  {{"checks", check.json()},
                    {"setup",
                     {{"grid", S.n}, {"sigma", S.sigma}, {"r_fit_lo", S.r_lo}, {"r_stop", S.r_stop},
                      {"threshold_of_max", S.threshold}, {"sample_dt", S.sample_dt}, {"integrator", "symplectic_euler"},
                      {"dt", 0.4}, {"h", 1.0}, {"m", 4.0}, {"c", 7.0}, {"boundary", "fixed"},
                      {"disturbance", "Gaussian velocity kick at the centre node"}}},
                    {"amplitude_law", laws}});
-  if (!a.quick) {
-    exp::progress(kName, "plots");
-    if (exp::run_plot_script(a, "experiments/propagation/plot.py", out.partial_dir()) != 0) {
-      exp::progress(kName, "plot script failed; nothing written");
-      return 1;
-    }
-  }
-  out.commit();
-  return ok ? 0 : 1;
+  return exp::finish(a, out, kName, check);
 }

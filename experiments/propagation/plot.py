@@ -2,13 +2,12 @@
 amplitude, 1/l), front speed against amplitude (log-log, s = 1), speed against
 pre-tension beside the linear theory, height snapshots; report.json with
 findings computed from summary.csv / fronts.csv / amplitude_law.csv."""
-import json
 import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "common"))
 import numpy as np  # noqa: E402
-from plot_style import footer, out_dir, plt, read_csv, read_meta, save  # noqa: E402
+from plot_style import csv_rows, footer, out_dir, plt, read_csv, read_meta, save, write_report  # noqa: E402
 
 d = out_dir()
 meta = read_meta(d)
@@ -17,7 +16,7 @@ F = read_csv(os.path.join(d, "fronts.csv"))
 LAW = read_csv(os.path.join(d, "amplitude_law.csv"))
 setup = meta["setup"]
 N = len(S["case"])
-rows = [{k: S[k][i] for k in S} for i in range(N)]
+rows = csv_rows(S)
 by = {r["case"]: r for r in rows}
 SUB = "symplectic Euler, dt = 0.4, double unless noted, %dx%d fixed edges, m 4, c 7, h 1; front = outermost node " \
       "above %g x max|z|" % (setup["grid"], setup["grid"], setup["threshold_of_max"])
@@ -140,6 +139,40 @@ fig.suptitle(SUB, fontsize=7)
 footer(fig, meta)
 save(fig, d, "speed_vs_pretension")
 
+# 3b. pre-tension: simulated front beside the exact linear lattice's front ----------------
+FX = read_csv(os.path.join(d, "fronts_exact.csv"))
+fig, axes = plt.subplots(2, 1, figsize=(7, 5.5), sharex=True, constrained_layout=True,
+                         gridspec_kw={"height_ratios": [2, 1]})
+diffs = []
+for k, r in enumerate(pt):
+    col = "C%d" % (k % 10)
+    t, ra, _ = front(r["case"])
+    m = FX["case"] == r["case"] if FX else np.zeros(0, bool)
+    if not ok(r) or not m.any():
+        if len(t):
+            axes[0].plot(t[-1:], ra[-1:], "x", color=col, ms=8, label="%s (%s)" % (r["case"], r["status"]))
+        continue
+    te, re_ = FX["t"][m], FX["r_axis"][m]
+    g1 = np.isfinite(ra)
+    axes[0].plot(t[g1], ra[g1], "-", color=col, lw=1.3, label="s = %g simulation" % r["s"])
+    g2 = np.isfinite(re_)
+    axes[0].plot(te[g2], re_[g2], "--", color="k", lw=0.7)
+    both = np.isfinite(ra) & np.isfinite(re_) & (re_ >= setup["r_fit_lo"])
+    axes[1].plot(t[both], ra[both] - re_[both], "-", color=col, lw=1)
+    diffs.append((r["s"], r["speed_axis_rel_diff_exact"], r["rms_front_diff_axis_exact"], r["se_group_speed_shift"]))
+axes[0].plot([], [], "--", color="k", lw=0.7, label="exact linear lattice (LinearReference lattice)")
+axes[0].axhspan(setup["r_fit_lo"], setup["r_stop"], color="0.92", zorder=0)
+axes[0].set_ylabel("axis front radius (h)")
+axes[0].legend(fontsize=6, ncol=2)
+axes[0].set_title("Pre-tensioned lattice, A = 1e-3, gamma = 0.05: simulated front vs exact linear solution, "
+                  "same front definition", fontsize=8)
+axes[1].axhline(0, color="k", lw=0.6)
+axes[1].set_xlabel("t")
+axes[1].set_ylabel("r_sim - r_exact (h)")
+fig.suptitle(SUB, fontsize=7)
+footer(fig, meta)
+save(fig, d, "fronts_vs_exact")
+
 # 4. exact against fast 1/l ----------------------------------------------------------
 inv = [r for r in rows if r["group"] == "inv_sqrt"]
 fig, ax = plt.subplots(figsize=(7.5, 3.8), constrained_layout=True)
@@ -215,6 +248,14 @@ report = {
                     "front runs ~1%% ahead of c0 = max group speed as the leading edge widens); diagonal within "
                     "%.1f%% of axis." % (np.min(ratios), np.max(ratios), min(r["s"] for r in g), max(r["s"] for r in g),
                                          100 * np.max(d_ratios))},
+        {"file": "fronts_vs_exact.png",
+         "finding": ("s < 1, A = 1e-3: the simulated axis front speed differs from the exact linear lattice's "
+                     "(same front definition, same fit) by %+.2f%%..%+.2f%% over s = %g..%g; rms front-radius "
+                     "difference %.3f..%.3f h; symplectic Euler's group-speed shift at k sigma = 2 is %.2f..%.2f%%."
+                     % (100 * min(x[1] for x in diffs), 100 * max(x[1] for x in diffs), min(x[0] for x in diffs),
+                        max(x[0] for x in diffs), min(x[2] for x in diffs), max(x[2] for x in diffs),
+                        100 * min(x[3] for x in diffs), 100 * max(x[3] for x in diffs))) if diffs else
+                    "no pre-tensioned case resolved"},
         {"file": "fronts_inv_sqrt.png",
          "finding": "s = 1, A = 1e-3, undamped: with exact 1/l the front stays at r = %.1f h by t = %g (no linear "
                     "stiffness); the fast 1/l with the paper's stretch makes s_eff = %.5f (sides), %.5f (diagonals): "
@@ -244,5 +285,4 @@ report = {
     ],
     "checks": checks,
 }
-with open(os.path.join(d, "report.json"), "w") as f:
-    json.dump(report, f, indent=2)
+write_report(d, report)

@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "experiments/common/direct_run.hpp"
-#include "experiments/common/dispersion_theory.hpp"
+#include "reference/dispersion.hpp"
 #include "models/scene_io.hpp"
 
 namespace wavetank::reflect {
@@ -32,9 +32,9 @@ IslandRun run_island(const IslandSetup& s, bool with_island) {
     toml += "[[constraint]]\nkind = \"fixed\"\nshape = \"disc\"\ncenter = [" + std::to_string(s.island_x) + ", " +
             std::to_string(0.5 * s.ny) + "]\nradius = " + std::to_string(s.island_r) + "\n";
   exp::DirectRun run(parse_scene(toml, "island", time_overrides(s.s, s.dt, s.t_end)));
-  theory::LatticeParams L;
+  ModelParams L;
   L.s = s.s;
-  const double c0 = theory::membrane_speed(L);
+  const double c0 = membrane_speed(L);
   for (int j = 0; j < s.ny; ++j)
     for (int i = 0; i < s.nx; ++i) {
       const std::size_t k = static_cast<std::size_t>(j) * s.nx + i;

@@ -7,7 +7,7 @@
 // gamma 0, symplectic Euler, double.
 #include <cmath>
 
-#include "experiments/common/dispersion_theory.hpp"
+#include "reference/dispersion.hpp"
 #include "experiments/common/experiment.hpp"
 #include "experiments/reflection/image_method.hpp"
 #include "experiments/reflection/island_wake.hpp"
@@ -37,15 +37,7 @@ int main(int argc, char** argv) {
                                  "island shadow, moving-object wake (symplectic Euler)");
   exp::Output out(a.out);
 
-  bool ok = true;
-  nlohmann::json checks = nlohmann::json::array();
-  auto check = [&](bool cond, const std::string& what) {
-    checks.push_back({{"check", what}, {"passed", cond}});
-    if (!cond) {
-      exp::progress("reflection", "CHECK FAILED: " + what);
-      ok = false;
-    }
-  };
+  exp::Checks check("reflection");
   const std::vector<std::string> cols = {"geometry", "edge", "s", "amplitude", "radius", "dt", "mirror_plane",
                                          "mirror_x", "r", "residual", "norm_diff", "norm_mirror", "expected_r",
                                          "exact_plane", "status", "message"};
@@ -179,9 +171,9 @@ int main(int argc, char** argv) {
 
   // ---- 4. moving sphere wake, super- and subsonic
   exp::Table wake({"speed", "speed_over_c0", "t", "object_x", "half_angle_deg", "mach_angle_deg", "status", "message"});
-  theory::LatticeParams L;
+  ModelParams L;
   L.s = 0.8;
-  const double c0 = theory::membrane_speed(L);
+  const double c0 = membrane_speed(L);
   double super_angle = NAN, mach = NAN;
   for (double ratio : {2.0, 0.5}) {
     WakeSetup ws;
@@ -216,7 +208,7 @@ int main(int argc, char** argv) {
             " vs " + std::to_string(mach) + ")");
 
   nlohmann::json extra = {
-      {"checks", checks},
+      {"checks", check.json()},
       {"model", {{"kind", "spring_mass (full 3-D)"}, {"m", 4.0}, {"c", 7.0}, {"gamma", 0.0}, {"diagonals", true},
                  {"inv_sqrt", "exact"}}},
       {"integrator", "symplectic_euler"}, {"precision", "double"}, {"dt", plane_setup.dt},
@@ -228,13 +220,5 @@ int main(int argc, char** argv) {
                   {"pulse_radius", is.radius}, {"amplitude", is.amplitude}, {"t_end", is.t_end}, {"s", is.s}}},
       {"c0", c0}};
   exp::write_meta(out, "reflection", a.quick, extra);
-  if (!a.quick) {
-    exp::progress("reflection", "plots");
-    if (exp::run_plot_script(a, "experiments/reflection/plot.py", out.partial_dir()) != 0) {
-      exp::progress("reflection", "plot script failed; nothing written");
-      return 1;
-    }
-  }
-  out.commit();
-  return ok ? 0 : 1;
+  return exp::finish(a, out, "reflection", check);
 }

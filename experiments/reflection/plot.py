@@ -2,13 +2,12 @@
 mirror plane; R against amplitude for s = 1 vs s = 0.8; the island's shadow;
 the moving sphere's wake. From reflection.csv, island_shadow.csv, wake.csv,
 *.npy and meta.json."""
-import json
 import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "common"))
 import numpy as np  # noqa: E402
-from plot_style import footer, out_dir, plt, read_csv, read_meta, save  # noqa: E402
+from plot_style import footer, out_dir, plt, read_csv, read_meta, save, write_report  # noqa: E402
 
 d = out_dir()
 meta = read_meta(d)
@@ -195,6 +194,5 @@ report = {
          "against": "image method, plane pulse at normal incidence"},
     ],
 }
-with open(os.path.join(d, "report.json"), "w") as f:
-    json.dump(report, f, indent=2)
+write_report(d, report)
 print("reflection plots written")

@@ -82,15 +82,7 @@ int main(int argc, char** argv) {
   const auto a = exp::parse_args(argc, argv, kName,
                                  "largest stable dt against the analytic bound, hard cases, long-run energy drift");
   exp::Output out(a.out);
-  bool ok = true;
-  nlohmann::json checks = nlohmann::json::array();
-  auto check = [&](bool cond, const std::string& what) {
-    checks.push_back({{"check", what}, {"passed", cond}});
-    if (!cond) {
-      exp::progress(kName, "CHECK FAILED: " + what);
-      ok = false;
-    }
-  };
+  exp::Checks check(kName);
   const long steps = a.quick ? 800 : 1500;
   const double rel = a.quick ? 0.01 : 0.004;
 
@@ -334,15 +326,10 @@ amplitude = 0.2
   check(persists, "the explosion folds at every dt (physics, not a time-step artefact)");
 
   exp::write_meta(out, kName, a.quick,
-                  {{"checks", checks},
+                  {{"checks", check.json()},
                    {"model", "spring_mass, exact 1/l, stable stretch unless a row says otherwise"},
                    {"probe_scene", kProbe},
                    {"stability_criterion",
                     "completed without a non-finite state and with energy below 100x its value after the kick"}});
-  if (!a.quick) {
-    exp::progress(kName, "plots");
-    if (exp::run_plot_script(a, "experiments/stability/plot.py", out.partial_dir()) != 0) return 1;
-  }
-  out.commit();
-  return ok ? 0 : 1;
+  return exp::finish(a, out, kName, check);
 }

@@ -1,13 +1,12 @@
 """stability plots: measured dt_max of symplectic Euler against the analytic
 bound; dt_max of every fixed-step integrator; long-run energy drift; folding
 of the explosion against dt. Writes report.json with computed findings."""
-import json
 import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "common"))
 import numpy as np  # noqa: E402
-from plot_style import footer, out_dir, plt, read_csv, read_meta, save  # noqa: E402
+from plot_style import footer, out_dir, plt, read_csv, read_meta, save, write_report  # noqa: E402
 
 d = out_dir()
 meta = read_meta(d)
@@ -112,6 +111,5 @@ rep = {
          "against": "instability detector (non-finite or energy > 100 x initial)"},
     ],
 }
-with open(os.path.join(d, "report.json"), "w") as f:
-    json.dump(rep, f, indent=2)
+write_report(d, rep)
 print("stability plots written")

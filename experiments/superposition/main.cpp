@@ -102,13 +102,7 @@ int main(int argc, char** argv) {
                       "message", "t_end", "tau_end", "steps_ab", "residual_end", "residual_max", "t_residual_max"});
   exp::Table slopes({"case", "gamma", "n_amplitudes", "amplitude_max_fitted", "slope", "slope_se"});
   exp::Table snapmeta({"case", "frame", "t"});
-  bool ok = true;
-  nlohmann::json checks = nlohmann::json::array();
-  auto check = [&](bool cond, const std::string& what) {
-    checks.push_back({{"check", what}, {"passed", cond}});
-    exp::progress(kName, std::string(cond ? "check ok: " : "CHECK FAILED: ") + what);
-    if (!cond) ok = false;
-  };
+  exp::Checks check(kName, true);
   struct End {
     std::string c;
     double g, amp, r_end;
@@ -214,19 +208,11 @@ int main(int argc, char** argv) {
     check(std::isfinite(r_small) && r_small >= 0.1, what.str());
   }
   exp::write_meta(out, kName, a.quick,
-                  {{"checks", checks},
+                  {{"checks", check.json()},
                    {"setup",
                     {{"grid", S.n}, {"half_separation", S.half_sep}, {"sigma", S.sigma}, {"tau_end", S.tau_end},
                      {"t_end_linear", S.t_lin}, {"integrator", "symplectic_euler"}, {"dt", 0.4}, {"m", 4.0},
                      {"c", 7.0}, {"h", 1.0}, {"norm", "L2 over all node heights"},
                      {"disturbance", "two Gaussian velocity kicks of equal amplitude"}}}});
-  if (!a.quick) {
-    exp::progress(kName, "plots");
-    if (exp::run_plot_script(a, "experiments/superposition/plot.py", out.partial_dir()) != 0) {
-      exp::progress(kName, "plot script failed; nothing written");
-      return 1;
-    }
-  }
-  out.commit();
-  return ok ? 0 : 1;
+  return exp::finish(a, out, kName, check);
 }

@@ -1,13 +1,12 @@
 """superposition plots: linearity residual against time (rescaled time for
 s = 1), against amplitude (log-log, with the A^2 fit for s = 0.9), and the
 A+B field beside its residual field; report.json with computed findings."""
-import json
 import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "common"))
 import numpy as np  # noqa: E402
-from plot_style import footer, out_dir, plt, read_csv, read_meta, save  # noqa: E402
+from plot_style import csv_rows, footer, out_dir, plt, read_csv, read_meta, save, write_report  # noqa: E402
 
 d = out_dir()
 meta = read_meta(d)
@@ -15,7 +14,7 @@ S = read_csv(os.path.join(d, "summary.csv"))
 R = read_csv(os.path.join(d, "residual_series.csv"))
 SL = read_csv(os.path.join(d, "slopes.csv"))
 setup = meta["setup"]
-rows = [{k: S[k][i] for k in S} for i in range(len(S["case"]))]
+rows = csv_rows(S)
 cases = list(dict.fromkeys(S["case"]))
 desc = {r["case"]: r["description"] for r in rows}
 SUB = ("symplectic Euler, dt = 0.4, double, %dx%d, m 4, c 7, h 1, kicks sigma %g at centre +- %g h; residual = "
@@ -141,5 +140,4 @@ report = {
     ],
     "checks": meta.get("checks", []),
 }
-with open(os.path.join(d, "report.json"), "w") as f:
-    json.dump(report, f, indent=2)
+write_report(d, report)

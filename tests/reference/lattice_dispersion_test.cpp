@@ -1,4 +1,4 @@
-// The linear theory of experiments/common/lattice_theory.hpp against the model
+// The lattice dispersion of reference/dispersion.hpp against the model
 // itself: on a periodic pre-tensioned grid at rest, a vertical plane wave w is
 // an eigenvector of d a / d x with eigenvalue -omega^2(k) (physics.md s.2),
 // for every wavevector of the grid, with and without diagonals.
@@ -6,9 +6,9 @@
 
 #include <cmath>
 
-#include "experiments/common/lattice_theory.hpp"
 #include "models/model.hpp"
 #include "models/scene_io.hpp"
+#include "reference/dispersion.hpp"
 
 using namespace wavetank;
 
@@ -20,7 +20,7 @@ void check_dispersion(bool diagonals) {
                                    "\n[model]\ns = 0.9\n[boundary]\nkind = \"periodic\"\n",
                                "test");
   const SpringMassModel<double> model(sc);
-  const auto L = theory::lattice(sc.params);
+  const auto L = lattice_dispersion(sc.params);
   const std::size_t N = model.nodes();
   std::vector<double> x(3 * N, 0.0), w(3 * N, 0.0), out(3 * N);
   for (int p = 0; p < n; ++p)
@@ -46,7 +46,7 @@ TEST(LatticeTheory, DispersionMatchesModelJacobianWithoutDiagonals) { check_disp
 TEST(LatticeTheory, GroupVelocityNeverExceedsC0) {
   ModelParams p;
   p.s = 0.9;
-  const auto L = theory::lattice(p);
+  const auto L = lattice_dispersion(p);
   EXPECT_NEAR(L.c0(), std::sqrt(3 * 7.0 * 0.1 / 4.0), 1e-14);
   // physics.md s.2: max |v_g| is c0 (reached as k -> 0); grid search tolerance 1e-9 relative
   EXPECT_LE(L.max_group_speed(200), L.c0() * (1 + 1e-9));
@@ -59,9 +59,9 @@ TEST(LatticeTheory, GroupVelocityNeverExceedsC0) {
 
 TEST(LatticeTheory, FastInvSqrtErrsLowGivingHiddenPretension) {
   ModelParams p;
-  EXPECT_DOUBLE_EQ(theory::effective_s<double>(p, 1.0), 1.0);
+  EXPECT_DOUBLE_EQ(effective_s<double>(p, 1.0), 1.0);
   p.inv_sqrt = InvSqrtKind::fast;
-  const double side = theory::effective_s<double>(p, 1.0), diag = theory::effective_s<double>(p, std::sqrt(2.0));
+  const double side = effective_s<double>(p, 1.0), diag = effective_s<double>(p, std::sqrt(2.0));
   EXPECT_LT(side, 1.0);
   EXPECT_LT(diag, 1.0);
   // one Newton step leaves a relative error below 0.2% (Lomont's bound 1.75e-3)
