@@ -9,7 +9,9 @@ wavetank_experiment(work_precision work_precision/main.cpp work_precision/proble
 target_link_libraries(work_precision PRIVATE wavetank::reference)
 add_subdirectory(surface_lod)
 wavetank_experiment(reflection reflection/main.cpp reflection/image_method.cpp reflection/island_wake.cpp)
-wavetank_experiment(dispersion dispersion/main.cpp)
+wavetank_experiment(dispersion dispersion/main.cpp dispersion/water_fit.cpp dispersion/water_match.cpp
+  dispersion/circular.cpp)
+target_link_libraries(dispersion PRIVATE GSL::gsl)
 add_subdirectory(bench)
 wavetank_experiment(propagation propagation/main.cpp)
 wavetank_experiment(superposition superposition/main.cpp)
