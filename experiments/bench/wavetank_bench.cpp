@@ -18,7 +18,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <unistd.h>
 #include <fstream>
 #include <string>
 #include <thread>
@@ -123,6 +125,27 @@ void BM_Fused(benchmark::State& st) {
   set_counters(st, count_springs(s.model.params()), 4.0 * s.model.ndof() * sizeof(T), threads);
 }
 
+// fused float, exact 1/l model, approximate arithmetic (rsqrt/rcp + Newton)
+void BM_FusedApprox(benchmark::State& st) {
+  const int N = static_cast<int>(st.range(0)), threads = static_cast<int>(st.range(1));
+  Setup<float> s(grid_scene(N, false));
+  kernels::FusedSymplecticEuler<float> f;
+  f.init(s.model, threads, kernels::Arithmetic::approximate);
+  for (auto _ : st) f.step(s.x(), s.v(), 0.4, 1);
+  set_counters(st, count_springs(s.model.params()), 4.0 * s.model.ndof() * sizeof(float), threads);
+}
+
+// fused float, exact arithmetic, the first pass's per-row sweep (before/after)
+void BM_FusedRowSweep(benchmark::State& st) {
+  const int N = static_cast<int>(st.range(0)), threads = static_cast<int>(st.range(1));
+  Setup<float> s(grid_scene(N, false));
+  kernels::FusedSymplecticEuler<float> f;
+  f.init(s.model, threads);
+  f.set_row_sweep(true);
+  for (auto _ : st) f.step(s.x(), s.v(), 0.4, 1);
+  set_counters(st, count_springs(s.model.params()), 4.0 * s.model.ndof() * sizeof(float), threads);
+}
+
 template <class T>
 void BM_GenericRhs(benchmark::State& st) {
   const int N = static_cast<int>(st.range(0));
@@ -206,6 +229,8 @@ void register_all(bool big) {
   grids(benchmark::RegisterBenchmark("BM_Reference<float>", BM_Reference<float>), {}, big);
   grids(benchmark::RegisterBenchmark("BM_Reference<double>", BM_Reference<double>), {}, big);
   grids(benchmark::RegisterBenchmark("BM_Fused<float>", BM_Fused<float>), {{1, 2}, {0, 1}}, big);
+  grids(benchmark::RegisterBenchmark("BM_FusedApprox<float>", BM_FusedApprox), {{1, 2}}, big);
+  grids(benchmark::RegisterBenchmark("BM_FusedRowSweep<float>", BM_FusedRowSweep), {{1, 2}}, big);
   grids(benchmark::RegisterBenchmark("BM_Fused<double>", BM_Fused<double>), {{1, 2}, {0, 1}}, big);
   grids(benchmark::RegisterBenchmark("BM_GenericRhs<float>", BM_GenericRhs<float>), {{0, 1}}, big);
   grids(benchmark::RegisterBenchmark("BM_GenericRhs<double>", BM_GenericRhs<double>), {{0, 1}}, big);
@@ -233,6 +258,14 @@ int main(int argc, char** argv) {
     else args.push_back(argv[i]);
   }
   int n = static_cast<int>(args.size());
+  // spinning waits at a step's barriers (the tests use passive waits, which
+  // put a thread to sleep at every barrier); libgomp reads the variable when
+  // it loads, so set it and re-run ourselves once. An explicit setting wins.
+  if (!std::getenv("OMP_WAIT_POLICY")) {
+    setenv("OMP_WAIT_POLICY", "active", 1);
+    execv("/proc/self/exe", argv);  // returns only on failure: go on passive
+  }
+  benchmark::AddCustomContext("omp_wait_policy", std::getenv("OMP_WAIT_POLICY"));
   g_tsc_ghz = measure_tsc_ghz();
   benchmark::AddCustomContext("tsc_ghz", std::to_string(g_tsc_ghz));
   benchmark::AddCustomContext("cpuinfo_mhz", cpuinfo_mhz());

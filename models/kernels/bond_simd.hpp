@@ -18,10 +18,11 @@
 
 namespace wavetank::kernels {
 
-// INV = 0: exact 1/sqrt; INV = k >= 1: fast_inv_sqrt(x, k) of inv_sqrt.hpp.
+// INV = 0: exact 1/sqrt; INV = k >= 1: fast_inv_sqrt(x, k) of inv_sqrt.hpp;
+// INV = -1 (approximate arithmetic, approx_simd.hpp) falls back to exact here.
 template <int INV>
 inline float isqrt(float x) {
-  if constexpr (INV == 0) {
+  if constexpr (INV <= 0) {
     return 1.0f / std::sqrt(x);
   } else {
     const std::uint32_t i = 0x5f3759dfu - (std::bit_cast<std::uint32_t>(x) >> 1);
@@ -33,7 +34,7 @@ inline float isqrt(float x) {
 }
 template <int INV>
 inline double isqrt(double x) {
-  if constexpr (INV == 0) {
+  if constexpr (INV <= 0) {
     return 1.0 / std::sqrt(x);
   } else {
     const std::uint64_t i = 0x5fe6eb50c7b537a9ull - (std::bit_cast<std::uint64_t>(x) >> 1);

@@ -4,11 +4,14 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 #include "models/kernels/fast_forces.hpp"
 #include "models/grid.hpp"
+#include "models/kernels/flat_block.hpp"
 #include "models/kernels/sweep.hpp"
 
 namespace wavetank::kernels {
@@ -17,6 +20,7 @@ template <class T>
 struct FusedSymplecticEuler<T>::Impl {
   virtual ~Impl() = default;
   virtual void step(T* x, T* v, T dt, int nsteps, int threads) = 0;
+  bool row_sweep = false;
 };
 
 namespace {
@@ -30,10 +34,15 @@ struct FusedImpl final : FusedSymplecticEuler<T>::Impl {
   std::vector<int> row_ptr, col;    // held nodes per row (CSR)
   std::vector<unsigned char> kind;  // 1 vertical-only, 2 fixed
   std::vector<Work<T, NC>> works;
+  FlatSweep<T, NC, INV, PAPER> fl;
+  bool flat;
+  std::vector<FlatWork<T, NC>> fworks;
 
   explicit FusedImpl(const Model<T>& m) : sw{Geom(m.params()), Bonds<T>(m.params())} {
     const ModelParams& p = m.params();
     n = static_cast<std::size_t>(p.nodes());
+    fl = FlatSweep<T, NC, INV, PAPER>{sw.g, sw.b, n};
+    flat = flat_supports(sw.g) && !has_half_cell(p);
     gamma = static_cast<T>(p.gamma);
     inv_m = static_cast<T>(1.0 / p.m);
     if (has_half_cell(p)) {
@@ -90,11 +99,75 @@ struct FusedImpl final : FusedSymplecticEuler<T>::Impl {
     }
   }
 
+  // re-imposes the held nodes of rows [j0, j1)
+  void hold_rows(T* const* x, T* const* v, int j0, int j1) const {
+    for (int j = j0; j < j1; ++j)
+      for (int q = row_ptr[j]; q < row_ptr[j + 1]; ++q) {
+        const std::size_t k = static_cast<std::size_t>(j) * sw.g.nx + col[q];
+        const int held = kind[q] == 2 ? NC : 2;
+        for (int c = 0; c < held; ++c) x[c][k] = v[c][k] = T(0);
+      }
+  }
+
+  // Flat-block path (flat_block.hpp): rows [j0, j1) of one chunk.
+  void flat_chunk(FlatWork<T, NC>& w, T* const* xc, T* const* vc, int j0, int j1, int rows_per_block, T dt) const {
+    const int nx = sw.g.nx;
+    for (int b0 = j0; b0 < j1; b0 += rows_per_block) {
+      const int b1 = std::min(j1, b0 + rows_per_block);
+      const int len = (b1 - b0) * nx;
+      if (b0 > j0) fl.roll(w, rows_per_block * nx);  // previous block was full
+      fl.springs(w, xc, b0, b1, j1);
+      const std::size_t off = static_cast<std::size_t>(b0) * nx;
+      for (int c = 0; c < NC; ++c) {
+        T *__restrict xr = xc[c] + off, *__restrict vr = vc[c] + off;
+        const T g = gamma, im = inv_m;
+        auto upd = [&](int t, T s) {
+          const T a = (s - g * vr[t]) * im;
+          const T vn = vr[t] + a * dt;
+          vr[t] = vn;
+          xr[t] = xr[t] + vn * dt;
+        };
+        if (sw.g.diag) fl.template sum<true>(w, c, nx, len, upd);
+        else fl.template sum<false>(w, c, nx, len, upd);
+      }
+      hold_rows(xc, vc, b0, b1);
+    }
+  }
+
   void step(T* x, T* v, T dt, int nsteps, int threads) override {
     T *xc[NC], *vc[NC];
     for (int c = 0; c < NC; ++c) xc[c] = x + c * n, vc[c] = v + c * n;
     const int ny = sw.g.ny;
     const int nt = std::max(1, std::min(threads, ny / 2));
+    if (flat && !this->row_sweep) {
+      // blocks of about kBlockNodes nodes keep the 4 x NC spring buffers in L1/L2
+      constexpr int kBlockNodes = 512;
+      const int rpb = std::max(1, kBlockNodes / sw.g.nx);
+      if (static_cast<int>(fworks.size()) < nt) fworks.resize(nt);
+      auto fbody = [&](int tid, int nth) {
+        const int j0 = static_cast<int>(static_cast<long>(ny) * tid / nth);
+        const int j1 = static_cast<int>(static_cast<long>(ny) * (tid + 1) / nth);
+        FlatWork<T, NC>& w = fworks[tid];
+        w.resize(sw.g.nx, std::min(rpb, j1 - j0) * sw.g.nx);
+        for (int s = 0; s < nsteps; ++s) {
+          fl.prepare(w, xc, j0, j1);
+          if (nth > 1) {
+#pragma omp barrier
+          }
+          flat_chunk(w, xc, vc, j0, j1, std::min(rpb, j1 - j0), dt);
+          if (nth > 1) {
+#pragma omp barrier
+          }
+        }
+      };
+      if (nt == 1) {
+        fbody(0, 1);
+      } else {
+#pragma omp parallel num_threads(nt)
+        fbody(omp_get_thread_num(), omp_get_num_threads());
+      }
+      return;
+    }
     if (static_cast<int>(works.size()) < nt) works.resize(nt);
     auto body = [&](int tid, int nth) {
       const int j0 = static_cast<int>(static_cast<long>(ny) * tid / nth);
@@ -124,10 +197,16 @@ struct FusedImpl final : FusedSymplecticEuler<T>::Impl {
 };
 
 template <class T, int NC>
-std::unique_ptr<typename FusedSymplecticEuler<T>::Impl> make_impl(const Model<T>& m) {
+std::unique_ptr<typename FusedSymplecticEuler<T>::Impl> make_impl(const Model<T>& m, Arithmetic arith) {
   const ModelParams& p = m.params();
   const int inv = p.inv_sqrt == InvSqrtKind::exact ? 0 : p.newton_iterations;
   using U = std::unique_ptr<typename FusedSymplecticEuler<T>::Impl>;
+  if constexpr (NC == 3 && std::is_same_v<T, float>) {
+    if (arith == Arithmetic::approximate && inv == 0) {
+      if (p.paper_stretch) return U(new FusedImpl<T, NC, -1, true>(m));
+      return U(new FusedImpl<T, NC, -1, false>(m));
+    }
+  }
   if (p.paper_stretch) {
     if (inv == 0) return U(new FusedImpl<T, NC, 0, true>(m));
     if (inv == 1) return U(new FusedImpl<T, NC, 1, true>(m));
@@ -162,11 +241,16 @@ bool FusedSymplecticEuler<T>::supports(const Model<T>& model, std::string* why) 
 }
 
 template <class T>
-void FusedSymplecticEuler<T>::init(const Model<T>& model, int threads) {
+void FusedSymplecticEuler<T>::init(const Model<T>& model, int threads, Arithmetic arith) {
   std::string why;
   if (!supports(model, &why)) throw std::invalid_argument("fused symplectic Euler: " + why);
-  impl_ = model.components() == 3 ? make_impl<T, 3>(model) : make_impl<T, 1>(model);
+  impl_ = model.components() == 3 ? make_impl<T, 3>(model, arith) : make_impl<T, 1>(model, arith);
   threads_ = default_threads(model.params(), threads);
+}
+
+template <class T>
+void FusedSymplecticEuler<T>::set_row_sweep(bool on) {
+  if (impl_) impl_->row_sweep = on;
 }
 
 template <class T>

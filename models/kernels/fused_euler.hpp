@@ -18,6 +18,12 @@
 
 namespace wavetank::kernels {
 
+// exact: the reference's operations (equal results). approximate: float
+// full model with exact 1/l only -- rsqrt/rcp + one Newton step and FMAs
+// (approx_simd.hpp; each spring coefficient within approx_coef_rel_err() of
+// the exact one); anything else runs the exact arithmetic.
+enum class Arithmetic { exact, approximate };
+
 template <class T>
 class FusedSymplecticEuler {
  public:
@@ -30,8 +36,11 @@ class FusedSymplecticEuler {
   // Binds the model's parameters and constraints (the model may go away
   // afterwards). threads <= 0: OpenMP's maximum for >= 2^16 nodes, else 1.
   // Throws std::invalid_argument when !supports(model).
-  void init(const Model<T>& model, int threads = 0);
+  void init(const Model<T>& model, int threads = 0, Arithmetic arith = Arithmetic::exact);
   void set_threads(int threads);
+  // Benchmark variant: the per-row sweep (sweep.hpp) even where the
+  // flat-block pass (flat_block.hpp) applies. Same results.
+  void set_row_sweep(bool on);
   int threads() const { return threads_; }
   // nsteps steps of size dt; x and v are the model's ndof-long blocks.
   void step(T* x, T* v, double dt, int nsteps) const;

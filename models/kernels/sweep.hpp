@@ -15,9 +15,11 @@
 #include <algorithm>
 #include <array>
 #include <cstring>
+#include <type_traits>
 #include <utility>
 
 #include "models/aligned.hpp"
+#include "models/kernels/approx_simd.hpp"
 #include "models/kernels/bond_simd.hpp"
 
 namespace wavetank::kernels {
@@ -83,7 +85,9 @@ struct Sweep {
   static void run(const BondK<T>& K0, const T* const* ra, const T* const* rb, int boff, int i0, int i1,
                   T* const* out) {
     const BondK<T> K = K0;
-    if constexpr (NC == 3) {
+    if constexpr (INV < 0 && NC == 3 && std::is_same_v<T, float>) {
+      approx_run<PAPER>(K, ra, rb, boff, i0, i1, out);  // approximate mode: rsqrt/rcp + Newton
+    } else if constexpr (NC == 3) {
       const T *__restrict ax = ra[0], *__restrict ay = ra[1], *__restrict az = ra[2];
       const T *__restrict bx = rb[0] + boff, *__restrict by = rb[1] + boff, *__restrict bz = rb[2] + boff;
       T *__restrict ox = out[0], *__restrict oy = out[1], *__restrict oz = out[2];
