@@ -39,6 +39,23 @@ def main():
             f"fused {f50*1e6:.1f} us, textbook {tb50*1e6:.1f} us per step")
         r = 4.8e-3 / f50
         row("50x50 float 1 thread: fused vs paper's 4.8 ms", f"{r:.0f}x", ">= 1500x", r >= 1500)
+    # second pass: the flat-block pass against the first pass's row sweep, the
+    # approximate arithmetic, and the paper's own model (paper stretch, bit-trick 1/l)
+    rs50, ap50, pm50 = t("BM_FusedRowSweep<float>/50/1"), t("BM_FusedApprox<float>/50/1"), t("BM_FusedPaperModel<float>/50/1")
+    if rs50 and f50:
+        row("50x50 float 1 thread: flat-block vs first pass's row sweep", f"{rs50/f50:.2f}x", "-", None,
+            f"row sweep {rs50*1e6:.1f} us")
+    for what, tv in (("approximate arithmetic (rsqrt/rcp+Newton)", ap50), ("paper's model (paper stretch, fast 1/l)", pm50)):
+        if tv and tb50:
+            r = tb50 / tv
+            row(f"50x50 float 1 thread: fused {what} vs textbook", f"{r:.1f}x", ">= 14x", r >= 14,
+                f"{tv*1e6:.2f} us per step")
+            r = 4.8e-3 / tv
+            row(f"50x50 float 1 thread: fused {what} vs paper's 4.8 ms", f"{r:.0f}x", ">= 1500x", r >= 1500)
+    for n in (1024,):
+        a1, e1 = t(f"BM_FusedApprox<float>/{n}/1"), t(f"BM_Fused<float>/{n}/1/0")
+        if a1 and e1:
+            row(f"{n}^2 fused float: speed gain of approximate arithmetic", f"{e1/a1:.2f}x", "reported", None)
     stream2 = find("BM_StreamTriad/2")
     for n in (1024, 2048):
         b = find(f"BM_Fused<float>/{n}/2/0")

@@ -135,6 +135,17 @@ void BM_FusedApprox(benchmark::State& st) {
   set_counters(st, count_springs(s.model.params()), 4.0 * s.model.ndof() * sizeof(float), threads);
 }
 
+// the paper's own model and arithmetic: stretch c (1 - s|D|/l), the bit-trick
+// 1/l with 1 Newton step; fused, float (equal to the reference as values)
+void BM_FusedPaperModel(benchmark::State& st) {
+  const int N = static_cast<int>(st.range(0)), threads = static_cast<int>(st.range(1));
+  Setup<float> s(grid_scene(N, true, true));
+  kernels::FusedSymplecticEuler<float> f;
+  f.init(s.model, threads);
+  for (auto _ : st) f.step(s.x(), s.v(), 0.4, 1);
+  set_counters(st, count_springs(s.model.params()), 4.0 * s.model.ndof() * sizeof(float), threads);
+}
+
 // fused float, exact arithmetic, the first pass's per-row sweep (before/after)
 void BM_FusedRowSweep(benchmark::State& st) {
   const int N = static_cast<int>(st.range(0)), threads = static_cast<int>(st.range(1));
@@ -230,6 +241,7 @@ void register_all(bool big) {
   grids(benchmark::RegisterBenchmark("BM_Reference<double>", BM_Reference<double>), {}, big);
   grids(benchmark::RegisterBenchmark("BM_Fused<float>", BM_Fused<float>), {{1, 2}, {0, 1}}, big);
   grids(benchmark::RegisterBenchmark("BM_FusedApprox<float>", BM_FusedApprox), {{1, 2}}, big);
+  grids(benchmark::RegisterBenchmark("BM_FusedPaperModel<float>", BM_FusedPaperModel), {{1, 2}}, big);
   grids(benchmark::RegisterBenchmark("BM_FusedRowSweep<float>", BM_FusedRowSweep), {{1, 2}}, big);
   grids(benchmark::RegisterBenchmark("BM_Fused<double>", BM_Fused<double>), {{1, 2}, {0, 1}}, big);
   grids(benchmark::RegisterBenchmark("BM_GenericRhs<float>", BM_GenericRhs<float>), {{0, 1}}, big);
