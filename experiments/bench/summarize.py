@@ -64,6 +64,11 @@ def main():
             row(f"{n}^2 float 2 threads: state traffic / stream triad", f"{100*frac:.0f}%", ">= 80%", frac >= 0.8,
                 f"{b['bytes_per_second']/1e9:.2f} vs {stream2['bytes_per_second']/1e9:.2f} GB/s (wall time)")
         b1 = find(f"BM_Fused<float>/{n}/1/0")
+        stream1 = find("BM_StreamTriad/1")
+        if b1 and stream1:
+            cpu_bps = b1["bytes_per_second"] * b1["real_time"] / b1["cpu_time"]
+            row(f"{n}^2 float 1 thread: state traffic (CPU time) / 1-thread triad (wall)", f"{100*cpu_bps/stream1['bytes_per_second']:.0f}%",
+                "-", None, f"{cpu_bps/1e9:.2f} GB/s per CPU second")
         if b1 and b:
             row(f"{n}^2 float: 2 threads vs 1 thread (wall)", f"{b1['real_time']/b['real_time']:.2f}x", "-", None)
     for n in (50, 1024):

@@ -139,10 +139,12 @@ struct FusedImpl final : FusedSymplecticEuler<T>::Impl {
     for (int c = 0; c < NC; ++c) xc[c] = x + c * n, vc[c] = v + c * n;
     const int ny = sw.g.ny;
     const int nt = std::max(1, std::min(threads, ny / 2));
-    if (flat && !this->row_sweep) {
-      // blocks of about kBlockNodes nodes keep the 4 x NC spring buffers in L1/L2
-      constexpr int kBlockNodes = 512;
-      const int rpb = std::max(1, kBlockNodes / sw.g.nx);
+    // blocks of about kBlockNodes nodes keep the 4 x NC spring buffers in L1/L2.
+    // Rows wider than half a block gain nothing from flat blocks and would pay
+    // a copy of each row's up-springs (roll); the row sweep swaps pointers.
+    constexpr int kBlockNodes = 512;
+    const int rpb = std::max(1, kBlockNodes / sw.g.nx);
+    if (flat && !this->row_sweep && rpb >= 2) {
       if (static_cast<int>(fworks.size()) < nt) fworks.resize(nt);
       auto fbody = [&](int tid, int nth) {
         const int j0 = static_cast<int>(static_cast<long>(ny) * tid / nth);

@@ -4,6 +4,9 @@
 // Row j's springs are formed from the old rows j and j+1 (sweep.hpp), then
 // row j is updated in place; fixed and vertical-only nodes (edges, islands,
 // walls) are re-imposed inside the pass, as project() would after the step.
+// Grids without wrapped or half-cell edges and rows of at most half a block
+// run the flat-block pass of flat_block.hpp (blocks of whole rows, one SIMD
+// loop per spring family per block); the others the per-row sweep.
 // One step reads and writes x and v once (2 x 2 x ndof values), with a few
 // rows of buffers in cache. OpenMP splits the rows into one chunk per thread
 // (two barriers per step). The result equals, as values, the generic path

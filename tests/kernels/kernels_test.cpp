@@ -166,7 +166,7 @@ void reference_steps(const M& m, T* x, T* v, double dt, int nsteps) {
 }
 
 template <class T, class M>
-void expect_trajectory_equal(const Scene& sc, int nsteps, int threads) {
+void expect_trajectory_equal(const Scene& sc, int nsteps, int threads, bool row_sweep = false) {
   M m(sc);
   ASSERT_TRUE(kernels::FusedSymplecticEuler<T>::supports(m));
   const std::size_t nd = m.ndof();
@@ -178,6 +178,7 @@ void expect_trajectory_equal(const Scene& sc, int nsteps, int threads) {
   reference_steps<T>(m, y.data(), y.data() + nd, sc.time.dt, nsteps);
   kernels::FusedSymplecticEuler<T> fused;
   fused.init(m, threads);
+  fused.set_row_sweep(row_sweep);
   fused.step(yf.data(), yf.data() + nd, sc.time.dt, nsteps);
   int bad = 0;
   double moved = 0;
@@ -197,6 +198,15 @@ TEST(FusedEuler, PaperSceneTrajectoryEqualsReference) {
     expect_trajectory_equal<double, SpringMassModel<double>>(sc, 300, 1);
     expect_trajectory_equal<float, SpringMassModel<float>>(sc, 300, 2);
   }
+}
+
+TEST(FusedEuler, RowSweepAndWideRowsEqualReference) {
+  // the per-row sweep (benchmark variant; also the path for rows wider than
+  // half a flat block) on the grids where the flat-block pass would run
+  const Scene sc = paper_scene({});
+  expect_trajectory_equal<float, SpringMassModel<float>>(sc, 50, 1, true);
+  expect_trajectory_equal<float, SpringMassModel<float>>(sc, 50, 2, true);
+  expect_trajectory_equal<float, SpringMassModel<float>>(scene_from("[grid]\nnx = 300\nny = 5\n", {}), 20, 2);
 }
 
 TEST(FusedEuler, OtherBoundariesAndHeightModelEqualReference) {
