@@ -4,6 +4,9 @@
 // Row j's springs are formed from the old rows j and j+1 (sweep.hpp), then
 // row j is updated in place; fixed and vertical-only nodes (edges, islands,
 // walls) are re-imposed inside the pass, as project() would after the step.
+// Grids without wrapped or half-cell edges and rows of at most half a block
+// run the flat-block pass of flat_block.hpp (blocks of whole rows, one SIMD
+// loop per spring family per block); the others the per-row sweep.
 // One step reads and writes x and v once (2 x 2 x ndof values), with a few
 // rows of buffers in cache. OpenMP splits the rows into one chunk per thread
 // (two barriers per step). The result equals, as values, the generic path
@@ -18,6 +21,12 @@
 
 namespace wavetank::kernels {
 
+// exact: the reference's operations (equal results). approximate: float
+// full model with exact 1/l only -- rsqrt/rcp + one Newton step and FMAs
+// (approx_simd.hpp; each spring coefficient within approx_coef_rel_err() of
+// the exact one); anything else runs the exact arithmetic.
+enum class Arithmetic { exact, approximate };
+
 template <class T>
 class FusedSymplecticEuler {
  public:
@@ -30,8 +39,11 @@ class FusedSymplecticEuler {
   // Binds the model's parameters and constraints (the model may go away
   // afterwards). threads <= 0: OpenMP's maximum for >= 2^16 nodes, else 1.
   // Throws std::invalid_argument when !supports(model).
-  void init(const Model<T>& model, int threads = 0);
+  void init(const Model<T>& model, int threads = 0, Arithmetic arith = Arithmetic::exact);
   void set_threads(int threads);
+  // Benchmark variant: the per-row sweep (sweep.hpp) even where the
+  // flat-block pass (flat_block.hpp) applies. Same results.
+  void set_row_sweep(bool on);
   int threads() const { return threads_; }
   // nsteps steps of size dt; x and v are the model's ndof-long blocks.
   void step(T* x, T* v, double dt, int nsteps) const;
