@@ -98,7 +98,7 @@ def write_report(root, names, timings, failed):
         lines += ["## The paper's claims beside what the testbed measured", "",
                   "| claim | paper | measured | measured against |", "|---|---|---|---|"]
         for c in claims:
-            lines.append("| %s | %s | %s | %s |" % (c["claim"], c["paper"], c["measured"], c["against"]))
+            lines.append("| %s | %s | %s | %s |" % tuple(c.get(k, "-") for k in ("claim", "paper", "measured", "against")))
         lines.append("")
     if prov:
         lines += ["## Provenance", "",

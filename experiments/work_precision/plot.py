@@ -90,7 +90,8 @@ for p in problems:
                % (TITLE[p], e0, w0, wp["integrator"][b], setting(b), wp["err_final_rel_l2"][b],
                   wp["wall_s_median"][b] / w0, wp["wall_s_median"][c] / w0, wp["integrator"][c], setting(c)))
         fin += " " + txt
-        claims.append({"claim": "paper's integrator at the paper's dt on " + TITLE[p], "measured": txt})
+        claims.append({"claim": "paper's integrator at the paper's dt on " + TITLE[p], "paper": "dt 0.4, accuracy not stated",
+                       "measured": txt, "against": ref + ", relative L2 of heights at t_end, double"})
     else:
         se = np.where((wp["problem"] == p) & (wp["paper_setting"] == "yes"))[0]
         if len(se):
@@ -144,14 +145,16 @@ with open(os.path.join(d, "best_per_error_level.md"), "w") as f:
     f.write("\n".join(md) + "\n")
 for p in problems:
     i = np.where((best["problem"] == p) & (best["by"] == "wall_s_median") & (best["status"] == "found"))[0]
-    claims.append({"claim": "cheapest method by wall time per error level on " + TITLE[p],
+    claims.append({"claim": "cheapest method by wall time per error level on " + TITLE[p], "paper": "-",
+                   "against": desc(p)[1] + ", relative L2 of heights at t_end, median wall time, double",
                    "measured": "; ".join("%g: %s" % (best["error_target_rel_l2"][k], best["integrator"][k]) for k in i)})
 
 # timing spread
 three = ok & (wp["reps"] >= 3)
 spread = (wp["wall_s_max"][three] - wp["wall_s_min"][three]) / wp["wall_s_min"][three]
 if three.any():
-    claims.append({"claim": "timing repeatability (runs with 3 repetitions)",
+    claims.append({"claim": "timing repeatability (runs with 3 repetitions)", "paper": "-",
+                   "against": "the same run's repetitions, this machine",
                    "measured": "(max - min) / min: median %.1f%%, 90th percentile %.1f%% over %d runs"
                    % (100 * np.median(spread), 100 * np.percentile(spread, 90), int(three.sum()))})
 with open(os.path.join(d, "report.json"), "w") as f:
