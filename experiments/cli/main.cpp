@@ -73,6 +73,8 @@ int main(int argc, char** argv) {
   vw->add_option("--width", view.width, "window width, pixels");
   vw->add_option("--height", view.height, "window height, pixels");
   vw->add_option("--tau", view.tau_px, "adaptive triangulation error bound, pixels");
+  bool no_overlay = false;
+  vw->add_flag("--no-overlay", no_overlay, "no on-screen text (it is also in the title bar)");
   vw->add_option("--frames", view.frames, "scripted: one step per frame, quit after N frames");
   vw->add_option("--click", view.click, "scripted: click at pixel X,Y")->delimiter(',')->expected(2);
   vw->add_option("--click-frame", view.click_frame, "scripted: frame of the click");
@@ -89,7 +91,10 @@ int main(int argc, char** argv) {
   if (v->parsed()) return cmd_validate(vscene, vset);
   if (il->parsed()) return cmd_integrators(ijson);
   if (me->parsed()) return cmd_mesh(mresult, msnap, mout, mascii);
-  if (vw->parsed()) return cmd_view(view);
+  if (vw->parsed()) {
+    view.overlay = !no_overlay;
+    return cmd_view(view);
+  }
   if (r->parsed()) return cmd_reference(ref);
   if (c->parsed()) return cmd_compare(ca, cb, cout_csv);
   return 2;

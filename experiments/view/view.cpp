@@ -11,6 +11,7 @@
 // the run restarts), +/- error bound, Esc quit. The title bar shows ms per
 // step, frame time and the triangle count.
 #include "experiments/view/view.hpp"
+#include "experiments/view/overlay.hpp"
 
 #include <GLFW/glfw3.h>
 
@@ -271,6 +272,14 @@ int cmd_view(const ViewArgs& a) {
                   L.scene.name.c_str(), L.t, L.step_ms, frame_ms, mesh.triangles(), ui.adaptive ? "adaptive" : "full",
                   ui.tau, to_string(L.scene.params.edges[0]), ui.paused ? " | paused" : "");
     glfwSetWindowTitle(win, title);
+    if (a.overlay) {
+      char l1[128], l2[128], l3[128];
+      std::snprintf(l1, sizeof l1, "T %.1f  STEP %.3f MS  FRAME %.1f MS", L.t, L.step_ms, frame_ms);
+      std::snprintf(l2, sizeof l2, "%zu TRIANGLES  %s  TAU %.2g PX", mesh.triangles(),
+                    ui.adaptive ? "ADAPTIVE" : "FULL", ui.tau);
+      std::snprintf(l3, sizeof l3, "BOUNDARY %s%s", to_string(L.scene.params.edges[0]), ui.paused ? "  PAUSED" : "");
+      draw_overlay({l1, l2, l3}, fw, fh);
+    }
     if (scripted && frame >= a.frames) {
       if (!a.screenshot.empty()) {
         try {

@@ -10,6 +10,7 @@ struct ViewArgs {
   std::vector<std::string> set;  // key=value overrides
   int width = 1024, height = 768;
   double tau_px = 1.0;           // adaptive triangulation bound
+  bool overlay = true;           // on-screen text: ms per step, frame time, triangles
   // Scripted mode (tests): stop after `frames` frames (0 = run until closed),
   // one model step per frame instead of real time; click at pixel `click`
   // on frame `click_frame`; write the last frame to `screenshot`.

@@ -9,7 +9,7 @@ if(NOT XVFB)
 endif()
 file(MAKE_DIRECTORY ${WORK})
 set(args view ${SRC}/tests/surface/flat_view.toml --width 640 --height 480 --frames 25)
-execute_process(COMMAND ${XVFB} -a -s "-screen 0 1024x768x24" ${CLI} ${args} --screenshot ${WORK}/still.png
+execute_process(COMMAND ${XVFB} -a -s "-screen 0 1024x768x24" ${CLI} ${args} --no-overlay --screenshot ${WORK}/still.png
                 RESULT_VARIABLE rc1)
 if(rc1 EQUAL 4)
   message("VIEW_TEST_SKIPPED: no OpenGL context under Xvfb")

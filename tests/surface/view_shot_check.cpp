@@ -36,6 +36,15 @@ int main(int argc, char** argv) {
   // anti-aliasing-free rasterisation: spread <= 2 levels allowed; it fills
   // a fifth of the frame in the default camera; the ripple of a radius-2
   // kick after ~10 time units covers thousands of pixels, 300 is a floor.
-  const bool ok = frac > 0.2 && bmax - bmin <= 2 && bmax > 100 && near_diff > 300;
+  // The clicked frame carries the overlay (the still one runs --no-overlay):
+  // white font pixels on a dark panel in the bottom-left corner.
+  long white = 0;
+  for (int y = b.height - 40; y < b.height; ++y)
+    for (int x = 0; x < 200; ++x) {
+      const auto* q = b.at(x, y);
+      if (q[0] == 255 && q[1] == 255 && q[2] == 255) ++white;
+    }
+  std::printf("overlay: %ld white text pixels in the bottom-left corner\n", white);
+  const bool ok = frac > 0.2 && bmax - bmin <= 2 && bmax > 100 && near_diff > 300 && white > 100;
   return ok ? 0 : 1;
 }
