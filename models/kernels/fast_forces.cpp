@@ -5,6 +5,7 @@
 
 #include <omp.h>
 
+#include "models/kernels/flat_block.hpp"
 #include "models/kernels/sweep.hpp"
 
 namespace wavetank::kernels {
@@ -27,6 +28,41 @@ Work<T, NC>& thread_work() {
   return w;
 }
 
+// One thread on a grid the flat-block pass supports (no wrapped or half-cell
+// edges, rows short enough for two per block): the fused stepper's flat
+// blocks (flat_block.hpp) with the sums stored instead of integrated, so the
+// generic right-hand side costs what the fused force pass costs. Same values
+// as the row sweep: both sum each node in the reference's order.
+template <class T, int NC>
+FlatWork<T, NC>& flat_work() {
+  static thread_local FlatWork<T, NC> w;
+  return w;
+}
+constexpr int kFlatBlockNodes = 512;  // as the fused stepper
+
+template <class T, int NC, int INV, bool PAPER>
+bool flat_forces(const Sweep<T, NC, INV, PAPER>& sw, const T* const* xc, T* const* fc) {
+  const Geom& g = sw.g;
+  const int rpb = std::min(g.ny, kFlatBlockNodes / g.nx);
+  if (!flat_supports(g) || rpb < 2) return false;
+  const FlatSweep<T, NC, INV, PAPER> fl{g, sw.b, static_cast<std::size_t>(g.nx) * g.ny};
+  FlatWork<T, NC>& w = flat_work<T, NC>();
+  w.resize(g.nx, rpb * g.nx);
+  fl.prepare(w, xc, 0, g.ny);
+  for (int b0 = 0; b0 < g.ny; b0 += rpb) {
+    const int b1 = std::min(g.ny, b0 + rpb), len = (b1 - b0) * g.nx;
+    if (b0 > 0) fl.roll(w, rpb * g.nx);  // the previous block was full
+    fl.springs(w, xc, b0, b1, g.ny);
+    for (int c = 0; c < NC; ++c) {
+      T* __restrict fr = fc[c] + static_cast<std::size_t>(b0) * g.nx;
+      auto store = [&](int t, T s) { fr[t] = s; };
+      if (g.diag) fl.template sum<true>(w, c, g.nx, len, store);
+      else fl.template sum<false>(w, c, g.nx, len, store);
+    }
+  }
+  return true;
+}
+
 template <class T, int NC, int INV, bool PAPER>
 void forces(const ModelParams& p, const T* x, T* f, int threads) {
   const Sweep<T, NC, INV, PAPER> sw{Geom(p), Bonds<T>(p)};
@@ -35,6 +71,7 @@ void forces(const ModelParams& p, const T* x, T* f, int threads) {
   T* fc[NC];
   for (int c = 0; c < NC; ++c) xc[c] = x + c * n, fc[c] = f + c * n;
   const int nt = std::min(default_threads(p, threads), p.ny);
+  if (nt <= 1 && flat_forces(sw, xc, fc)) return;
   auto work = [&](int tid, int nth) {
     const int j0 = static_cast<int>(static_cast<long>(p.ny) * tid / nth);
     const int j1 = static_cast<int>(static_cast<long>(p.ny) * (tid + 1) / nth);

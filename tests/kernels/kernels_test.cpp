@@ -104,6 +104,18 @@ TEST(FastForces, FullModelEqualsReferenceDouble) {
 TEST(FastForces, FullModelEqualsReferenceFloat) {
   for (const auto& o : option_sets()) expect_forces_equal<float, SpringMassModel<float>>(kGridOdd, o, 4);
 }
+// One thread on fixed/vertical edges takes the flat-block pass: several
+// blocks (50 x 50: 10 rows a block) and a short last block (40 x 33: 12, 12, 9)
+// must sum every node exactly as the reference does.
+TEST(FastForces, FlatBlocksEqualReferenceAcrossBlockSeams) {
+  for (const char* grid : {"[grid]\nnx = 50\nny = 50\n", "[grid]\nnx = 40\nny = 33\n"})
+    for (const char* b : {"boundary.kind=\"fixed\"", "boundary.kind=\"vertical\""})
+      for (const char* d : {"grid.diagonals=true", "grid.diagonals=false"}) {
+        expect_forces_equal<float, SpringMassModel<float>>(grid, {b, d}, 8);
+        expect_forces_equal<double, SpringMassModel<double>>(grid, {b, d, "model.s=0.8"}, 9);
+        expect_forces_equal<float, HeightModel<float>>(std::string(grid) + kAllVertical, {b, d}, 10);
+      }
+}
 TEST(FastForces, HeightModelEqualsReference) {
   for (const auto& o : option_sets()) {
     expect_forces_equal<double, HeightModel<double>>(std::string(kGridOdd) + kAllVertical, o, 5);
