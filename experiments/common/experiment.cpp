@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "models/provenance.hpp"
 #include "models/scene_io.hpp"
@@ -117,6 +118,12 @@ void Table::write(const std::string& path) const {
     f << "\n";
   }
   if (!f) throw std::runtime_error("cannot write " + path);
+}
+
+std::string fmt(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
 }
 
 void progress(const std::string& experiment, const std::string& msg) {

@@ -56,6 +56,8 @@ class Table {
 };
 
 void progress(const std::string& experiment, const std::string& msg);
+// A number as a stream prints it (shortest natural form), for messages and overrides.
+std::string fmt(double v);
 
 // The invariants a run checks: each check(cond, what) is one {check, passed}
 // entry for meta.json; a failure prints "CHECK FAILED: what" (a pass prints

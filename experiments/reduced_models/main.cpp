@@ -32,11 +32,7 @@ namespace {
 
 const char* kName = "reduced_models";
 
-std::string fmt(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
+using exp::fmt;
 
 double best_wall(int reps, const std::function<void()>& fn) {
   double best = 1e300;
@@ -95,15 +91,7 @@ int main(int argc, char** argv) {
                                  "reduced models a scene allows (height-only, no normals, coarser grid for long "
                                  "waves) against the full model: speed gained, error paid");
   exp::Output out(a.out);
-  bool ok = true;
-  nlohmann::json checks = nlohmann::json::array();
-  auto check = [&](bool cond, const std::string& what) {
-    checks.push_back({{"check", what}, {"passed", cond}});
-    if (!cond) {
-      exp::progress(kName, "CHECK FAILED: " + what);
-      ok = false;
-    }
-  };
+  exp::Checks check(kName);
   const int reps = a.quick ? 2 : 5;
   exp::Table tab({"case", "scene", "variant", "model", "nx", "h", "dt", "integrator", "precision", "nodes", "ndof",
                   "wall_s_best", "repetitions", "speedup_vs_full", "err_max_abs", "err_rel_l2", "error_against",
@@ -260,7 +248,7 @@ int main(int argc, char** argv) {
             " x 1.1 + nonlinearity " + fmt(nl_f));
 
   exp::write_meta(out, kName, a.quick,
-                  {{"checks", checks},
+                  {{"checks", check.json()},
                    {"repetitions", reps},
                    {"timing", "wall time (steady_clock), best of the repetitions, same run, 1 thread"},
                    {"long_waves",
@@ -274,10 +262,5 @@ int main(int argc, char** argv) {
                      {"kick_radius", 6.0},
                      {"scaling", "h x2, m x4 (mass per area), c x1 (tension per length c(1-s)), gamma x4 (same "
                                  "rate gamma/m), dt x2 (same omega_max dt)"}}}});
-  if (!a.quick) {
-    exp::progress(kName, "plots");
-    if (exp::run_plot_script(a, "experiments/reduced_models/plot.py", out.partial_dir()) != 0) return 1;
-  }
-  out.commit();
-  return ok ? 0 : 1;
+  return exp::finish(a, out, kName, check);
 }

@@ -70,11 +70,7 @@ double largest_stable_dt(const Scene& sc, const std::string& integ, double lo, d
   return lo;
 }
 
-std::string fmt(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
+using exp::fmt;
 
 }  // namespace
 

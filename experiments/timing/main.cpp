@@ -55,15 +55,7 @@ int main(int argc, char** argv) {
                                  "per-step cost against grid size for each model and integrator (Google Benchmark), "
                                  "the cost of each part of a step, beside the paper's 4.8 ms per 50x50 step");
   exp::Output out(a.out);
-  bool ok = true;
-  nlohmann::json checks = nlohmann::json::array();
-  auto check = [&](bool cond, const std::string& what) {
-    checks.push_back({{"check", what}, {"passed", cond}});
-    if (!cond) {
-      exp::progress(kName, "CHECK FAILED: " + what);
-      ok = false;
-    }
-  };
+  exp::Checks check(kName);
   const std::string sizes = a.quick ? "16,50" : "25,50,100,256,512";
   const std::string tb_json = out.path("timing_bench.json"), kb_json = out.path("kernel_bench.json");
   // single thread for every row (SUNDIALS and GSL are serial; the fused kernel
@@ -86,7 +78,7 @@ int main(int argc, char** argv) {
     kb = read_json(kb_json);
   } catch (const std::exception& e) {
     check(false, std::string("benchmark JSON parses: ") + e.what());
-    exp::write_meta(out, kName, a.quick, {{"checks", checks}});
+    exp::write_meta(out, kName, a.quick, {{"checks", check.json()}});
     out.commit();
     return 1;
   }
@@ -178,7 +170,7 @@ int main(int argc, char** argv) {
       }
   }
   exp::write_meta(out, kName, a.quick,
-                  {{"checks", checks},
+                  {{"checks", check.json()},
                    {"cpu_model", cpu},
                    {"benchmark_context", tb["context"]},
                    {"kernel_bench_context", kb["context"]},
@@ -196,10 +188,5 @@ int main(int argc, char** argv) {
                     "iteration, grids up to 256^2 only; start-up to t = 4 untimed; restart from the kick every 100 time units (untimed)"},
                    {"times", "cpu_time of a single-threaded process (the shared machine's other load is not "
                              "counted); real_time kept beside it"}});
-  if (!a.quick) {
-    exp::progress(kName, "plots");
-    if (exp::run_plot_script(a, "experiments/timing/plot.py", out.partial_dir()) != 0) return 1;
-  }
-  out.commit();
-  return ok ? 0 : 1;
+  return exp::finish(a, out, kName, check);
 }

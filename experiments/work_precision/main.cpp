@@ -19,11 +19,7 @@ namespace {
 
 const char* kName = "work_precision";
 
-std::string fmt(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
+using exp::fmt;
 
 struct Row {
   std::string problem, integrator;
@@ -55,13 +51,7 @@ int main(int argc, char** argv) {
   const bool with_dense = std::find(a.extra.begin(), a.extra.end(), "--with-dense") != a.extra.end();
   auto is_dense = [](const IntegratorInfo& i) { return i.summary.find("dense") != std::string::npos; };
   exp::Output out(a.out);
-  bool ok = true;
-  nlohmann::json checks = nlohmann::json::array();
-  auto check = [&](bool cond, const std::string& what) {
-    checks.push_back({{"check", what}, {"passed", cond}});
-    exp::progress(kName, std::string(cond ? "check passed: " : "CHECK FAILED: ") + what);
-    if (!cond) ok = false;
-  };
+  exp::Checks check(kName, /*print_passes=*/true);
 
   wp::Sizes sz;
   // small grids: the dense-Jacobian methods (cvode_bdf_dense, gsl_rk2imp/rk4imp/bsimp/msbdf) run an
@@ -255,16 +245,11 @@ int main(int argc, char** argv) {
     jp.push_back({{"name", p.name}, {"description", p.description}, {"reference", p.reference},
                   {"floor_rel_l2", p.floor_rel_l2}, {"floor_how", p.floor_how}, {"y_scale", p.y_scale}});
   exp::write_meta(out, kName, a.quick,
-                  {{"checks", checks}, {"problems", jp}, {"dt_ladder", dts}, {"rtol_ladder", rtols},
+                  {{"checks", check.json()}, {"problems", jp}, {"dt_ladder", dts}, {"rtol_ladder", rtols},
                    {"atol", "rtol * y_scale (y_scale = kick amplitude: the peak of |y0|)"},
                    {"adaptive_dt_hint", 0.4}, {"max_steps", max_steps}, {"budget_s_per_point", budget_s},
                    {"dense_jacobian_methods", with_dense ? "all problems" : "problem (a) only (--with-dense for all)"},
                    {"timing", "wall_s = driver time inside advance_to; up to 3 repetitions for runs under 0.25 s, else 1"},
                    {"precision", "double"}, {"model", "spring_mass (full 3-D), diagonals, exact 1/l, stable stretch"}});
-  if (!a.quick) {
-    exp::progress(kName, "plots");
-    if (exp::run_plot_script(a, "experiments/work_precision/plot.py", out.partial_dir()) != 0) return 1;
-  }
-  out.commit();
-  return ok ? 0 : 1;
+  return exp::finish(a, out, kName, check);
 }
