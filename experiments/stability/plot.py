@@ -84,7 +84,7 @@ rep = {
     "title": "stability: largest stable dt, hard cases, long runs",
     "figures": [
         {"file": "dt_max_vs_bound.png",
-         "finding": "Symplectic Euler's measured dt_max lies within %.1f%% of the analytic bound theta^2 < 4 - 2 beta "
+         "finding": "Symplectic Euler's measured dt_max lies within %.2g%% of the analytic bound theta^2 < 4 - 2 beta "
                     "over %d settings of c, m and gamma." % (100 * dev.max(), len(dev))},
         {"file": "dt_max_integrators.png",
          "finding": "At Table 1 the bound is dt = %.3f: the paper's dt = 0.4 runs at %.0f%% of it; %s." % (
