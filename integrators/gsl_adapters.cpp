@@ -59,6 +59,7 @@ class GslIntegrator final : public Integrator<double> {
                      std::to_string(kGslDenseMaxDim) + " unknowns)";
       return;
     }
+    if (spec_.needs_jacobian) model.accel_jacobian_triplets(y, jx_);  // sizes the buffer here, not while stepping
     sys_ = {func, spec_.needs_jacobian ? jac : nullptr, dim_, this};
     if (spec_.fixed) {
       step_.reset(gsl_odeiv2_step_alloc(step_type(spec_.stepper), dim_));
@@ -138,14 +139,13 @@ class GslIntegrator final : public Integrator<double> {
     const std::size_t nd = self->nd_, N = self->dim_;
     std::fill(dfdy, dfdy + N * N, 0.0);
     std::fill(dfdt, dfdt + N, 0.0);
-    self->model_->accel_jacobian(y, self->jx_);
+    self->model_->accel_jacobian_triplets(y, self->jx_);  // capacity kept: no allocation
     for (std::size_t d = 0; d < nd; ++d) {
       dfdy[d * N + nd + d] = 1.0;                      // d x' / d v
       dfdy[(nd + d) * N + nd + d] = -self->rate_[d];   // d a / d v
     }
-    for (int c = 0; c < self->jx_.outerSize(); ++c)
-      for (Eigen::SparseMatrix<double>::InnerIterator it(self->jx_, c); it; ++it)
-        dfdy[(nd + static_cast<std::size_t>(it.row())) * N + static_cast<std::size_t>(it.col())] += it.value();
+    for (const auto& e : self->jx_)
+      dfdy[(nd + static_cast<std::size_t>(e.row())) * N + static_cast<std::size_t>(e.col())] += e.value();
     ++self->stats_.jac_evals;
     return GSL_SUCCESS;
   }
@@ -169,7 +169,7 @@ class GslIntegrator final : public Integrator<double> {
   IntegratorConfig cfg_;
   std::size_t nd_ = 0, dim_ = 0;
   std::vector<double> rate_, yerr_;
-  Eigen::SparseMatrix<double> jx_;
+  std::vector<Eigen::Triplet<double>> jx_;  // d a / d x triplets, reused
   gsl_odeiv2_system sys_{};
   std::unique_ptr<gsl_odeiv2_driver, DriverDel> driver_;
   std::unique_ptr<gsl_odeiv2_step, StepDel> step_;

@@ -64,6 +64,7 @@ class SundialsIntegrator final : public Integrator<double> {
                      std::to_string(kDenseMaxDim) + " unknowns)";
       return;
     }
+    if (spec_.linsol == SundialsLinSol::dense) model.accel_jacobian_triplets(y, jx_);  // sized here, not while stepping
     create();
   }
 
@@ -144,14 +145,12 @@ class SundialsIntegrator final : public Integrator<double> {
     auto* self = static_cast<SundialsIntegrator*>(ud);
     const auto nd = static_cast<sunindextype>(self->nd_);
     SUNMatZero(J);
-    self->model_->accel_jacobian(N_VGetArrayPointer(y), self->jx_);
+    self->model_->accel_jacobian_triplets(N_VGetArrayPointer(y), self->jx_);  // capacity kept: no allocation
     for (sunindextype d = 0; d < nd; ++d) {
       SM_ELEMENT_D(J, d, nd + d) = 1.0;
       SM_ELEMENT_D(J, nd + d, nd + d) = -self->rate_[d];
     }
-    for (int c = 0; c < self->jx_.outerSize(); ++c)
-      for (Eigen::SparseMatrix<double>::InnerIterator it(self->jx_, c); it; ++it)
-        SM_ELEMENT_D(J, nd + it.row(), it.col()) += it.value();
+    for (const auto& e : self->jx_) SM_ELEMENT_D(J, nd + e.row(), e.col()) += e.value();
     return 0;
   }
   static void on_error(int code, const char* module, const char* function, char* msg, void* ud) {
@@ -308,7 +307,7 @@ class SundialsIntegrator final : public Integrator<double> {
   IntegratorConfig cfg_;
   std::size_t nd_ = 0;
   std::vector<double> rate_;
-  Eigen::SparseMatrix<double> jx_;
+  std::vector<Eigen::Triplet<double>> jx_;  // d a / d x triplets, reused
   IntegratorStats base_;
   std::string last_msg_, setup_error_;
   // declaration order = reverse destruction order: the context outlives the rest

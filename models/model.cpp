@@ -102,18 +102,25 @@ void Model<T>::accel_jac_vec(const T* x, const T* w, T* out) const {
 }
 
 template <class T>
-void Model<T>::accel_jacobian(const T* x, Eigen::SparseMatrix<double>& J) const {
-  std::vector<Eigen::Triplet<double>> trip;
+void Model<T>::accel_jacobian_triplets(const T* x, std::vector<Eigen::Triplet<double>>& trip) const {
+  trip.clear();
   spring_jacobian(x, trip);
-  std::vector<Eigen::Triplet<double>> kept;
-  kept.reserve(trip.size());
-  for (const auto& e : trip) {
+  std::size_t kept = 0;  // in place: held rows dropped, free rows divided by the node mass
+  for (std::size_t q = 0; q < trip.size(); ++q) {
+    const auto& e = trip[q];
     const std::size_t r = static_cast<std::size_t>(e.row());
     if (!is_free(r)) continue;
-    kept.emplace_back(e.row(), e.col(), e.value() / node_mass(static_cast<int>(r % nodes())));
+    trip[kept++] = Eigen::Triplet<double>(e.row(), e.col(), e.value() / node_mass(static_cast<int>(r % nodes())));
   }
+  trip.resize(kept);
+}
+
+template <class T>
+void Model<T>::accel_jacobian(const T* x, Eigen::SparseMatrix<double>& J) const {
+  std::vector<Eigen::Triplet<double>> trip;
+  accel_jacobian_triplets(x, trip);
   J.resize(static_cast<Eigen::Index>(ndof()), static_cast<Eigen::Index>(ndof()));
-  J.setFromTriplets(kept.begin(), kept.end());
+  J.setFromTriplets(trip.begin(), trip.end());
 }
 
 template <class T>

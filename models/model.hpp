@@ -63,6 +63,9 @@ class Model {
   void accel_jac_vec(const T* x, const T* w, T* out) const;
   // d a / d x as a sparse matrix (ndof x ndof), constrained rows 0.
   void accel_jacobian(const T* x, Eigen::SparseMatrix<double>& J) const;
+  // The same as triplets (duplicates to be summed), written over `trip`:
+  // a buffer that keeps its capacity makes repeated calls allocation-free.
+  void accel_jacobian_triplets(const T* x, std::vector<Eigen::Triplet<double>>& trip) const;
   // d a / d v is diagonal: -gamma / m_node on free components, 0 on held ones.
   double damping_rate(std::size_t dof) const;
   // 1 on free components, 0 on held ones.
