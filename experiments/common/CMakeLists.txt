@@ -14,4 +14,11 @@ function(wavetank_experiment name)
             --out ${PROJECT_BINARY_DIR}/quick_results/${name})
   set_tests_properties(experiment.${name}.quick PROPERTIES LABELS experiment
     ENVIRONMENT "WAVETANK_SOURCE=${PROJECT_SOURCE_DIR};OMP_WAIT_POLICY=passive")
+  # The default (report) mode with its invariants, into the build tree: label
+  # "long", which `./wavetank test` (ctest -LE long) does not run.
+  add_test(NAME experiment.${name}.default
+    COMMAND $<TARGET_FILE:${name}> --root ${PROJECT_SOURCE_DIR}
+            --out ${PROJECT_BINARY_DIR}/default_results/${name})
+  set_tests_properties(experiment.${name}.default PROPERTIES LABELS long RUN_SERIAL TRUE TIMEOUT 1200
+    ENVIRONMENT "WAVETANK_SOURCE=${PROJECT_SOURCE_DIR};OMP_WAIT_POLICY=passive")
 endfunction()
