@@ -73,22 +73,49 @@ void set_counters(benchmark::State& st, std::size_t springs, double bytes_per_st
   st.counters["threads"] = threads;
 }
 
+// The stepping benchmarks restart from the kicked state every kRefresh steps
+// (outside the timing): with the paper's damping a free run decays by
+// exp(-dt gamma / m) a step, and after ~10^4 steps float products such as
+// dz^2 become subnormal, which costs microcode assists and would time a
+// state no simulation cares about (a float-only penalty: the double textbook
+// baseline would not see it).
+constexpr int kRefresh = 500;
+
 template <class T>
 struct Setup {
   SpringMassModel<T> model;
-  AlignedVector<T> y;
+  AlignedVector<T> y, y0;
+  int since = 0;
   explicit Setup(const Scene& sc) : model(sc), y(2 * model.ndof(), T(0)) {
     model.apply_impulse(0, y.data(), y.data() + model.ndof());
+    y0 = y;
   }
   T* x() { return y.data(); }
   T* v() { return y.data() + model.ndof(); }
+  void refresh(benchmark::State& st) {
+    if (++since < kRefresh) return;
+    since = 0;
+    st.PauseTiming();
+    std::copy(y0.begin(), y0.end(), y.begin());
+    st.ResumeTiming();
+  }
 };
 
 void BM_Textbook(benchmark::State& st) {
   const int N = static_cast<int>(st.range(0));
   bench::Textbook tb(N, N, 1.0, 4.0, 7.0, 0.05);
   tb.kick(1.0, 2.0);
-  for (auto _ : st) tb.step(0.4);
+  const bench::Textbook tb0 = tb;  // the same restart as Setup::refresh
+  int since = 0;
+  for (auto _ : st) {
+    tb.step(0.4);
+    if (++since == kRefresh) {
+      since = 0;
+      st.PauseTiming();
+      tb = tb0;
+      st.ResumeTiming();
+    }
+  }
   benchmark::DoNotOptimize(tb.height(N * N / 2));
   set_counters(st, tb.springs(), 4.0 * 3 * N * N * sizeof(double), 1);
 }
@@ -110,6 +137,7 @@ void BM_Reference(benchmark::State& st) {
       x[d] += v[d] * dt;
     }
     m.project(0.0, x, v);
+    s.refresh(st);
   }
   set_counters(st, count_springs(m.params()), 4.0 * nd * sizeof(T), 1);
 }
@@ -121,7 +149,10 @@ void BM_Fused(benchmark::State& st) {
   Setup<T> s(grid_scene(N, fast));
   kernels::FusedSymplecticEuler<T> f;
   f.init(s.model, threads);
-  for (auto _ : st) f.step(s.x(), s.v(), 0.4, 1);
+  for (auto _ : st) {
+    f.step(s.x(), s.v(), 0.4, 1);
+    s.refresh(st);
+  }
   set_counters(st, count_springs(s.model.params()), 4.0 * s.model.ndof() * sizeof(T), threads);
 }
 
@@ -131,7 +162,24 @@ void BM_FusedApprox(benchmark::State& st) {
   Setup<float> s(grid_scene(N, false));
   kernels::FusedSymplecticEuler<float> f;
   f.init(s.model, threads, kernels::Arithmetic::approximate);
-  for (auto _ : st) f.step(s.x(), s.v(), 0.4, 1);
+  for (auto _ : st) {
+    f.step(s.x(), s.v(), 0.4, 1);
+    s.refresh(st);
+  }
+  set_counters(st, count_springs(s.model.params()), 4.0 * s.model.ndof() * sizeof(float), threads);
+}
+
+// the paper's stretch c (1 - s|D|/l) with exact 1/l, approximate arithmetic
+// (the single-pass kernel of approx_step.hpp with the paper's formula)
+void BM_FusedApproxPaper(benchmark::State& st) {
+  const int N = static_cast<int>(st.range(0)), threads = static_cast<int>(st.range(1));
+  Setup<float> s(grid_scene(N, false, true));
+  kernels::FusedSymplecticEuler<float> f;
+  f.init(s.model, threads, kernels::Arithmetic::approximate);
+  for (auto _ : st) {
+    f.step(s.x(), s.v(), 0.4, 1);
+    s.refresh(st);
+  }
   set_counters(st, count_springs(s.model.params()), 4.0 * s.model.ndof() * sizeof(float), threads);
 }
 
@@ -142,7 +190,10 @@ void BM_FusedPaperModel(benchmark::State& st) {
   Setup<float> s(grid_scene(N, true, true));
   kernels::FusedSymplecticEuler<float> f;
   f.init(s.model, threads);
-  for (auto _ : st) f.step(s.x(), s.v(), 0.4, 1);
+  for (auto _ : st) {
+    f.step(s.x(), s.v(), 0.4, 1);
+    s.refresh(st);
+  }
   set_counters(st, count_springs(s.model.params()), 4.0 * s.model.ndof() * sizeof(float), threads);
 }
 
@@ -153,7 +204,10 @@ void BM_FusedRowSweep(benchmark::State& st) {
   kernels::FusedSymplecticEuler<float> f;
   f.init(s.model, threads);
   f.set_row_sweep(true);
-  for (auto _ : st) f.step(s.x(), s.v(), 0.4, 1);
+  for (auto _ : st) {
+    f.step(s.x(), s.v(), 0.4, 1);
+    s.refresh(st);
+  }
   set_counters(st, count_springs(s.model.params()), 4.0 * s.model.ndof() * sizeof(float), threads);
 }
 
@@ -241,6 +295,7 @@ void register_all(bool big) {
   grids(benchmark::RegisterBenchmark("BM_Reference<double>", BM_Reference<double>), {}, big);
   grids(benchmark::RegisterBenchmark("BM_Fused<float>", BM_Fused<float>), {{1, 2}, {0, 1}}, big);
   grids(benchmark::RegisterBenchmark("BM_FusedApprox<float>", BM_FusedApprox), {{1, 2}}, big);
+  grids(benchmark::RegisterBenchmark("BM_FusedApproxPaper<float>", BM_FusedApproxPaper), {{1, 2}}, big);
   grids(benchmark::RegisterBenchmark("BM_FusedPaperModel<float>", BM_FusedPaperModel), {{1, 2}}, big);
   grids(benchmark::RegisterBenchmark("BM_FusedRowSweep<float>", BM_FusedRowSweep), {{1, 2}}, big);
   grids(benchmark::RegisterBenchmark("BM_Fused<double>", BM_Fused<double>), {{1, 2}, {0, 1}}, big);

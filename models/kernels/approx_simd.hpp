@@ -20,13 +20,14 @@
 namespace wavetank::kernels {
 
 // Relative error bound of one approximate coefficient against the exact
-// float formula (used by the test): Newton leaves ~1.5 e0^2 with e0 = 2^-14
-// (AVX-512) or 1.5 * 2^-12 (AVX2), plus ~ 12 roundings of 2^-24.
+// float formula (used by the test): the Newton steps leave ~1.5 e0^2 (rsqrt)
+// + e0^2 (rcp) with e0 = 2^-14 (AVX-512) or 1.5 * 2^-12 (AVX2), plus ~ 12
+// roundings of 2^-24.
 inline constexpr double approx_coef_rel_err() {
 #if defined(__AVX512F__)
-  return 1.5 / (16384.0 * 16384.0) + 12.0 / 16777216.0;
+  return 2.5 / (16384.0 * 16384.0) + 12.0 / 16777216.0;
 #elif defined(__AVX2__)
-  return 1.5 * 2.25 / (4096.0 * 4096.0) + 12.0 / 16777216.0;
+  return 2.5 * 2.25 / (4096.0 * 4096.0) + 12.0 / 16777216.0;
 #else
   return 0.0;
 #endif
@@ -45,6 +46,25 @@ inline VF vfma(VF a, VF b, VF c) { return _mm512_fmadd_ps(a, b, c); }     // a b
 inline VF vfnma(VF a, VF b, VF c) { return _mm512_fnmadd_ps(a, b, c); }   // c - a b
 inline VF vrsqrt(VF a) { return _mm512_maskz_rsqrt14_ps(__mmask16(0xFFFF), a); }  // maskz: GCC 12 warns on the unmasked form
 inline VF vrcp(VF a) { return _mm512_maskz_rcp14_ps(__mmask16(0xFFFF), a); }
+// masks of the first rem lanes, masked loads (fault-free) and stores
+using VM = __mmask16;
+inline VM vmask_first(int rem) { return rem >= 16 ? VM(0xFFFF) : rem <= 0 ? VM(0) : VM((1u << rem) - 1u); }
+inline VF vload_m(const float* p, VM m) { return _mm512_maskz_loadu_ps(m, p); }
+inline void vstore_m(float* p, VM m, VF a) { _mm512_mask_storeu_ps(p, m, a); }
+inline VF vzero() { return _mm512_setzero_ps(); }
+inline VF vand(VF a, VF bits) {
+  return _mm512_castsi512_ps(_mm512_and_epi32(_mm512_castps_si512(a), _mm512_castps_si512(bits)));
+}
+// [prev[W-1], cur[0], ..., cur[W-2]]: the lane to the left of each of cur's
+inline VF vshift_in(VF prev, VF cur) {
+  return _mm512_castsi512_ps(_mm512_alignr_epi32(_mm512_castps_si512(cur), _mm512_castps_si512(prev), 15));
+}
+// [prev[W-2], prev[W-1], cur[0], ..., cur[W-3]]
+inline VF vshift2_in(VF prev, VF cur) {
+  return _mm512_castsi512_ps(_mm512_alignr_epi32(_mm512_castps_si512(cur), _mm512_castps_si512(prev), 14));
+}
+// lanes [lo, hi)
+inline VM vmask_range(int lo, int hi) { return VM(vmask_first(hi) & ~vmask_first(lo)); }
 #elif defined(__AVX2__)
 using VF = __m256;
 constexpr int kVW = 8;
@@ -63,36 +83,87 @@ inline VF vfnma(VF a, VF b, VF c) { return _mm256_sub_ps(c, _mm256_mul_ps(a, b))
 #endif
 inline VF vrsqrt(VF a) { return _mm256_rsqrt_ps(a); }
 inline VF vrcp(VF a) { return _mm256_rcp_ps(a); }
+using VM = __m256i;
+inline VM vmask_first(int rem) {
+  return _mm256_cmpgt_epi32(_mm256_set1_epi32(rem), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+}
+inline VF vload_m(const float* p, VM m) { return _mm256_maskload_ps(p, m); }
+inline void vstore_m(float* p, VM m, VF a) { _mm256_maskstore_ps(p, m, a); }
+inline VF vzero() { return _mm256_setzero_ps(); }
+inline VF vand(VF a, VF bits) { return _mm256_and_ps(a, bits); }
+inline VF vshift_in(VF prev, VF cur) {
+  const __m256 t = _mm256_permute2f128_ps(prev, cur, 0x21);  // [prev hi | cur lo]
+  return _mm256_castsi256_ps(_mm256_alignr_epi8(_mm256_castps_si256(cur), _mm256_castps_si256(t), 12));
+}
+inline VF vshift2_in(VF prev, VF cur) {
+  const __m256 t = _mm256_permute2f128_ps(prev, cur, 0x21);
+  return _mm256_castsi256_ps(_mm256_alignr_epi8(_mm256_castps_si256(cur), _mm256_castps_si256(t), 8));
+}
+inline VM vmask_range(int lo, int hi) { return _mm256_andnot_si256(vmask_first(lo), vmask_first(hi)); }
 #endif
 
 #if defined(__AVX512F__) || defined(__AVX2__)
-// force of springs a = ra[i] -> b = rb[i + boff] for i in [i0, i0 + kVW)
-template <bool PAPER>
-inline void approx_block(const BondK<float>& K, const float* const* ra, const float* const* rb, int boff, int i,
-                         float* const* out) {
-  const VF dx = vsub(vload(rb[0] + boff + i), vload(ra[0] + i));
-  const VF dy = vsub(vload(rb[1] + boff + i), vload(ra[1] + i));
-  const VF dz = vsub(vload(rb[2] + boff + i), vload(ra[2] + i));
-  const VF rx = vadd(vset(K.Dx), dx), ry = vadd(vset(K.Dy), dy);
-  const VF l2 = vfma(rx, rx, vfma(ry, ry, vmul(dz, dz)));
+// Constants of one spring family for approx_spring (halved / doubled so the
+// Newton steps need no 0.5 factors: powers of two, exact).
+struct ApproxFam {
+  float Dx, Dy, Dn2, hk2;  // Dn2 = 2|D|, hk2 = k2 / 2 (k2 of BondK)
+};
+inline ApproxFam approx_fam(const BondK<float>& K) { return {K.Dx, K.Dy, 2.0f * K.Dn, 0.5f * K.k2}; }
+
+// One SIMD vector of springs with displacement difference d = u_b - u_a:
+// g = coef / c * r (the stiffness c is left out: the fused stepper applies it
+// once per node), r = D + d. AX / AY: the family's Dx / Dy is non-zero (adding
+// a zero is skipped; the values are the same). Formulas, u = 2 il:
+//   l^2 = rx^2 + ry^2 + dz^2,  y0 = rsqrt(l^2),  u = y0 (3 - l^2 y0^2)
+//   paper:  coef/c = 1 - (k2/2) u
+//   stable: num = dx (rx + Dx) + dy (ry + Dy) + dz^2   (= 2 D.d + |d|^2)
+//           den2 = l^2 u + 2|D| (= 2 (l + |D|)),  q = rcp(den2) (2 - den2 rcp)
+//           coef/c = (num q + k2/2) u
+template <bool AX, bool AY, bool PAPER>
+[[gnu::always_inline]] inline void approx_spring(const ApproxFam& K, VF dx, VF dy, VF dz, VF& gx, VF& gy, VF& gz) {
+  const VF rx = AX ? vadd(vset(K.Dx), dx) : dx;
+  const VF ry = AY ? vadd(vset(K.Dy), dy) : dy;
+  const VF dz2 = vmul(dz, dz);
+  const VF l2 = vfma(rx, rx, vfma(ry, ry, dz2));
   const VF y0 = vrsqrt(l2);
-  const VF hx = vmul(vset(0.5f), l2);
-  const VF il = vmul(y0, vfnma(vmul(hx, y0), y0, vset(1.5f)));
+  const VF u = vmul(y0, vfnma(l2, vmul(y0, y0), vset(3.0f)));
   VF cf;
   if constexpr (PAPER) {
-    cf = vmul(vset(K.c), vfnma(vset(K.k2), il, vset(1.0f)));
+    cf = vfnma(vset(K.hk2), u, vset(1.0f));
   } else {
-    const VF l = vmul(l2, il);
-    const VF dd = vfma(dx, dx, vfma(dy, dy, vmul(dz, dz)));
-    const VF num = vfma(vset(2.0f), vfma(vset(K.Dx), dx, vmul(vset(K.Dy), dy)), dd);
-    const VF den = vadd(l, vset(K.Dn));
-    const VF r0 = vrcp(den);
-    const VF r = vmul(r0, vfnma(den, r0, vset(2.0f)));
-    cf = vmul(vmul(vset(K.c), vfma(num, r, vset(K.k2))), il);
+    const VF ax = AX ? vadd(rx, vset(K.Dx)) : dx;
+    const VF ay = AY ? vadd(ry, vset(K.Dy)) : dy;
+    const VF num = vfma(dx, ax, vfma(dy, ay, dz2));
+    const VF den2 = vfma(l2, u, vset(K.Dn2));
+    const VF q0 = vrcp(den2);
+    const VF q = vmul(q0, vfnma(den2, q0, vset(2.0f)));
+    cf = vmul(vfma(num, q, vset(K.hk2)), u);
   }
-  vstore(out[0] + i, vmul(cf, rx));
-  vstore(out[1] + i, vmul(cf, ry));
-  vstore(out[2] + i, vmul(cf, dz));
+  gx = vmul(cf, rx);
+  gy = vmul(cf, ry);
+  gz = vmul(cf, dz);
+}
+
+// force of springs a = ra[i] -> b = rb[i + boff] for the lanes m of [i, i + kVW)
+template <bool PAPER, bool MASKED>
+[[gnu::always_inline]] inline void approx_block(const BondK<float>& K, const float* const* ra, const float* const* rb,
+                                                int boff, int i, VM m, float* const* out) {
+  auto ld = [&](const float* p) { return MASKED ? vload_m(p, m) : vload(p); };
+  const VF dx = vsub(ld(rb[0] + boff + i), ld(ra[0] + i));
+  const VF dy = vsub(ld(rb[1] + boff + i), ld(ra[1] + i));
+  const VF dz = vsub(ld(rb[2] + boff + i), ld(ra[2] + i));
+  VF gx, gy, gz;
+  approx_spring<true, true, PAPER>(approx_fam(K), dx, dy, dz, gx, gy, gz);
+  const VF c = vset(K.c);
+  if constexpr (MASKED) {
+    vstore_m(out[0] + i, m, vmul(c, gx));
+    vstore_m(out[1] + i, m, vmul(c, gy));
+    vstore_m(out[2] + i, m, vmul(c, gz));
+  } else {
+    vstore(out[0] + i, vmul(c, gx));
+    vstore(out[1] + i, vmul(c, gy));
+    vstore(out[2] + i, vmul(c, gz));
+  }
 }
 #endif
 
@@ -102,9 +173,11 @@ inline void approx_run(const BondK<float>& K, const float* const* ra, const floa
                        int i1, float* const* out) {
   int i = i0;
 #if defined(__AVX512F__) || defined(__AVX2__)
-  for (; i + kVW <= i1; i += kVW) approx_block<PAPER>(K, ra, rb, boff, i, out);
+  for (; i + kVW <= i1; i += kVW) approx_block<PAPER, false>(K, ra, rb, boff, i, vmask_first(kVW), out);
+  if (i < i1) approx_block<PAPER, true>(K, ra, rb, boff, i, vmask_first(i1 - i), out);  // masked tail
+  i = i1;
 #endif
-  for (; i < i1; ++i) {  // tail (and the portable fallback): exact formula
+  for (; i < i1; ++i) {  // the portable fallback: exact formula
     const float dx = rb[0][i + boff] - ra[0][i], dy = rb[1][i + boff] - ra[1][i], dz = rb[2][i + boff] - ra[2][i];
     float rx, ry;
     const float cf = coef3<float, 0, PAPER>(K, dx, dy, dz, rx, ry);

@@ -9,8 +9,9 @@
 #include <type_traits>
 #include <vector>
 
-#include "models/kernels/fast_forces.hpp"
 #include "models/grid.hpp"
+#include "models/kernels/approx_step.hpp"
+#include "models/kernels/fast_forces.hpp"
 #include "models/kernels/flat_block.hpp"
 #include "models/kernels/sweep.hpp"
 
@@ -198,6 +199,120 @@ struct FusedImpl final : FusedSymplecticEuler<T>::Impl {
   }
 };
 
+#if defined(__AVX512F__) || defined(__AVX2__)
+// Approximate arithmetic, float, full model, flat grids at least 2 W wide:
+// the single-pass loop of approx_step.hpp, blocks of about kBlockNodes nodes.
+template <bool PAPER>
+struct ApproxFlatImpl final : FusedSymplecticEuler<float>::Impl {
+  ApproxStep<PAPER> st;
+  int nx, ny;
+  float gamma, inv_m, c;
+  std::vector<int> row_ptr, col;    // held nodes per row (CSR)
+  std::vector<unsigned char> kind;  // 1 vertical-only, 2 fixed
+  std::vector<ApproxWork> works;
+  static constexpr int kBlockNodes = 1024;
+
+  explicit ApproxFlatImpl(const Model<float>& m) {
+    const ModelParams& p = m.params();
+    const Bonds<float> b(p);
+    nx = p.nx, ny = p.ny;
+    st = ApproxStep<PAPER>(nx, p.diagonals, b.E, b.N, b.NE, b.NW);
+    gamma = static_cast<float>(p.gamma);
+    inv_m = static_cast<float>(1.0 / p.m);
+    c = b.E.c;  // the same c for E, N, NE, NW (no half-cell edges here)
+    row_ptr.assign(1, 0);
+    for (int j = 0; j < ny; ++j) {
+      for (int i = 0; i < nx; ++i) {
+        const NodeKind kd = m.constraints().kind(j * nx + i);
+        if (kd == NodeKind::free) continue;
+        col.push_back(i);
+        kind.push_back(kd == NodeKind::fixed ? 2 : 1);
+      }
+      row_ptr.push_back(static_cast<int>(col.size()));
+    }
+  }
+  static bool applies(const ModelParams& p) {
+    return flat_supports(Geom(p)) && !has_half_cell(p) && p.nx >= 2 * kVW;
+  }
+
+  void hold_rows(float* const* x, float* const* v, int j0, int j1) const {
+    for (int j = j0; j < j1; ++j)
+      for (int q = row_ptr[j]; q < row_ptr[j + 1]; ++q) {
+        const std::size_t k = static_cast<std::size_t>(j) * nx + col[q];
+        const int held = kind[q] == 2 ? 3 : 2;
+        for (int cc = 0; cc < held; ++cc) x[cc][k] = v[cc][k] = 0.0f;
+      }
+  }
+
+  void chunk(ApproxWork& w, float* const* xc, float* const* vc, int j0, int j1, int rpb, float a0, float a1,
+             float dt) const {
+    auto at = [&](float* const* a, int j, float** o) {
+      for (int cc = 0; cc < 3; ++cc) o[cc] = a[cc] + static_cast<std::size_t>(j) * nx;
+    };
+    float *xb[3], *vb[3];
+    int prev_len = 0;  // the block before: its last row's up-springs become the front
+    bool odd = false;
+    for (int b0 = j0; b0 < j1 - 1; b0 += rpb) {  // rows with their up-springs formed from x
+      const int b1 = std::min(j1 - 1, b0 + rpb);
+      if (rpb == 1) {
+        w.ping_pong(nx, odd);
+        odd = !odd;
+      } else {
+        if (prev_len > 0) st.roll(w, prev_len);
+        w.at_ring(nx);
+      }
+      at(xc, b0, xb), at(vc, b0, vb);
+      prev_len = (b1 - b0) * nx;
+      st.template block<0>(w, xb, vb, prev_len, a0, a1, dt);
+      hold_rows(xc, vc, b0, b1);
+    }
+    if (rpb == 1) {
+      w.ping_pong(nx, odd);
+    } else {
+      if (prev_len > 0) st.roll(w, prev_len);
+      w.at_ring(nx);
+    }
+    at(xc, j1 - 1, xb), at(vc, j1 - 1, vb);
+    if (j1 < ny) st.template block<1>(w, xb, vb, nx, a0, a1, dt);
+    else st.template block<2>(w, xb, vb, nx, a0, a1, dt);
+    hold_rows(xc, vc, j1 - 1, j1);
+  }
+
+  void step(float* x, float* v, float dt, int nsteps, int threads) override {
+    const std::size_t n = static_cast<std::size_t>(nx) * ny;
+    float *xc[3], *vc[3];
+    for (int cc = 0; cc < 3; ++cc) xc[cc] = x + cc * n, vc[cc] = v + cc * n;
+    const int nt = std::max(1, std::min(threads, ny / 2));
+    const int rpb = std::max(1, kBlockNodes / nx);
+    const float a0 = static_cast<float>(1.0 - double(dt) * gamma * inv_m);
+    const float a1 = static_cast<float>(double(dt) * c * inv_m);
+    if (static_cast<int>(works.size()) < nt) works.resize(nt);
+    auto body = [&](int tid, int nth) {
+      const int j0 = static_cast<int>(static_cast<long>(ny) * tid / nth);
+      const int j1 = static_cast<int>(static_cast<long>(ny) * (tid + 1) / nth);
+      ApproxWork& w = works[tid];
+      w.resize(nx, std::max(1, std::min(rpb, j1 - j0 - 1)) * nx);
+      for (int s = 0; s < nsteps; ++s) {
+        st.prepare(w, xc, j0, j1, ny);
+        if (nth > 1) {
+#pragma omp barrier
+        }
+        chunk(w, xc, vc, j0, j1, std::min(rpb, std::max(1, j1 - j0 - 1)), a0, a1, dt);
+        if (nth > 1) {
+#pragma omp barrier
+        }
+      }
+    };
+    if (nt == 1) {
+      body(0, 1);
+    } else {
+#pragma omp parallel num_threads(nt)
+      body(omp_get_thread_num(), omp_get_num_threads());
+    }
+  }
+};
+#endif
+
 template <class T, int NC>
 std::unique_ptr<typename FusedSymplecticEuler<T>::Impl> make_impl(const Model<T>& m, Arithmetic arith) {
   const ModelParams& p = m.params();
@@ -205,6 +320,12 @@ std::unique_ptr<typename FusedSymplecticEuler<T>::Impl> make_impl(const Model<T>
   using U = std::unique_ptr<typename FusedSymplecticEuler<T>::Impl>;
   if constexpr (NC == 3 && std::is_same_v<T, float>) {
     if (arith == Arithmetic::approximate && inv == 0) {
+#if defined(__AVX512F__) || defined(__AVX2__)
+      if (ApproxFlatImpl<true>::applies(p)) {
+        if (p.paper_stretch) return U(new ApproxFlatImpl<true>(m));
+        return U(new ApproxFlatImpl<false>(m));
+      }
+#endif
       if (p.paper_stretch) return U(new FusedImpl<T, NC, -1, true>(m));
       return U(new FusedImpl<T, NC, -1, false>(m));
     }

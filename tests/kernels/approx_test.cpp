@@ -81,48 +81,133 @@ TEST(ApproxArithmetic, SpringCoefficientsWithinTheNewtonBound) {
   }
 }
 
+// One fused step, exact against approximate arithmetic, from the same random
+// strained state; returns how many values differ (the approximate path must
+// really run). The single-pass kernel (approx_step.hpp) also leaves the
+// stiffness c out of the springs and applies dt c / m once per node, and
+// sums the eight springs in another order: the 8 u 8 g_max term covers the
+// sum's roundings in either order, and (1 - dt gamma/m) v + (dt c/m) s
+// rounds the two constants and the product once more than the reference's
+// update: 3 u |v| + u dt/m 8 g_max.
+int one_step_within_bound(const std::string& toml, const std::vector<std::string>& ov, int threads) {
+  const Scene sc = test::scene_from(toml, ov);
+  SpringMassModel<float> m(sc);
+  const std::size_t nd = m.ndof();
+  AlignedVector<float> y0 = test::random_vector<float>(2 * nd, 0.3, 11);
+  m.project(0.0, y0.data(), y0.data() + nd);
+  AlignedVector<float> y = y0, ya = y0;
+  const double dt = sc.time.dt;
+  kernels::FusedSymplecticEuler<float> ex, ap;
+  ex.init(m, 1);
+  ap.init(m, threads, kernels::Arithmetic::approximate);
+  ex.step(y.data(), y.data() + nd, dt, 1);
+  ap.step(ya.data(), ya.data() + nd, dt, 1);
+  // g_max over the grid's springs at the start state
+  const ModelParams& p = m.params();
+  const std::size_t n = m.nodes();
+  double gmax = 0;
+  for_each_spring(p, [&](const Spring& s) {
+    kernels::BondK<float> K = kernels::make_bond<float>(p, s.dx, s.dy, s.factor);
+    const double dx = double(y0[s.b]) - y0[s.a], dy = double(y0[n + s.b]) - y0[n + s.a];
+    const double dz = double(y0[2 * n + s.b]) - y0[2 * n + s.a];
+    double M;
+    coef_true(K, p.paper_stretch, dx, dy, dz, M);
+    gmax = std::max(gmax, M * std::sqrt((K.Dx + dx) * (K.Dx + dx) + (K.Dy + dy) * (K.Dy + dy) + dz * dz));
+  });
+  EXPECT_GT(gmax, 0.1);  // a strained grid, not a resting one
+  const double dvb = dt / p.m * (8 * gmax * kE + 64 * kU * gmax + 8 * kU * gmax);
+  int differ = 0;
+  for (std::size_t q = 0; q < nd; ++q) {
+    const double v = std::abs(double(y[nd + q])), x = std::abs(double(y[q]));
+    const double bv = dvb + 3 * kU * v, bx = dt * bv + kU * (x + dt * v);
+    EXPECT_LE(std::abs(double(ya[nd + q]) - y[nd + q]), bv) << toml << " v " << q;
+    EXPECT_LE(std::abs(double(ya[q]) - y[q]), bx) << toml << " x " << q;
+    if (std::abs(double(ya[nd + q]) - y[nd + q]) > bv) return -1;
+    differ += ya[q] != y[q];
+  }
+  return differ;
+}
+
 TEST(ApproxArithmetic, OneFusedStepWithinTheSummedBound) {
-  for (const char* stretch : {"stable", "paper"}) {
-    const Scene sc = test::scene_from("[grid]\nnx = 50\nny = 50\n", {std::string("model.stretch=\"") + stretch + "\""});
-    SpringMassModel<float> m(sc);
-    const std::size_t nd = m.ndof();
-    AlignedVector<float> y = test::random_vector<float>(2 * nd, 0.3, 11);
-    m.project(0.0, y.data(), y.data() + nd);
-    AlignedVector<float> ya = y;
-    const double dt = sc.time.dt;
-    kernels::FusedSymplecticEuler<float> ex, ap;
-    ex.init(m, 1);
-    ap.init(m, 1, kernels::Arithmetic::approximate);
-    ex.step(y.data(), y.data() + nd, dt, 1);
-    ap.step(ya.data(), ya.data() + nd, dt, 1);
-    // g_max over the grid's springs at the start state (x of the approximate copy is the new x; use y0)
-    AlignedVector<float> y0 = test::random_vector<float>(2 * nd, 0.3, 11);
-    m.project(0.0, y0.data(), y0.data() + nd);
-    const ModelParams& p = m.params();
-    const std::size_t n = m.nodes();
-    double gmax = 0;
-    for_each_spring(p, [&](const Spring& s) {
-      kernels::BondK<float> K = kernels::make_bond<float>(p, s.dx, s.dy, s.factor);
-      const double dx = double(y0[s.b]) - y0[s.a], dy = double(y0[n + s.b]) - y0[n + s.a];
-      const double dz = double(y0[2 * n + s.b]) - y0[2 * n + s.a];
-      double M;
-      coef_true(K, p.paper_stretch, dx, dy, dz, M);
-      gmax = std::max(gmax, M * std::sqrt((K.Dx + dx) * (K.Dx + dx) + (K.Dy + dy) * (K.Dy + dy) + dz * dz));
-    });
-    const double dvb = dt / p.m * (8 * gmax * kE + 64 * kU * gmax);
-    int differ = 0;
-    for (std::size_t q = 0; q < nd; ++q) {
-      const double v = std::abs(double(y[nd + q])), x = std::abs(double(y[q]));
-      const double bv = dvb + kU * v, bx = dt * bv + kU * (x + dt * v);
-      ASSERT_LE(std::abs(double(ya[nd + q]) - y[nd + q]), bv) << stretch << " v " << q;
-      ASSERT_LE(std::abs(double(ya[q]) - y[q]), bx) << stretch << " x " << q;
-      differ += ya[q] != y[q];
-    }
-    EXPECT_GT(gmax, 0.1);  // a strained grid, not a resting one
+  const std::string g50 = "[grid]\nnx = 50\nny = 50\n";
+  const std::string island = "\n[[constraint]]\nkind = \"fixed\"\nshape = \"disc\"\ncenter = [20.0, 30.0]\nradius = 4.0\n";
+  struct C {
+    std::string toml;
+    std::vector<std::string> ov;
+    int threads;
+  } cases[] = {
+      {g50, {"model.stretch=\"stable\""}, 1},
+      {g50, {"model.stretch=\"paper\""}, 1},
+      {g50, {"model.s=0.8", "boundary.kind=\"vertical\""}, 2},  // two chunks: front and last rows
+      {g50 + island, {"grid.diagonals=false"}, 1},
+      {"[grid]\nnx = 64\nny = 9\n", {"boundary.kind=\"vertical\""}, 2},  // rows a multiple of W: the Q flush
+      {"[grid]\nnx = 33\nny = 40\n", {}, 1},      // just over 2 W (AVX-512)
+      {"[grid]\nnx = 17\nny = 12\n", {}, 1},      // narrow: the two-pass approximate sweep
+      {"[grid]\nnx = 1030\nny = 7\n", {}, 2},     // one-row blocks (ping-pong rows)
+      {"[grid]\nnx = 1030\nny = 7\n", {"model.stretch=\"paper\""}, 1},
+  };
+  for (const C& c : cases) {
+    const int d = one_step_within_bound(c.toml, c.ov, c.threads);
+    EXPECT_GE(d, 0) << c.toml;
 #if defined(__AVX512F__) || defined(__AVX2__)
-    EXPECT_GT(differ, 0);
+    EXPECT_GT(d, 0) << c.toml;
 #endif
   }
+}
+
+// Chunking must not change the approximate kernel's values: every spring is
+// formed by the same function from the same inputs whether inside a block, in
+// a chunk's front row or in its last row (made before the barrier), so one
+// and two threads agree bitwise, step after step.
+TEST(ApproxArithmetic, ThreadsAndBlocksDoNotChangeTheValues) {
+  for (const char* toml : {"[grid]\nnx = 50\nny = 50\n", "[grid]\nnx = 1030\nny = 9\n",
+                           "[grid]\nnx = 40\nny = 61\n"}) {
+    const Scene sc = test::scene_from(toml, {"boundary.kind=\"vertical\""});
+    SpringMassModel<float> m(sc);
+    const std::size_t nd = m.ndof();
+    AlignedVector<float> y1 = test::random_vector<float>(2 * nd, 0.2, 3);
+    m.project(0.0, y1.data(), y1.data() + nd);
+    AlignedVector<float> y2 = y1;
+    kernels::FusedSymplecticEuler<float> a, b;
+    a.init(m, 1, kernels::Arithmetic::approximate);
+    b.init(m, 2, kernels::Arithmetic::approximate);
+    a.step(y1.data(), y1.data() + nd, sc.time.dt, 25);
+    b.step(y2.data(), y2.data() + nd, sc.time.dt, 25);
+    for (std::size_t q = 0; q < 2 * nd; ++q) ASSERT_EQ(y1[q], y2[q]) << toml << " value " << q;
+  }
+}
+
+// Many steps: the approximate trajectory stays within a bound that grows
+// linearly with the step count (the per-step bound of the test above times
+// the steps, times 4 for the growth of a perturbation of a stable scheme over
+// 200 steps at dt well inside the stability limit), and conserves the
+// up-down symmetry of a centred kick to the same order.
+TEST(ApproxArithmetic, TrajectoryStaysCloseOverManySteps) {
+  const Scene sc = test::scene_from(
+      "[grid]\nnx = 50\nny = 50\n[[disturbance]]\nkind = \"velocity\"\nt = 0.0\ncenter = [24.5, 24.5]\n"
+      "radius = 3.0\namplitude = 0.5\n");
+  SpringMassModel<float> m(sc);
+  const std::size_t nd = m.ndof();
+  AlignedVector<float> ye(2 * nd, 0.0f);
+  m.apply_impulse(0, ye.data(), ye.data() + nd);
+  AlignedVector<float> ya = ye;
+  kernels::FusedSymplecticEuler<float> ex, ap;
+  ex.init(m, 1);
+  ap.init(m, 1, kernels::Arithmetic::approximate);
+  const int steps = 200;
+  ex.step(ye.data(), ye.data() + nd, sc.time.dt, steps);
+  ap.step(ya.data(), ya.data() + nd, sc.time.dt, steps);
+  double err = 0, zmax = 0;
+  const std::size_t n = m.nodes();
+  for (std::size_t k = 0; k < n; ++k) {
+    err = std::max(err, std::abs(double(ya[2 * n + k]) - ye[2 * n + k]));
+    zmax = std::max(zmax, std::abs(double(ye[2 * n + k])));
+  }
+  // per step: |dx| <~ dt^2/m 8 g_max e with g_max ~ c z_max (one spring's pull)
+  const double per_step = sc.time.dt * sc.time.dt / sc.params.m * 8 * sc.params.c * zmax * (kE + 80 * kU);
+  EXPECT_GT(zmax, 0.05);
+  EXPECT_LE(err, 4.0 * steps * per_step) << "zmax " << zmax;
+  EXPECT_GT(err, 0.0);
 }
 
 }  // namespace

@@ -1,0 +1,280 @@
+// The fused stepper's approximate-arithmetic pass (float, full model, grids
+// without wrapped or half-cell edges): ONE SIMD loop per block of rows that,
+// for the W = kVW nodes t..t+W-1 of a vector,
+//   1. forms the four springs that start there (E, N, NE, NW) with
+//      approx_spring (rsqrt/rcp + one Newton step, FMAs; stiffness c left out),
+//   2. keeps E in registers (E[t-1] is the previous vector shifted in by one
+//      lane) and folds N, NE, NW into what the row above will need,
+//        Q[q] = N[q] + NE[q-1] + NW[q+1]   (the pull node q + nx gets from below),
+//      stored for q = t-1 .. t+W-2 (lane shifts of this and the previous
+//      vector), so a row costs 3 ring stores a vector, not 9,
+//   3. sums node t's eight springs,
+//        s = (E[t] + N[t] + NE[t] + NW[t]) - (E[t-1] + Q[t-nx]),
+//   4. updates in place: v <- v (1 - dt gamma/m) + (dt c/m) s,  x <- x + dt v.
+// Each node's force needs only springs that start at or before it in the flat
+// order, and each spring reads only nodes at or after its start, so x can be
+// updated right after its vector: one read and one write of x and v a step,
+// with the ring (Q of about two rows) in L1/L2. Compared with the exact pass
+// (flat_block.hpp: four spring loops into 12 buffers, then a sum loop reading
+// 24 of them a node) this moves 21 instead of 45 loads and 9 instead of 18
+// stores a vector, and needs no sqrt or division.
+// Row ends: E and NE at i = nx-1, NW at i = 0 do not exist; their coefficient
+// is and-ed with a per-block lane mask (exact zeros). A chunk of rows runs
+// blocks of R rows with the up-springs formed from x, then its last row with
+// the up-springs from last (made before the step's barrier from the old state,
+// when another chunk follows) or none (the grid's top row). Held nodes are
+// re-imposed after each block by the caller. Needs nx >= 2 W (Q is read one
+// row after it is written; narrower grids use the two-pass approximate
+// sweep). Not bitwise equal to the exact pass: tests/kernels/approx_test.cpp
+// bounds the difference from the method.
+#pragma once
+#include <algorithm>
+#include <bit>
+#include <cstring>
+
+#include "models/aligned.hpp"
+#include "models/kernels/approx_simd.hpp"
+#include "models/kernels/bond_simd.hpp"
+
+namespace wavetank::kernels {
+
+#if defined(__AVX512F__) || defined(__AVX2__)
+inline constexpr bool kApproxStepAvailable = true;
+
+// Ring and masks of one worker. ring[c][q], q in [-front, cap): Q of the row
+// below the block at [-nx, 0), then the block's own rows.
+struct ApproxWork {
+  AlignedVector<float> mem;
+  float* ring[3] = {};
+  float* last[3][3] = {};  // a chunk's last row's up-springs N, NE, NW (threads > 1)
+  float* mE = nullptr;     // all-ones where E / NE exist (i < nx - 1), else 0
+  float* mW = nullptr;     // all-ones where NW exists (i > 0)
+  // the block being stepped writes Q at wr[c][q] and reads the row below's at
+  // dn[c][t]: dn = wr - nx inside a block; one-row blocks alternate two rows
+  // instead (no copy)
+  float* wr[3] = {};
+  const float* dn[3] = {};
+  int nx_ = -1, len_ = -1;
+  void resize(int nx, int len) {
+    if (nx == nx_ && len == len_) return;
+    nx_ = nx, len_ = len;
+    const std::size_t W = kVW;
+    const std::size_t front = (static_cast<std::size_t>(nx) + 2 + W - 1) / W * W;
+    const std::size_t cap = (static_cast<std::size_t>(len) + 2 * W - 1) / W * W;
+    const std::size_t stride = front + cap, lstride = (static_cast<std::size_t>(nx) + W - 1) / W * W + W;
+    mem.assign(3 * stride + 9 * lstride + 2 * cap, 0.0f);
+    float* p = mem.data();
+    for (int c = 0; c < 3; ++c, p += stride) ring[c] = p + front;
+    for (int f = 0; f < 3; ++f)
+      for (int c = 0; c < 3; ++c, p += lstride) last[f][c] = p;
+    mE = p, mW = p + cap;
+    const float ones = std::bit_cast<float>(0xFFFFFFFFu);
+    for (int t = 0; t < len; ++t) {
+      mE[t] = (t % nx) < nx - 1 ? ones : 0.0f;
+      mW[t] = (t % nx) > 0 ? ones : 0.0f;
+    }
+  }
+  void at_ring(int nx) {
+    for (int c = 0; c < 3; ++c) wr[c] = ring[c], dn[c] = ring[c] - nx;
+  }
+  void ping_pong(int nx, bool odd) {  // one-row blocks: rows [-nx, 0) and [0, nx) in turn
+    for (int c = 0; c < 3; ++c) {
+      wr[c] = odd ? ring[c] - nx : ring[c];
+      dn[c] = odd ? ring[c] : ring[c] - nx;
+    }
+  }
+};
+
+template <bool PAPER>
+struct ApproxStep {
+  int nx = 0;
+  bool diag = true;
+  ApproxFam E{}, N{}, NE{}, NW{};
+
+  ApproxStep() = default;
+  ApproxStep(int nx_, bool diag_, const BondK<float>& e, const BondK<float>& n, const BondK<float>& ne,
+             const BondK<float>& nw)
+      : nx(nx_), diag(diag_), E(approx_fam(e)), N(approx_fam(n)), NE(approx_fam(ne)), NW(approx_fam(nw)) {}
+
+  // up-springs of the W nodes at t (rows of a, neighbours one row up)
+  template <bool DIAG, bool MASKED>
+  [[gnu::always_inline]] inline void up3(const float* const* a, int t, VM m, VM mne, const float* mE, const float* mW, VF (&g)[3][3]) const {
+    auto ld = [&](const float* p, VM mm) { return MASKED ? vload_m(p, mm) : vload(p); };
+    const VF x0 = ld(a[0] + t, m), y0 = ld(a[1] + t, m), z0 = ld(a[2] + t, m);
+    {
+      const VF dx = vsub(ld(a[0] + t + nx, m), x0), dy = vsub(ld(a[1] + t + nx, m), y0);
+      const VF dz = vsub(ld(a[2] + t + nx, m), z0);
+      approx_spring<false, true, PAPER>(N, dx, dy, dz, g[0][0], g[0][1], g[0][2]);
+    }
+    if constexpr (DIAG) {
+      {
+        const int o = nx + 1;
+        const VF dx = vsub(ld(a[0] + t + o, mne), x0), dy = vsub(ld(a[1] + t + o, mne), y0);
+        const VF dz = vsub(ld(a[2] + t + o, mne), z0);
+        approx_spring<true, true, PAPER>(NE, dx, dy, dz, g[1][0], g[1][1], g[1][2]);
+        const VF me = vload(mE + t);
+        for (int c = 0; c < 3; ++c) g[1][c] = vand(g[1][c], me);
+      }
+      {
+        const int o = nx - 1;
+        const VF dx = vsub(ld(a[0] + t + o, m), x0), dy = vsub(ld(a[1] + t + o, m), y0);
+        const VF dz = vsub(ld(a[2] + t + o, m), z0);
+        approx_spring<true, true, PAPER>(NW, dx, dy, dz, g[2][0], g[2][1], g[2][2]);
+        const VF mw = vload(mW + t);
+        for (int c = 0; c < 3; ++c) g[2][c] = vand(g[2][c], mw);
+      }
+    } else {
+      for (int c = 0; c < 3; ++c) g[1][c] = g[2][c] = vzero();
+    }
+  }
+
+  // Q[t-1 .. t+W-2] from the up-springs g of the starts t..t+W-1 and of the
+  // vector before (pN, pNE), in the lanes m; then g becomes the vector before.
+  template <bool DIAG, bool MASKED>
+  [[gnu::always_inline]] static inline void q_store(float* const* wr, int t, VM m, const VF (&g)[3][3],
+                                                    VF (&pN)[3], VF (&pNE)[3]) {
+    for (int c = 0; c < 3; ++c) {
+      VF q = vshift_in(pN[c], g[0][c]);
+      if constexpr (DIAG) q = vadd(q, vadd(vshift2_in(pNE[c], g[1][c]), g[2][c]));
+      if constexpr (MASKED) vstore_m(wr[c] + t - 1, m, q);
+      else vstore(wr[c] + t - 1, q);
+      pN[c] = g[0][c];
+      pNE[c] = g[1][c];
+    }
+  }
+  // lanes of the vector at t that hold Q of the len nodes: q = t-1+j in [0, len)
+  static VM q_lanes(int t, int len) { return vmask_range(t == 0 ? 1 : 0, std::min(kVW, len - t + 1)); }
+  // after the last vector at t: Q[len-1] = N[len-1] + NE[len-2] when that
+  // vector was full (NW[len] starts a row: zero)
+  template <bool DIAG>
+  static void q_flush(float* const* wr, int t, int len, VF (&pN)[3], VF (&pNE)[3]) {
+    if (len - t != kVW) return;
+    const VF z[3][3] = {{vzero(), vzero(), vzero()}, {vzero(), vzero(), vzero()}, {vzero(), vzero(), vzero()}};
+    q_store<DIAG, true>(wr, t + kVW, vmask_first(1), z, pN, pNE);
+  }
+
+  // Q of one row (nodes a[c][0..nx)) into o[c][-1 + 1 .. nx) (the chunk's
+  // front, before the step's barrier)
+  template <bool DIAG>
+  void q_row(const float* const* a, const ApproxWork& w, float* const* o) const {
+    VF pN[3] = {vzero(), vzero(), vzero()}, pNE[3] = {vzero(), vzero(), vzero()};
+    int t = 0;
+    for (; t < nx; t += kVW) {
+      VF g[3][3];
+      up3<DIAG, true>(a, t, vmask_first(nx - t), vmask_first(nx - 1 - t), w.mE, w.mW, g);
+      q_store<DIAG, true>(o, t, q_lanes(t, nx), g, pN, pNE);
+    }
+    q_flush<DIAG>(o, t - kVW, nx, pN, pNE);
+  }
+  // Up-springs of one row (nodes a[c][0..nx)) into o[f][c][0..nx) (a chunk's
+  // last row, before the step's barrier)
+  template <bool DIAG>
+  void up_row(const float* const* a, const ApproxWork& w, float* const (*o)[3]) const {
+    for (int t = 0; t < nx; t += kVW) {
+      const VM m = vmask_first(nx - t), mne = vmask_first(nx - 1 - t);
+      VF g[3][3];
+      up3<DIAG, true>(a, t, m, mne, w.mE, w.mW, g);
+      for (int f = 0; f < 3; ++f)
+        for (int c = 0; c < 3; ++c) vstore_m(o[f][c] + t, m, g[f][c]);
+    }
+  }
+
+  // One block of len nodes (whole rows) at x[c], v[c] (already offset to the
+  // block). UP: 0 up-springs from x (folded into Q), 1 from w.last, 2 none.
+  // a0 = 1 - dt gamma / m, a1 = dt c / m.
+  struct Carry {
+    VF E[3], N[3], NE[3];
+  };
+  template <int UP, bool DIAG, bool MASKED>
+  [[gnu::always_inline]] inline void vec(ApproxWork& w, float* const* x, float* const* v, int t, int len, Carry& cr,
+                                         VF a0, VF a1, VF dt) const {
+    const VM m = vmask_first(len - t), m1 = vmask_first(len - 1 - t);
+    auto ld = [&](const float* p, VM mm) { return MASKED ? vload_m(p, mm) : vload(p); };
+    const VF x0 = ld(x[0] + t, m), y0 = ld(x[1] + t, m), z0 = ld(x[2] + t, m);
+    VF gE[3];
+    {
+      const VF dx = vsub(ld(x[0] + t + 1, m1), x0), dy = vsub(ld(x[1] + t + 1, m1), y0);
+      const VF dz = vsub(ld(x[2] + t + 1, m1), z0);
+      approx_spring<true, false, PAPER>(E, dx, dy, dz, gE[0], gE[1], gE[2]);
+      const VF me = vload(w.mE + t);
+      for (int c = 0; c < 3; ++c) gE[c] = vand(gE[c], me);
+    }
+    VF g[3][3];
+    if constexpr (UP == 0) {
+      up3<DIAG, MASKED>(x, t, m, m1, w.mE, w.mW, g);
+    } else if constexpr (UP == 1) {
+      for (int f = 0; f < 3; ++f)
+        for (int c = 0; c < 3; ++c) g[f][c] = ld(w.last[f][c] + t, m);
+    } else {
+      for (int f = 0; f < 3; ++f)
+        for (int c = 0; c < 3; ++c) g[f][c] = vzero();
+    }
+    const VF xs[3] = {x0, y0, z0};
+    for (int c = 0; c < 3; ++c) {
+      VF s_up = vadd(gE[c], g[0][c]);
+      if constexpr (DIAG) s_up = vadd(s_up, vadd(g[1][c], g[2][c]));
+      const VF s = vsub(s_up, vadd(vshift_in(cr.E[c], gE[c]), vload(w.dn[c] + t)));
+      const VF vn = vfma(s, a1, vmul(ld(v[c] + t, m), a0));
+      const VF xn = vfma(vn, dt, xs[c]);
+      if constexpr (MASKED) {
+        vstore_m(v[c] + t, m, vn);
+        vstore_m(x[c] + t, m, xn);
+      } else {
+        vstore(v[c] + t, vn);
+        vstore(x[c] + t, xn);
+      }
+      cr.E[c] = gE[c];
+    }
+    if constexpr (UP == 0) {
+      if (MASKED || t == 0) q_store<DIAG, true>(w.wr, t, q_lanes(t, len), g, cr.N, cr.NE);
+      else q_store<DIAG, false>(w.wr, t, m, g, cr.N, cr.NE);
+    }
+  }
+
+  template <int UP, bool DIAG>
+  void block_t(ApproxWork& w, float* const* x, float* const* v, int len, VF a0, VF a1, VF dt) const {
+    Carry cr;  // E[-1] and the N, NE before the block: row ends / the row below (zero)
+    for (int c = 0; c < 3; ++c) cr.E[c] = cr.N[c] = cr.NE[c] = vzero();
+    int t = 0;
+    for (; t + kVW <= len - 1; t += kVW) vec<UP, DIAG, false>(w, x, v, t, len, cr, a0, a1, dt);
+    for (; t < len; t += kVW) vec<UP, DIAG, true>(w, x, v, t, len, cr, a0, a1, dt);
+    if constexpr (UP == 0) q_flush<DIAG>(w.wr, t - kVW, len, cr.N, cr.NE);
+  }
+
+  template <int UP>
+  void block(ApproxWork& w, float* const* x, float* const* v, int len, float a0, float a1, float dt) const {
+    if (diag) block_t<UP, true>(w, x, v, len, vset(a0), vset(a1), vset(dt));
+    else block_t<UP, false>(w, x, v, len, vset(a0), vset(a1), vset(dt));
+  }
+
+  // before the step's barrier: the front (Q of the row below the chunk, or
+  // zeros) and, when another chunk follows, the last row's up-springs
+  void prepare(ApproxWork& w, const float* const* x, int j0, int j1, int ny) const {
+    float* front[3];
+    for (int c = 0; c < 3; ++c) front[c] = w.ring[c] - nx;
+    if (j0 > 0) {
+      const float* a[3];
+      for (int c = 0; c < 3; ++c) a[c] = x[c] + static_cast<std::size_t>(j0 - 1) * nx;
+      if (diag) q_row<true>(a, w, front);
+      else q_row<false>(a, w, front);
+    } else {
+      for (int c = 0; c < 3; ++c) std::fill(front[c], front[c] + nx, 0.0f);
+    }
+    if (j1 < ny) {
+      const float* a[3];
+      for (int c = 0; c < 3; ++c) a[c] = x[c] + static_cast<std::size_t>(j1 - 1) * nx;
+      if (diag) up_row<true>(a, w, w.last);
+      else up_row<false>(a, w, w.last);
+    }
+  }
+
+  // after a block of len nodes formed from x: Q of its last row becomes the front
+  void roll(ApproxWork& w, int len) const {
+    for (int c = 0; c < 3; ++c) std::memcpy(w.ring[c] - nx, w.ring[c] + len - nx, sizeof(float) * nx);
+  }
+};
+#else
+inline constexpr bool kApproxStepAvailable = false;
+#endif
+
+}  // namespace wavetank::kernels
