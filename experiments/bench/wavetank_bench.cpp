@@ -169,13 +169,15 @@ void BM_FusedApprox(benchmark::State& st) {
   set_counters(st, count_springs(s.model.params()), 4.0 * s.model.ndof() * sizeof(float), threads);
 }
 
-// the paper's stretch c (1 - s|D|/l) with exact 1/l, approximate arithmetic
-// (the single-pass kernel of approx_step.hpp with the paper's formula)
-void BM_FusedApproxPaper(benchmark::State& st) {
+// the single-pass kernel of approx_step.hpp (float, exact-1/l model):
+// arithmetic approximate (rsqrt/rcp + Newton) or estimate (no Newton step),
+// stable or paper stretch; args N / threads
+template <bool PAPER, kernels::Arithmetic A>
+void BM_FusedSinglePass(benchmark::State& st) {
   const int N = static_cast<int>(st.range(0)), threads = static_cast<int>(st.range(1));
-  Setup<float> s(grid_scene(N, false, true));
+  Setup<float> s(grid_scene(N, false, PAPER));
   kernels::FusedSymplecticEuler<float> f;
-  f.init(s.model, threads, kernels::Arithmetic::approximate);
+  f.init(s.model, threads, A);
   for (auto _ : st) {
     f.step(s.x(), s.v(), 0.4, 1);
     s.refresh(st);
@@ -295,7 +297,13 @@ void register_all(bool big) {
   grids(benchmark::RegisterBenchmark("BM_Reference<double>", BM_Reference<double>), {}, big);
   grids(benchmark::RegisterBenchmark("BM_Fused<float>", BM_Fused<float>), {{1, 2}, {0, 1}}, big);
   grids(benchmark::RegisterBenchmark("BM_FusedApprox<float>", BM_FusedApprox), {{1, 2}}, big);
-  grids(benchmark::RegisterBenchmark("BM_FusedApproxPaper<float>", BM_FusedApproxPaper), {{1, 2}}, big);
+  using kernels::Arithmetic;
+  grids(benchmark::RegisterBenchmark("BM_FusedApproxPaper<float>", BM_FusedSinglePass<true, Arithmetic::approximate>),
+        {{1, 2}}, big);
+  grids(benchmark::RegisterBenchmark("BM_FusedEstimate<float>", BM_FusedSinglePass<false, Arithmetic::estimate>),
+        {{1, 2}}, big);
+  grids(benchmark::RegisterBenchmark("BM_FusedEstimatePaper<float>", BM_FusedSinglePass<true, Arithmetic::estimate>),
+        {{1, 2}}, big);
   grids(benchmark::RegisterBenchmark("BM_FusedPaperModel<float>", BM_FusedPaperModel), {{1, 2}}, big);
   grids(benchmark::RegisterBenchmark("BM_FusedRowSweep<float>", BM_FusedRowSweep), {{1, 2}}, big);
   grids(benchmark::RegisterBenchmark("BM_Fused<double>", BM_Fused<double>), {{1, 2}, {0, 1}}, big);

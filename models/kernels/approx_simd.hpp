@@ -33,6 +33,18 @@ inline constexpr double approx_coef_rel_err() {
 #endif
 }
 
+// Relative error bound of the hardware estimates alone (Arithmetic::estimate):
+// e0 = 2^-14 (AVX-512) or 1.5 * 2^-12 (AVX2).
+inline constexpr double approx_estimate_rel_err() {
+#if defined(__AVX512F__)
+  return 1.0 / 16384.0;
+#elif defined(__AVX2__)
+  return 1.5 / 4096.0;
+#else
+  return 0.0;
+#endif
+}
+
 #if defined(__AVX512F__)
 using VF = __m512;
 constexpr int kVW = 16;
@@ -107,8 +119,11 @@ inline VM vmask_range(int lo, int hi) { return _mm256_andnot_si256(vmask_first(l
 // Newton steps need no 0.5 factors: powers of two, exact).
 struct ApproxFam {
   float Dx, Dy, Dn2, hk2;  // Dn2 = 2|D|, hk2 = k2 / 2 (k2 of BondK)
+  float Dn, k2;            // unscaled, for the estimate-only form (u = il)
 };
-inline ApproxFam approx_fam(const BondK<float>& K) { return {K.Dx, K.Dy, 2.0f * K.Dn, 0.5f * K.k2}; }
+inline ApproxFam approx_fam(const BondK<float>& K) {
+  return {K.Dx, K.Dy, 2.0f * K.Dn, 0.5f * K.k2, K.Dn, K.k2};
+}
 
 // One SIMD vector of springs with displacement difference d = u_b - u_a:
 // g = coef / c * r (the stiffness c is left out: the fused stepper applies it
@@ -119,26 +134,34 @@ inline ApproxFam approx_fam(const BondK<float>& K) { return {K.Dx, K.Dy, 2.0f * 
 //   stable: num = dx (rx + Dx) + dy (ry + Dy) + dz^2   (= 2 D.d + |d|^2)
 //           den2 = l^2 u + 2|D| (= 2 (l + |D|)),  q = rcp(den2) (2 - den2 rcp)
 //           coef/c = (num q + k2/2) u
-template <bool AX, bool AY, bool PAPER>
-[[gnu::always_inline]] inline void approx_spring(const ApproxFam& K, VF dx, VF dy, VF dz, VF& gx, VF& gy, VF& gz) {
+// EST: the hardware estimates alone, no Newton step (u = y0 = il, q = rcp(l + |D|)):
+// the modern form of the paper's fast inverse square root, relative error
+// < e0 (approx_estimate_rel_err). MASK: coef and-ed with keep (absent springs
+// become exact zeros).
+template <bool AX, bool AY, bool PAPER, bool EST = false, bool MASK = false>
+[[gnu::always_inline]] inline void approx_spring(const ApproxFam& K, VF dx, VF dy, VF dz, VF& gx, VF& gy, VF& gz,
+                                                 VF keep = VF{}) {
   const VF rx = AX ? vadd(vset(K.Dx), dx) : dx;
   const VF ry = AY ? vadd(vset(K.Dy), dy) : dy;
   const VF dz2 = vmul(dz, dz);
   const VF l2 = vfma(rx, rx, vfma(ry, ry, dz2));
   const VF y0 = vrsqrt(l2);
-  const VF u = vmul(y0, vfnma(l2, vmul(y0, y0), vset(3.0f)));
+  // Newton: u = 2 il with the halved / doubled constants; estimate: u = il, unscaled
+  const VF u = EST ? y0 : vmul(y0, vfnma(l2, vmul(y0, y0), vset(3.0f)));
+  const float k2 = EST ? K.k2 : K.hk2, Dn = EST ? K.Dn : K.Dn2;
   VF cf;
   if constexpr (PAPER) {
-    cf = vfnma(vset(K.hk2), u, vset(1.0f));
+    cf = vfnma(vset(k2), u, vset(1.0f));
   } else {
     const VF ax = AX ? vadd(rx, vset(K.Dx)) : dx;
     const VF ay = AY ? vadd(ry, vset(K.Dy)) : dy;
     const VF num = vfma(dx, ax, vfma(dy, ay, dz2));
-    const VF den2 = vfma(l2, u, vset(K.Dn2));
-    const VF q0 = vrcp(den2);
-    const VF q = vmul(q0, vfnma(den2, q0, vset(2.0f)));
-    cf = vmul(vfma(num, q, vset(K.hk2)), u);
+    const VF den = vfma(l2, u, vset(Dn));  // (l + |D|), doubled with Newton
+    const VF q0 = vrcp(den);
+    const VF q = EST ? q0 : vmul(q0, vfnma(den, q0, vset(2.0f)));
+    cf = vmul(vfma(num, q, vset(k2)), u);
   }
+  if constexpr (MASK) cf = vand(cf, keep);
   gx = vmul(cf, rx);
   gy = vmul(cf, ry);
   gz = vmul(cf, dz);

@@ -85,7 +85,8 @@ struct ApproxWork {
   }
 };
 
-template <bool PAPER>
+// EST: the hardware estimates without Newton steps (Arithmetic::estimate).
+template <bool PAPER, bool EST = false>
 struct ApproxStep {
   int nx = 0;
   bool diag = true;
@@ -104,24 +105,20 @@ struct ApproxStep {
     {
       const VF dx = vsub(ld(a[0] + t + nx, m), x0), dy = vsub(ld(a[1] + t + nx, m), y0);
       const VF dz = vsub(ld(a[2] + t + nx, m), z0);
-      approx_spring<false, true, PAPER>(N, dx, dy, dz, g[0][0], g[0][1], g[0][2]);
+      approx_spring<false, true, PAPER, EST>(N, dx, dy, dz, g[0][0], g[0][1], g[0][2]);
     }
     if constexpr (DIAG) {
       {
         const int o = nx + 1;
         const VF dx = vsub(ld(a[0] + t + o, mne), x0), dy = vsub(ld(a[1] + t + o, mne), y0);
         const VF dz = vsub(ld(a[2] + t + o, mne), z0);
-        approx_spring<true, true, PAPER>(NE, dx, dy, dz, g[1][0], g[1][1], g[1][2]);
-        const VF me = vload(mE + t);
-        for (int c = 0; c < 3; ++c) g[1][c] = vand(g[1][c], me);
+        approx_spring<true, true, PAPER, EST, true>(NE, dx, dy, dz, g[1][0], g[1][1], g[1][2], vload(mE + t));
       }
       {
         const int o = nx - 1;
         const VF dx = vsub(ld(a[0] + t + o, m), x0), dy = vsub(ld(a[1] + t + o, m), y0);
         const VF dz = vsub(ld(a[2] + t + o, m), z0);
-        approx_spring<true, true, PAPER>(NW, dx, dy, dz, g[2][0], g[2][1], g[2][2]);
-        const VF mw = vload(mW + t);
-        for (int c = 0; c < 3; ++c) g[2][c] = vand(g[2][c], mw);
+        approx_spring<true, true, PAPER, EST, true>(NW, dx, dy, dz, g[2][0], g[2][1], g[2][2], vload(mW + t));
       }
     } else {
       for (int c = 0; c < 3; ++c) g[1][c] = g[2][c] = vzero();
@@ -185,9 +182,16 @@ struct ApproxStep {
   struct Carry {
     VF E[3], N[3], NE[3];
   };
+  // the pointers of one block, copied to the stack so that the compiler keeps
+  // them in registers (stores through __m512 may alias anything in memory)
+  struct Ptrs {
+    float *x[3], *v[3], *wr[3];
+    const float *dn[3], *last[3][3], *mE, *mW;
+  };
   template <int UP, bool DIAG, bool MASKED>
-  [[gnu::always_inline]] inline void vec(ApproxWork& w, float* const* x, float* const* v, int t, int len, Carry& cr,
-                                         VF a0, VF a1, VF dt) const {
+  [[gnu::always_inline]] inline void vec(Ptrs& w, int t, int len, Carry& cr, VF a0, VF a1, VF dt) const {
+    float* const* x = w.x;
+    float* const* v = w.v;
     const VM m = vmask_first(len - t), m1 = vmask_first(len - 1 - t);
     auto ld = [&](const float* p, VM mm) { return MASKED ? vload_m(p, mm) : vload(p); };
     const VF x0 = ld(x[0] + t, m), y0 = ld(x[1] + t, m), z0 = ld(x[2] + t, m);
@@ -195,9 +199,7 @@ struct ApproxStep {
     {
       const VF dx = vsub(ld(x[0] + t + 1, m1), x0), dy = vsub(ld(x[1] + t + 1, m1), y0);
       const VF dz = vsub(ld(x[2] + t + 1, m1), z0);
-      approx_spring<true, false, PAPER>(E, dx, dy, dz, gE[0], gE[1], gE[2]);
-      const VF me = vload(w.mE + t);
-      for (int c = 0; c < 3; ++c) gE[c] = vand(gE[c], me);
+      approx_spring<true, false, PAPER, EST, true>(E, dx, dy, dz, gE[0], gE[1], gE[2], vload(w.mE + t));
     }
     VF g[3][3];
     if constexpr (UP == 0) {
@@ -232,17 +234,24 @@ struct ApproxStep {
   }
 
   template <int UP, bool DIAG>
-  void block_t(ApproxWork& w, float* const* x, float* const* v, int len, VF a0, VF a1, VF dt) const {
+  void block_t(const ApproxWork& aw, float* const* x, float* const* v, int len, VF a0, VF a1, VF dt) const {
+    const ApproxStep me = *this;  // the constants, likewise
+    Ptrs w;
+    for (int c = 0; c < 3; ++c) {
+      w.x[c] = x[c], w.v[c] = v[c], w.wr[c] = aw.wr[c], w.dn[c] = aw.dn[c];
+      for (int f = 0; f < 3; ++f) w.last[f][c] = aw.last[f][c];
+    }
+    w.mE = aw.mE, w.mW = aw.mW;
     Carry cr;  // E[-1] and the N, NE before the block: row ends / the row below (zero)
     for (int c = 0; c < 3; ++c) cr.E[c] = cr.N[c] = cr.NE[c] = vzero();
     int t = 0;
-    for (; t + kVW <= len - 1; t += kVW) vec<UP, DIAG, false>(w, x, v, t, len, cr, a0, a1, dt);
-    for (; t < len; t += kVW) vec<UP, DIAG, true>(w, x, v, t, len, cr, a0, a1, dt);
+    for (; t + kVW <= len - 1; t += kVW) me.vec<UP, DIAG, false>(w, t, len, cr, a0, a1, dt);
+    for (; t < len; t += kVW) me.vec<UP, DIAG, true>(w, t, len, cr, a0, a1, dt);
     if constexpr (UP == 0) q_flush<DIAG>(w.wr, t - kVW, len, cr.N, cr.NE);
   }
 
   template <int UP>
-  void block(ApproxWork& w, float* const* x, float* const* v, int len, float a0, float a1, float dt) const {
+  void block(const ApproxWork& w, float* const* x, float* const* v, int len, float a0, float a1, float dt) const {
     if (diag) block_t<UP, true>(w, x, v, len, vset(a0), vset(a1), vset(dt));
     else block_t<UP, false>(w, x, v, len, vset(a0), vset(a1), vset(dt));
   }

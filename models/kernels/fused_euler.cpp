@@ -202,9 +202,9 @@ struct FusedImpl final : FusedSymplecticEuler<T>::Impl {
 #if defined(__AVX512F__) || defined(__AVX2__)
 // Approximate arithmetic, float, full model, flat grids at least 2 W wide:
 // the single-pass loop of approx_step.hpp, blocks of about kBlockNodes nodes.
-template <bool PAPER>
+template <bool PAPER, bool EST>
 struct ApproxFlatImpl final : FusedSymplecticEuler<float>::Impl {
-  ApproxStep<PAPER> st;
+  ApproxStep<PAPER, EST> st;
   int nx, ny;
   float gamma, inv_m, c;
   std::vector<int> row_ptr, col;    // held nodes per row (CSR)
@@ -216,7 +216,7 @@ struct ApproxFlatImpl final : FusedSymplecticEuler<float>::Impl {
     const ModelParams& p = m.params();
     const Bonds<float> b(p);
     nx = p.nx, ny = p.ny;
-    st = ApproxStep<PAPER>(nx, p.diagonals, b.E, b.N, b.NE, b.NW);
+    st = ApproxStep<PAPER, EST>(nx, p.diagonals, b.E, b.N, b.NE, b.NW);
     gamma = static_cast<float>(p.gamma);
     inv_m = static_cast<float>(1.0 / p.m);
     c = b.E.c;  // the same c for E, N, NE, NW (no half-cell edges here)
@@ -319,13 +319,18 @@ std::unique_ptr<typename FusedSymplecticEuler<T>::Impl> make_impl(const Model<T>
   const int inv = p.inv_sqrt == InvSqrtKind::exact ? 0 : p.newton_iterations;
   using U = std::unique_ptr<typename FusedSymplecticEuler<T>::Impl>;
   if constexpr (NC == 3 && std::is_same_v<T, float>) {
-    if (arith == Arithmetic::approximate && inv == 0) {
+    if (arith != Arithmetic::exact && inv == 0) {
 #if defined(__AVX512F__) || defined(__AVX2__)
-      if (ApproxFlatImpl<true>::applies(p)) {
-        if (p.paper_stretch) return U(new ApproxFlatImpl<true>(m));
-        return U(new ApproxFlatImpl<false>(m));
+      if (ApproxFlatImpl<true, false>::applies(p)) {
+        if (arith == Arithmetic::estimate) {
+          if (p.paper_stretch) return U(new ApproxFlatImpl<true, true>(m));
+          return U(new ApproxFlatImpl<false, true>(m));
+        }
+        if (p.paper_stretch) return U(new ApproxFlatImpl<true, false>(m));
+        return U(new ApproxFlatImpl<false, false>(m));
       }
 #endif
+      // narrow grids: the two-pass sweep with Newton-refined estimates (also for estimate)
       if (p.paper_stretch) return U(new FusedImpl<T, NC, -1, true>(m));
       return U(new FusedImpl<T, NC, -1, false>(m));
     }

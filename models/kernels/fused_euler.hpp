@@ -24,8 +24,14 @@ namespace wavetank::kernels {
 // exact: the reference's operations (equal results). approximate: float
 // full model with exact 1/l only -- rsqrt/rcp + one Newton step and FMAs
 // (approx_simd.hpp; each spring coefficient within approx_coef_rel_err() of
-// the exact one); anything else runs the exact arithmetic.
-enum class Arithmetic { exact, approximate };
+// the exact one; flat grids at least 2 SIMD widths wide run the single-pass
+// loop of approx_step.hpp). estimate: as approximate but the hardware
+// estimates without the Newton steps (relative error < approx_estimate_rel_err(),
+// 2^-14 with AVX-512): the modern form of the paper's fast inverse square
+// root, with its hidden pre-tension (at most c e0 a spring with the paper's
+// stretch); narrow grids run approximate instead. Anything else (double, the
+// height model, fast 1/l models, no AVX2) runs the exact arithmetic.
+enum class Arithmetic { exact, approximate, estimate };
 
 template <class T>
 class FusedSymplecticEuler {

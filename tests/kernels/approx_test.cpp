@@ -28,6 +28,10 @@ namespace {
 
 constexpr double kU = 1.0 / 16777216.0;  // 2^-24
 const double kE = kernels::approx_coef_rel_err() + 24 * kU;
+// estimate arithmetic (no Newton step): il carries the estimate's relative
+// error e0; the stable form's l = l^2 il and rcp(l + |D|) add e0 each, so the
+// coefficient is within 3 e0 of the exact one (first order), plus the roundings
+const double kEst = 3 * kernels::approx_estimate_rel_err() + 24 * kU;
 
 // exact formula in double from float inputs; also the condition scale M
 double coef_true(const kernels::BondK<float>& K, bool paper, double dx, double dy, double dz, double& M) {
@@ -89,7 +93,8 @@ TEST(ApproxArithmetic, SpringCoefficientsWithinTheNewtonBound) {
 // sum's roundings in either order, and (1 - dt gamma/m) v + (dt c/m) s
 // rounds the two constants and the product once more than the reference's
 // update: 3 u |v| + u dt/m 8 g_max.
-int one_step_within_bound(const std::string& toml, const std::vector<std::string>& ov, int threads) {
+int one_step_within_bound(const std::string& toml, const std::vector<std::string>& ov, int threads,
+                          kernels::Arithmetic arith = kernels::Arithmetic::approximate) {
   const Scene sc = test::scene_from(toml, ov);
   SpringMassModel<float> m(sc);
   const std::size_t nd = m.ndof();
@@ -99,7 +104,10 @@ int one_step_within_bound(const std::string& toml, const std::vector<std::string
   const double dt = sc.time.dt;
   kernels::FusedSymplecticEuler<float> ex, ap;
   ex.init(m, 1);
-  ap.init(m, threads, kernels::Arithmetic::approximate);
+  ap.init(m, threads, arith);
+  // narrow grids run the Newton-refined two-pass sweep for estimate too
+  const bool est = arith == kernels::Arithmetic::estimate && sc.params.nx >= 2 * kernels::kVW;
+  const double ke = est ? kEst : kE;
   ex.step(y.data(), y.data() + nd, dt, 1);
   ap.step(ya.data(), ya.data() + nd, dt, 1);
   // g_max over the grid's springs at the start state
@@ -115,7 +123,7 @@ int one_step_within_bound(const std::string& toml, const std::vector<std::string
     gmax = std::max(gmax, M * std::sqrt((K.Dx + dx) * (K.Dx + dx) + (K.Dy + dy) * (K.Dy + dy) + dz * dz));
   });
   EXPECT_GT(gmax, 0.1);  // a strained grid, not a resting one
-  const double dvb = dt / p.m * (8 * gmax * kE + 64 * kU * gmax + 8 * kU * gmax);
+  const double dvb = dt / p.m * (8 * gmax * ke + 64 * kU * gmax + 8 * kU * gmax);
   int differ = 0;
   for (std::size_t q = 0; q < nd; ++q) {
     const double v = std::abs(double(y[nd + q])), x = std::abs(double(y[q]));
@@ -146,14 +154,62 @@ TEST(ApproxArithmetic, OneFusedStepWithinTheSummedBound) {
       {"[grid]\nnx = 1030\nny = 7\n", {}, 2},     // one-row blocks (ping-pong rows)
       {"[grid]\nnx = 1030\nny = 7\n", {"model.stretch=\"paper\""}, 1},
   };
-  for (const C& c : cases) {
-    const int d = one_step_within_bound(c.toml, c.ov, c.threads);
-    EXPECT_GE(d, 0) << c.toml;
+  for (const C& c : cases)
+    for (const auto arith : {kernels::Arithmetic::approximate, kernels::Arithmetic::estimate}) {
+      const int d = one_step_within_bound(c.toml, c.ov, c.threads, arith);
+      EXPECT_GE(d, 0) << c.toml;
 #if defined(__AVX512F__) || defined(__AVX2__)
-    EXPECT_GT(d, 0) << c.toml;
+      EXPECT_GT(d, 0) << c.toml;
 #endif
+    }
+}
+
+#if defined(__AVX512F__) || defined(__AVX2__)
+// The estimate-only spring formula against the exact one: within 3 e0 of the
+// condition scale, and really coarser than the Newton-refined one (else the
+// mode would be mislabelled); at rest the paper's stretch keeps a pre-tension
+// of at most c e0 |D| / |D| = c e0 (physics.md, section 5).
+TEST(ApproxArithmetic, EstimateSpringsWithinTheEstimateBound) {
+  for (const bool paper : {false, true}) {
+    const Scene sc = test::scene_from("[grid]\nnx = 8\nny = 8\n", {paper ? "model.stretch=\"paper\"" : "model.stretch=\"stable\"",
+                                                                  "model.s=0.9"});
+    const kernels::Bonds<float> bonds(sc.params);
+    const int n = 4096;
+    const auto d = test::random_vector<float>(3 * n, 0.3 * sc.params.h, 9);
+    double worst = 0;
+    for (const kernels::BondK<float>* K : {&bonds.E, &bonds.N, &bonds.NE, &bonds.NW}) {
+      const kernels::ApproxFam F = kernels::approx_fam(*K);
+      for (int i = 0; i + kernels::kVW <= n; i += kernels::kVW) {
+        kernels::VF g[3];
+        const kernels::VF dx = kernels::vload(d.data() + i), dy = kernels::vload(d.data() + n + i),
+                          dz = kernels::vload(d.data() + 2 * n + i);
+        if (paper) kernels::approx_spring<true, true, true, true>(F, dx, dy, dz, g[0], g[1], g[2]);
+        else kernels::approx_spring<true, true, false, true>(F, dx, dy, dz, g[0], g[1], g[2]);
+        alignas(64) float out[3][kernels::kVW];
+        for (int c = 0; c < 3; ++c) kernels::vstore(out[c], g[c]);
+        for (int l = 0; l < kernels::kVW; ++l) {
+          double M;
+          const double ddx = d[i + l], ddy = d[n + i + l], ddz = d[2 * n + i + l];
+          const double cf = coef_true(*K, paper, ddx, ddy, ddz, M) / K->c;  // g leaves c out
+          const double r[3] = {double(K->Dx) + ddx, double(K->Dy) + ddy, ddz};
+          for (int c = 0; c < 3; ++c) {
+            const double err = std::abs(double(out[c][l]) - cf * r[c]);
+            ASSERT_LE(err, (kEst + kU) * M / K->c * std::abs(r[c]) + 1e-30) << paper << " " << i + l;
+            worst = std::max(worst, err / (M / K->c * std::abs(r[c]) + 1e-30));
+          }
+        }
+      }
+    }
+    EXPECT_GT(worst, 2 * kE) << "the estimate must be coarser than the Newton-refined form";
+  }
+  // rest pre-tension of the paper's stretch with the estimate: c (1 - |D| il)
+  for (const float L : {1.0f, std::sqrt(2.0f)}) {
+    alignas(64) float y[kernels::kVW];
+    kernels::vstore(y, kernels::vrsqrt(kernels::vset(L * L)));
+    EXPECT_LE(std::abs(1.0 - double(L) * y[0]), kernels::approx_estimate_rel_err());
   }
 }
+#endif
 
 // Chunking must not change the approximate kernel's values: every spring is
 // formed by the same function from the same inputs whether inside a block, in
