@@ -39,30 +39,45 @@ def main():
             f"fused {f50*1e6:.1f} us, textbook {tb50*1e6:.1f} us per step")
         r = 4.8e-3 / f50
         row("50x50 float 1 thread: fused vs paper's 4.8 ms", f"{r:.0f}x", ">= 1500x", r >= 1500)
-    # second pass: the flat-block pass against the first pass's row sweep, the
-    # approximate arithmetic, and the paper's own model (paper stretch, bit-trick 1/l)
-    rs50, ap50, pm50 = t("BM_FusedRowSweep<float>/50/1"), t("BM_FusedApprox<float>/50/1"), t("BM_FusedPaperModel<float>/50/1")
+    # the flat-block pass against the first pass's row sweep; the other fused
+    # variants: the paper's own model (paper stretch, bit-trick 1/l, exact
+    # arithmetic) and the single-pass kernel (approx_step.hpp) with Newton-
+    # refined (approximate) or unrefined (estimate) hardware 1/sqrt, 1/x
+    rs50 = t("BM_FusedRowSweep<float>/50/1")
     if rs50 and f50:
         row("50x50 float 1 thread: flat-block vs first pass's row sweep", f"{rs50/f50:.2f}x", "-", None,
             f"row sweep {rs50*1e6:.1f} us")
-    for what, tv in (("approximate arithmetic (rsqrt/rcp+Newton)", ap50), ("paper's model (paper stretch, fast 1/l)", pm50)):
+    variants = (("paper's model, exact arithmetic (paper stretch, bit-trick 1/l)", "BM_FusedPaperModel<float>"),
+                ("single pass, approximate arithmetic, stable stretch", "BM_FusedApprox<float>"),
+                ("single pass, approximate arithmetic, paper stretch", "BM_FusedApproxPaper<float>"),
+                ("single pass, estimate arithmetic, stable stretch", "BM_FusedEstimate<float>"),
+                ("single pass, estimate arithmetic, paper stretch", "BM_FusedEstimatePaper<float>"))
+    for what, name in variants:
+        tv = t(f"{name}/50/1")
         if tv and tb50:
             r = tb50 / tv
             row(f"50x50 float 1 thread: fused {what} vs textbook", f"{r:.1f}x", ">= 14x", r >= 14,
                 f"{tv*1e6:.2f} us per step")
             r = 4.8e-3 / tv
             row(f"50x50 float 1 thread: fused {what} vs paper's 4.8 ms", f"{r:.0f}x", ">= 1500x", r >= 1500)
-    for n in (1024,):
-        a1, e1 = t(f"BM_FusedApprox<float>/{n}/1"), t(f"BM_Fused<float>/{n}/1/0")
-        if a1 and e1:
-            row(f"{n}^2 fused float: speed gain of approximate arithmetic", f"{e1/a1:.2f}x", "reported", None)
+    for n in (50, 1024):
+        e1 = t(f"BM_Fused<float>/{n}/1/0")
+        for what, name in (("approximate", "BM_FusedApprox<float>"), ("estimate", "BM_FusedEstimate<float>")):
+            a1 = t(f"{name}/{n}/1")
+            if a1 and e1:
+                row(f"{n}^2 fused float, stable stretch: speed gain of the single pass, {what} arithmetic",
+                    f"{e1/a1:.2f}x", "reported", None, "against the exact flat-block / row-sweep pass")
     stream2 = find("BM_StreamTriad/2")
     for n in (1024, 2048):
+        for what, name in (("exact", "BM_Fused<float>/{n}/2/0"), ("single pass, approximate", "BM_FusedApprox<float>/{n}/2"),
+                           ("single pass, approximate, paper stretch", "BM_FusedApproxPaper<float>/{n}/2"),
+                           ("single pass, estimate, paper stretch", "BM_FusedEstimatePaper<float>/{n}/2")):
+            b = find(name.format(n=n))
+            if b and stream2:
+                frac = b["bytes_per_second"] / stream2["bytes_per_second"]
+                row(f"{n}^2 float 2 threads, {what}: state traffic / stream triad", f"{100*frac:.0f}%", ">= 80%",
+                    frac >= 0.8, f"{b['bytes_per_second']/1e9:.2f} vs {stream2['bytes_per_second']/1e9:.2f} GB/s (wall time)")
         b = find(f"BM_Fused<float>/{n}/2/0")
-        if b and stream2:
-            frac = b["bytes_per_second"] / stream2["bytes_per_second"]
-            row(f"{n}^2 float 2 threads: state traffic / stream triad", f"{100*frac:.0f}%", ">= 80%", frac >= 0.8,
-                f"{b['bytes_per_second']/1e9:.2f} vs {stream2['bytes_per_second']/1e9:.2f} GB/s (wall time)")
         b1 = find(f"BM_Fused<float>/{n}/1/0")
         stream1 = find("BM_StreamTriad/1")
         if b1 and stream1:
@@ -85,12 +100,14 @@ def main():
         if ec and nc:
             row(f"{n}^2 float force pass: node-centric / edge-centric", f"{nc/ec:.2f}x", "keep faster", None,
                 "edge-centric kept" if nc >= ec else "node-centric faster!")
-        b = find(f"BM_Fused<float>/{n}/1/0")
-        if b:
-            cyc = b["cpu_time"] * {"ns": 1, "us": 1e3, "ms": 1e6}[b["time_unit"]] / b["springs"] * float(
-                data["context"].get("tsc_ghz", "nan"))
-            row(f"{n}^2 fused float 1 thread: cycles per spring", f"{cyc:.2f}", "~1 (issue)", None,
-                "TSC cycles from CPU time")
+        for what, name in (("exact", f"BM_Fused<float>/{n}/1/0"), ("single pass, approximate", f"BM_FusedApprox<float>/{n}/1"),
+                           ("single pass, estimate, paper stretch", f"BM_FusedEstimatePaper<float>/{n}/1")):
+            b = find(name)
+            if b:
+                cyc = b["cpu_time"] * {"ns": 1, "us": 1e3, "ms": 1e6}[b["time_unit"]] / b["springs"] * float(
+                    data["context"].get("tsc_ghz", "nan"))
+                row(f"{n}^2 fused float 1 thread, {what}: cycles per spring", f"{cyc:.2f}", "~1 (issue)", None,
+                    "TSC cycles from CPU time")
     e = find("BM_FastInvSqrtError")
     if e:
         row("fast 1/l error, stable stretch: max abs dz after 100 steps", f"{e['height_err_stable']:.2e}", "reported",
@@ -99,6 +116,17 @@ def main():
             None, "hidden pre-tension changes the waves")
         row("hidden pre-tension at rest (paper stretch), side / diagonal", f"{e['rest_tension_side_float']:.2e} / "
             f"{e['rest_tension_diag_float']:.2e}", "reported", None, "c (1 - D il), units of force")
+        for what, key in (("approximate arithmetic, stable stretch", "approx_stable"),
+                          ("approximate arithmetic, paper stretch", "approx_paper"),
+                          ("estimate arithmetic, stable stretch", "estimate_stable"),
+                          ("estimate arithmetic, paper stretch", "estimate_paper")):
+            if f"height_err_{key}" in e:
+                row(f"single pass, {what}: max abs dz after 100 steps", f"{e['height_err_' + key]:.2e}", "reported",
+                    None, "50x50 float vs the exact pass, same model")
+        if "rest_tension_side_estimate" in e:
+            row("hidden pre-tension at rest, estimate arithmetic (paper stretch), side / diagonal",
+                f"{e['rest_tension_side_estimate']:.2e} / {e['rest_tension_diag_estimate']:.2e}", "reported", None,
+                "c (1 - D rsqrt14(D^2)), units of force")
     tri = [find(f"BM_StreamTriad/{k}") for k in (1, 2)]
     fl = [find(f"BM_InCacheMulAdd<{p}>") for p in ("float", "double")]
     ctx = data["context"]

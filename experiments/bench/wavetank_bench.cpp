@@ -28,6 +28,7 @@
 #include "experiments/bench/textbook.hpp"
 #include "models/aligned.hpp"
 #include "models/grid.hpp"
+#include "models/kernels/approx_simd.hpp"
 #include "models/kernels/fast_forces.hpp"
 #include "models/kernels/fused_euler.hpp"
 #include "models/model.hpp"
@@ -275,6 +276,33 @@ void BM_FastInvSqrtError(benchmark::State& st) {
       err[paper] = e;
     }
   }
+  // the single-pass kernel's arithmetics against exact 1/l, same scene and steps
+  double aerr[2][2] = {{0, 0}, {0, 0}};  // [approximate, estimate][stable, paper]
+  for (int paper = 0; paper < 2; ++paper)
+    for (int e = 0; e < 2; ++e) {
+      Setup<float> ex(grid_scene(50, false, paper)), ap(grid_scene(50, false, paper));
+      kernels::FusedSymplecticEuler<float> fe, fa;
+      fe.init(ex.model, 1);
+      fa.init(ap.model, 1, e ? kernels::Arithmetic::estimate : kernels::Arithmetic::approximate);
+      fe.step(ex.x(), ex.v(), 0.4, 100);
+      fa.step(ap.x(), ap.v(), 0.4, 100);
+      const std::size_t n = ex.model.nodes();
+      for (std::size_t k = 0; k < n; ++k)
+        aerr[e][paper] = std::max(aerr[e][paper], std::abs(double(ap.x()[2 * n + k]) - double(ex.x()[2 * n + k])));
+    }
+  st.counters["height_err_approx_stable"] = aerr[0][0];
+  st.counters["height_err_approx_paper"] = aerr[0][1];
+  st.counters["height_err_estimate_stable"] = aerr[1][0];
+  st.counters["height_err_estimate_paper"] = aerr[1][1];
+#if defined(__AVX512F__) || defined(__AVX2__)
+  {
+    alignas(64) float y1[kernels::kVW], y2[kernels::kVW];
+    kernels::vstore(y1, kernels::vrsqrt(kernels::vset(1.0f)));
+    kernels::vstore(y2, kernels::vrsqrt(kernels::vset(2.0f)));
+    st.counters["rest_tension_side_estimate"] = 7.0 * (1.0 - double(y1[0]));
+    st.counters["rest_tension_diag_estimate"] = 7.0 * (1.0 - std::sqrt(2.0) * double(y2[0]));
+  }
+#endif
   st.counters["height_err_stable"] = err[0];
   st.counters["height_err_paper"] = err[1];
   st.counters["height_max"] = zmax;

@@ -14,6 +14,8 @@
 #if defined(__AVX512F__) || defined(__AVX2__)
 #include <immintrin.h>
 #endif
+#include <cstdint>
+#include <cstring>
 
 #include "models/kernels/bond_simd.hpp"
 
@@ -77,6 +79,15 @@ inline VF vshift2_in(VF prev, VF cur) {
 }
 // lanes [lo, hi)
 inline VM vmask_range(int lo, int hi) { return VM(vmask_first(hi) & ~vmask_first(lo)); }
+// a b + c in the lanes of k, 0 elsewhere (held components of constrained nodes)
+inline constexpr bool kHoldInPass = true;
+inline VF vfma_keep(VM k, VF a, VF b, VF c) { return _mm512_maskz_fmadd_ps(k, a, b, c); }
+// the 16 bits of a bit array at bit k (the array padded by 4 bytes)
+inline VM bits16(const unsigned char* b, std::size_t k) {
+  std::uint32_t w;
+  std::memcpy(&w, b + k / 8, 4);
+  return VM((w >> (k % 8)) & 0xFFFFu);
+}
 #elif defined(__AVX2__)
 using VF = __m256;
 constexpr int kVW = 8;
@@ -112,6 +123,9 @@ inline VF vshift2_in(VF prev, VF cur) {
   return _mm256_castsi256_ps(_mm256_alignr_epi8(_mm256_castps_si256(cur), _mm256_castps_si256(t), 8));
 }
 inline VM vmask_range(int lo, int hi) { return _mm256_andnot_si256(vmask_first(lo), vmask_first(hi)); }
+inline constexpr bool kHoldInPass = false;  // held nodes: re-imposed after each block
+inline VF vfma_keep(VM, VF a, VF b, VF c) { return vfma(a, b, c); }
+inline VM bits16(const unsigned char*, std::size_t) { return vmask_first(kVW); }
 #endif
 
 #if defined(__AVX512F__) || defined(__AVX2__)

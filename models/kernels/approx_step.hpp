@@ -22,8 +22,10 @@
 // is and-ed with a per-block lane mask (exact zeros). A chunk of rows runs
 // blocks of R rows with the up-springs formed from x, then its last row with
 // the up-springs from last (made before the step's barrier from the old state,
-// when another chunk follows) or none (the grid's top row). Held nodes are
-// re-imposed after each block by the caller. Needs nx >= 2 W (Q is read one
+// when another chunk follows) or none (the grid's top row). Held components
+// of constrained nodes come out of the update as exact zeros through AVX-512's
+// zero-masking FMA (bit arrays of the free components); with AVX2 the caller
+// re-imposes them after each block. Needs nx >= 2 W (Q is read one
 // row after it is written; narrower grids use the two-pass approximate
 // sweep). Not bitwise equal to the exact pass: tests/kernels/approx_test.cpp
 // bounds the difference from the method.
@@ -187,6 +189,8 @@ struct ApproxStep {
   struct Ptrs {
     float *x[3], *v[3], *wr[3];
     const float *dn[3], *last[3][3], *mE, *mW;
+    const unsigned char *free_xy, *free_z;  // bit k: node k0 + k's components are free (kHoldInPass)
+    std::size_t k0;
   };
   template <int UP, bool DIAG, bool MASKED>
   [[gnu::always_inline]] inline void vec(Ptrs& w, int t, int len, Carry& cr, VF a0, VF a1, VF dt) const {
@@ -212,12 +216,23 @@ struct ApproxStep {
         for (int c = 0; c < 3; ++c) g[f][c] = vzero();
     }
     const VF xs[3] = {x0, y0, z0};
+    VM keep[3];
+    if constexpr (kHoldInPass) {
+      keep[0] = keep[1] = bits16(w.free_xy, w.k0 + t);
+      keep[2] = bits16(w.free_z, w.k0 + t);
+    }
     for (int c = 0; c < 3; ++c) {
       VF s_up = vadd(gE[c], g[0][c]);
       if constexpr (DIAG) s_up = vadd(s_up, vadd(g[1][c], g[2][c]));
       const VF s = vsub(s_up, vadd(vshift_in(cr.E[c], gE[c]), vload(w.dn[c] + t)));
-      const VF vn = vfma(s, a1, vmul(ld(v[c] + t, m), a0));
-      const VF xn = vfma(vn, dt, xs[c]);
+      VF vn, xn;
+      if constexpr (kHoldInPass) {  // held components come out as exact zeros
+        vn = vfma_keep(keep[c], s, a1, vmul(ld(v[c] + t, m), a0));
+        xn = vfma_keep(keep[c], vn, dt, xs[c]);
+      } else {
+        vn = vfma(s, a1, vmul(ld(v[c] + t, m), a0));
+        xn = vfma(vn, dt, xs[c]);
+      }
       if constexpr (MASKED) {
         vstore_m(v[c] + t, m, vn);
         vstore_m(x[c] + t, m, xn);
@@ -234,7 +249,8 @@ struct ApproxStep {
   }
 
   template <int UP, bool DIAG>
-  void block_t(const ApproxWork& aw, float* const* x, float* const* v, int len, VF a0, VF a1, VF dt) const {
+  void block_t(const ApproxWork& aw, const unsigned char* const* held, std::size_t k0, float* const* x, float* const* v,
+               int len, VF a0, VF a1, VF dt) const {
     const ApproxStep me = *this;  // the constants, likewise
     Ptrs w;
     for (int c = 0; c < 3; ++c) {
@@ -242,6 +258,7 @@ struct ApproxStep {
       for (int f = 0; f < 3; ++f) w.last[f][c] = aw.last[f][c];
     }
     w.mE = aw.mE, w.mW = aw.mW;
+    w.free_xy = held[0], w.free_z = held[1], w.k0 = k0;
     Carry cr;  // E[-1] and the N, NE before the block: row ends / the row below (zero)
     for (int c = 0; c < 3; ++c) cr.E[c] = cr.N[c] = cr.NE[c] = vzero();
     int t = 0;
@@ -251,9 +268,12 @@ struct ApproxStep {
   }
 
   template <int UP>
-  void block(const ApproxWork& w, float* const* x, float* const* v, int len, float a0, float a1, float dt) const {
-    if (diag) block_t<UP, true>(w, x, v, len, vset(a0), vset(a1), vset(dt));
-    else block_t<UP, false>(w, x, v, len, vset(a0), vset(a1), vset(dt));
+  // held: bit arrays of the free xy / z components over the grid (used when
+  // kHoldInPass), k0: the block's first node
+  void block(const ApproxWork& w, const unsigned char* const* held, std::size_t k0, float* const* x, float* const* v,
+             int len, float a0, float a1, float dt) const {
+    if (diag) block_t<UP, true>(w, held, k0, x, v, len, vset(a0), vset(a1), vset(dt));
+    else block_t<UP, false>(w, held, k0, x, v, len, vset(a0), vset(a1), vset(dt));
   }
 
   // before the step's barrier: the front (Q of the row below the chunk, or

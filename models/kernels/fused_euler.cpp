@@ -210,7 +210,8 @@ struct ApproxFlatImpl final : FusedSymplecticEuler<float>::Impl {
   std::vector<int> row_ptr, col;    // held nodes per row (CSR)
   std::vector<unsigned char> kind;  // 1 vertical-only, 2 fixed
   std::vector<ApproxWork> works;
-  static constexpr int kBlockNodes = 1024;
+  std::vector<unsigned char> free_xy, free_z;  // bit arrays (kHoldInPass)
+  static constexpr int kBlockNodes = 4096;  // whole rows; larger blocks measured faster (fewer tails and rolls)
 
   explicit ApproxFlatImpl(const Model<float>& m) {
     const ModelParams& p = m.params();
@@ -221,9 +222,15 @@ struct ApproxFlatImpl final : FusedSymplecticEuler<float>::Impl {
     inv_m = static_cast<float>(1.0 / p.m);
     c = b.E.c;  // the same c for E, N, NE, NW (no half-cell edges here)
     row_ptr.assign(1, 0);
+    const std::size_t n = static_cast<std::size_t>(nx) * ny;
+    free_xy.assign(n / 8 + 8, 0);
+    free_z.assign(n / 8 + 8, 0);
     for (int j = 0; j < ny; ++j) {
       for (int i = 0; i < nx; ++i) {
-        const NodeKind kd = m.constraints().kind(j * nx + i);
+        const std::size_t k = static_cast<std::size_t>(j) * nx + i;
+        const NodeKind kd = m.constraints().kind(static_cast<int>(k));
+        if (kd != NodeKind::fixed) free_z[k / 8] |= static_cast<unsigned char>(1u << (k % 8));
+        if (kd == NodeKind::free) free_xy[k / 8] |= static_cast<unsigned char>(1u << (k % 8));
         if (kd == NodeKind::free) continue;
         col.push_back(i);
         kind.push_back(kd == NodeKind::fixed ? 2 : 1);
@@ -236,6 +243,7 @@ struct ApproxFlatImpl final : FusedSymplecticEuler<float>::Impl {
   }
 
   void hold_rows(float* const* x, float* const* v, int j0, int j1) const {
+    if constexpr (kHoldInPass) return;  // done by the update's masks
     for (int j = j0; j < j1; ++j)
       for (int q = row_ptr[j]; q < row_ptr[j + 1]; ++q) {
         const std::size_t k = static_cast<std::size_t>(j) * nx + col[q];
@@ -250,6 +258,7 @@ struct ApproxFlatImpl final : FusedSymplecticEuler<float>::Impl {
       for (int cc = 0; cc < 3; ++cc) o[cc] = a[cc] + static_cast<std::size_t>(j) * nx;
     };
     float *xb[3], *vb[3];
+    const unsigned char* held[2] = {free_xy.data(), free_z.data()};
     int prev_len = 0;  // the block before: its last row's up-springs become the front
     bool odd = false;
     for (int b0 = j0; b0 < j1 - 1; b0 += rpb) {  // rows with their up-springs formed from x
@@ -263,7 +272,7 @@ struct ApproxFlatImpl final : FusedSymplecticEuler<float>::Impl {
       }
       at(xc, b0, xb), at(vc, b0, vb);
       prev_len = (b1 - b0) * nx;
-      st.template block<0>(w, xb, vb, prev_len, a0, a1, dt);
+      st.template block<0>(w, held, static_cast<std::size_t>(b0) * nx, xb, vb, prev_len, a0, a1, dt);
       hold_rows(xc, vc, b0, b1);
     }
     if (rpb == 1) {
@@ -273,8 +282,9 @@ struct ApproxFlatImpl final : FusedSymplecticEuler<float>::Impl {
       w.at_ring(nx);
     }
     at(xc, j1 - 1, xb), at(vc, j1 - 1, vb);
-    if (j1 < ny) st.template block<1>(w, xb, vb, nx, a0, a1, dt);
-    else st.template block<2>(w, xb, vb, nx, a0, a1, dt);
+    const std::size_t kl = static_cast<std::size_t>(j1 - 1) * nx;
+    if (j1 < ny) st.template block<1>(w, held, kl, xb, vb, nx, a0, a1, dt);
+    else st.template block<2>(w, held, kl, xb, vb, nx, a0, a1, dt);
     hold_rows(xc, vc, j1 - 1, j1);
   }
 
