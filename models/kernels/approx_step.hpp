@@ -33,6 +33,7 @@
 #include <algorithm>
 #include <bit>
 #include <cstring>
+#include <type_traits>
 
 #include "models/aligned.hpp"
 #include "models/kernels/approx_simd.hpp"
@@ -133,8 +134,8 @@ struct ApproxStep {
   [[gnu::always_inline]] static inline void q_store(float* const* wr, int t, VM m, const VF (&g)[3][3],
                                                     VF (&pN)[3], VF (&pNE)[3]) {
     for (int c = 0; c < 3; ++c) {
-      VF q = vshift_in(pN[c], g[0][c]);
-      if constexpr (DIAG) q = vadd(q, vadd(vshift2_in(pNE[c], g[1][c]), g[2][c]));
+      VF q = vshift_in(pN[c], g[0][c]);  // (N + NE) + NW, as vec() forms it
+      if constexpr (DIAG) q = vadd(vadd(q, vshift2_in(pNE[c], g[1][c])), g[2][c]);
       if constexpr (MASKED) vstore_m(wr[c] + t - 1, m, q);
       else vstore(wr[c] + t - 1, q);
       pN[c] = g[0][c];
@@ -181,9 +182,35 @@ struct ApproxStep {
   // One block of len nodes (whole rows) at x[c], v[c] (already offset to the
   // block). UP: 0 up-springs from x (folded into Q), 1 from w.last, 2 none.
   // a0 = 1 - dt gamma / m, a1 = dt c / m.
+  // the previous vector's E, N, NE (named members and compile-time component
+  // indices so that they stay in registers across the loop)
   struct Carry {
-    VF E[3], N[3], NE[3];
+    VF E0, E1, E2, N0, N1, N2, NE0, NE1, NE2;
+    template <int c>
+    VF& E() {
+      if constexpr (c == 0) return E0;
+      else if constexpr (c == 1) return E1;
+      else return E2;
+    }
+    template <int c>
+    VF& N() {
+      if constexpr (c == 0) return N0;
+      else if constexpr (c == 1) return N1;
+      else return N2;
+    }
+    template <int c>
+    VF& NE() {
+      if constexpr (c == 0) return NE0;
+      else if constexpr (c == 1) return NE1;
+      else return NE2;
+    }
   };
+  template <class F>
+  [[gnu::always_inline]] static inline void for3(F&& f) {
+    f(std::integral_constant<int, 0>{});
+    f(std::integral_constant<int, 1>{});
+    f(std::integral_constant<int, 2>{});
+  }
   // the pointers of one block, copied to the stack so that the compiler keeps
   // them in registers (stores through __m512 may alias anything in memory)
   struct Ptrs {
@@ -199,21 +226,65 @@ struct ApproxStep {
     const VM m = vmask_first(len - t), m1 = vmask_first(len - 1 - t);
     auto ld = [&](const float* p, VM mm) { return MASKED ? vload_m(p, mm) : vload(p); };
     const VF x0 = ld(x[0] + t, m), y0 = ld(x[1] + t, m), z0 = ld(x[2] + t, m);
-    VF gE[3];
+    // each spring is folded into the node sums (and Q) as soon as it is
+    // formed, so that few vectors are live at once (no spills)
+    VF acc[3], q[3];
     {
       const VF dx = vsub(ld(x[0] + t + 1, m1), x0), dy = vsub(ld(x[1] + t + 1, m1), y0);
       const VF dz = vsub(ld(x[2] + t + 1, m1), z0);
+      VF gE[3];
       approx_spring<true, false, PAPER, EST, true>(E, dx, dy, dz, gE[0], gE[1], gE[2], vload(w.mE + t));
+      for3([&](auto ci) {
+        constexpr int c = ci;
+        acc[c] = vsub(gE[c], vadd(vshift_in(cr.template E<c>(), gE[c]), vload(w.dn[c] + t)));
+        cr.template E<c>() = gE[c];
+      });
     }
-    VF g[3][3];
     if constexpr (UP == 0) {
-      up3<DIAG, MASKED>(x, t, m, m1, w.mE, w.mW, g);
+      VF g[3];
+      {
+        const VF dx = vsub(ld(x[0] + t + nx, m), x0), dy = vsub(ld(x[1] + t + nx, m), y0);
+        const VF dz = vsub(ld(x[2] + t + nx, m), z0);
+        approx_spring<false, true, PAPER, EST>(N, dx, dy, dz, g[0], g[1], g[2]);
+        for3([&](auto ci) {
+          constexpr int c = ci;
+          acc[c] = vadd(acc[c], g[c]);
+          q[c] = vshift_in(cr.template N<c>(), g[c]);
+          cr.template N<c>() = g[c];
+        });
+      }
+      if constexpr (DIAG) {
+        {
+          const int o = nx + 1;
+          const VF dx = vsub(ld(x[0] + t + o, m1), x0), dy = vsub(ld(x[1] + t + o, m1), y0);
+          const VF dz = vsub(ld(x[2] + t + o, m1), z0);
+          approx_spring<true, true, PAPER, EST, true>(NE, dx, dy, dz, g[0], g[1], g[2], vload(w.mE + t));
+          for3([&](auto ci) {
+            constexpr int c = ci;
+            acc[c] = vadd(acc[c], g[c]);
+            q[c] = vadd(q[c], vshift2_in(cr.template NE<c>(), g[c]));
+            cr.template NE<c>() = g[c];
+          });
+        }
+        {
+          const int o = nx - 1;
+          const VF dx = vsub(ld(x[0] + t + o, m), x0), dy = vsub(ld(x[1] + t + o, m), y0);
+          const VF dz = vsub(ld(x[2] + t + o, m), z0);
+          approx_spring<true, true, PAPER, EST, true>(NW, dx, dy, dz, g[0], g[1], g[2], vload(w.mW + t));
+          for (int c = 0; c < 3; ++c) {
+            acc[c] = vadd(acc[c], g[c]);
+            q[c] = vadd(q[c], g[c]);
+          }
+        }
+      }
+      const VM mq = (MASKED || t == 0) ? q_lanes(t, len) : m;
+      for (int c = 0; c < 3; ++c) {
+        if (MASKED || t == 0) vstore_m(w.wr[c] + t - 1, mq, q[c]);
+        else vstore(w.wr[c] + t - 1, q[c]);
+      }
     } else if constexpr (UP == 1) {
-      for (int f = 0; f < 3; ++f)
-        for (int c = 0; c < 3; ++c) g[f][c] = ld(w.last[f][c] + t, m);
-    } else {
-      for (int f = 0; f < 3; ++f)
-        for (int c = 0; c < 3; ++c) g[f][c] = vzero();
+      for (int f = 0; f < (DIAG ? 3 : 1); ++f)
+        for (int c = 0; c < 3; ++c) acc[c] = vadd(acc[c], ld(w.last[f][c] + t, m));
     }
     const VF xs[3] = {x0, y0, z0};
     VM keep[3];
@@ -222,9 +293,7 @@ struct ApproxStep {
       keep[2] = bits16(w.free_z, w.k0 + t);
     }
     for (int c = 0; c < 3; ++c) {
-      VF s_up = vadd(gE[c], g[0][c]);
-      if constexpr (DIAG) s_up = vadd(s_up, vadd(g[1][c], g[2][c]));
-      const VF s = vsub(s_up, vadd(vshift_in(cr.E[c], gE[c]), vload(w.dn[c] + t)));
+      const VF s = acc[c];
       VF vn, xn;
       if constexpr (kHoldInPass) {  // held components come out as exact zeros
         vn = vfma_keep(keep[c], s, a1, vmul(ld(v[c] + t, m), a0));
@@ -240,11 +309,6 @@ struct ApproxStep {
         vstore(v[c] + t, vn);
         vstore(x[c] + t, xn);
       }
-      cr.E[c] = gE[c];
-    }
-    if constexpr (UP == 0) {
-      if (MASKED || t == 0) q_store<DIAG, true>(w.wr, t, q_lanes(t, len), g, cr.N, cr.NE);
-      else q_store<DIAG, false>(w.wr, t, m, g, cr.N, cr.NE);
     }
   }
 
@@ -260,11 +324,14 @@ struct ApproxStep {
     w.mE = aw.mE, w.mW = aw.mW;
     w.free_xy = held[0], w.free_z = held[1], w.k0 = k0;
     Carry cr;  // E[-1] and the N, NE before the block: row ends / the row below (zero)
-    for (int c = 0; c < 3; ++c) cr.E[c] = cr.N[c] = cr.NE[c] = vzero();
+    cr.E0 = cr.E1 = cr.E2 = cr.N0 = cr.N1 = cr.N2 = cr.NE0 = cr.NE1 = cr.NE2 = vzero();
     int t = 0;
     for (; t + kVW <= len - 1; t += kVW) me.vec<UP, DIAG, false>(w, t, len, cr, a0, a1, dt);
     for (; t < len; t += kVW) me.vec<UP, DIAG, true>(w, t, len, cr, a0, a1, dt);
-    if constexpr (UP == 0) q_flush<DIAG>(w.wr, t - kVW, len, cr.N, cr.NE);
+    if constexpr (UP == 0) {
+      VF pN[3] = {cr.N0, cr.N1, cr.N2}, pNE[3] = {cr.NE0, cr.NE1, cr.NE2};
+      q_flush<DIAG>(w.wr, t - kVW, len, pN, pNE);
+    }
   }
 
   template <int UP>
