@@ -4,7 +4,10 @@
 usage: summarize.py bench.json [out.md]
 Times: cpu_time for one-thread rows (the shared 2-core machine is loaded by
 other work; a one-thread kernel's CPU time is its own), real_time for the
-two-thread rows and the stream triad (wall time is what threads buy).
+two-thread rows and the stream triad (wall time is what threads buy). Run with
+--benchmark_repetitions=5 --benchmark_enable_random_interleaving=true the
+medians are used: this VM's clock drifts by tens of percent within seconds,
+and interleaving puts every variant through the same drift.
 """
 import json
 import sys
@@ -12,7 +15,12 @@ import sys
 
 def main():
     data = json.load(open(sys.argv[1]))
-    runs = {b["name"]: b for b in data["benchmarks"] if b.get("run_type", "iteration") == "iteration"}
+    # with --benchmark_repetitions the medians of the (interleaved) repetitions,
+    # else the single runs
+    medians = {b["run_name"]: b for b in data["benchmarks"]
+               if b.get("run_type") == "aggregate" and b.get("aggregate_name") == "median"}
+    runs = medians or {b["name"]: b for b in data["benchmarks"] if b.get("run_type", "iteration") == "iteration"}
+    reps = max((b.get("repetitions", 1) for b in data["benchmarks"]), default=1)
 
     def find(prefix):
         for name, b in runs.items():
@@ -75,8 +83,11 @@ def main():
             b = find(name.format(n=n))
             if b and stream2:
                 frac = b["bytes_per_second"] / stream2["bytes_per_second"]
+                # the triad counts 3 arrays as STREAM does; the bus also carries the
+                # write-allocate read of a[], which the in-place step does not need
                 row(f"{n}^2 float 2 threads, {what}: state traffic / stream triad", f"{100*frac:.0f}%", ">= 80%",
-                    frac >= 0.8, f"{b['bytes_per_second']/1e9:.2f} vs {stream2['bytes_per_second']/1e9:.2f} GB/s (wall time)")
+                    frac >= 0.8, f"{b['bytes_per_second']/1e9:.2f} vs {stream2['bytes_per_second']/1e9:.2f} GB/s "
+                    f"(wall time); {75*frac:.0f}% of the triad's bus traffic with its write-allocate")
         b = find(f"BM_Fused<float>/{n}/2/0")
         b1 = find(f"BM_Fused<float>/{n}/1/0")
         stream1 = find("BM_StreamTriad/1")
@@ -131,7 +142,8 @@ def main():
     fl = [find(f"BM_InCacheMulAdd<{p}>") for p in ("float", "double")]
     ctx = data["context"]
     out = [f"Run: {ctx.get('date', '?')} on {ctx.get('host_name', '?')}, {ctx.get('num_cpus', '?')} CPUs, "
-           f"TSC {float(ctx.get('tsc_ghz', 'nan')):.3f} GHz, load average {ctx.get('load_avg', '?')}", ""]
+           f"TSC {float(ctx.get('tsc_ghz', 'nan')):.3f} GHz, load average {ctx.get('load_avg', '?')}; "
+           + (f"medians of {reps} randomly interleaved repetitions" if medians else "one repetition"), ""]
     if all(tri) and all(fl):
         out.append(f"Machine limits (same run): stream triad {tri[0]['bytes_per_second']/1e9:.1f} GB/s (1 thread), "
                    f"{tri[1]['bytes_per_second']/1e9:.1f} GB/s (2 threads); in-cache vector mul+add "

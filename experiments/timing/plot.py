@@ -101,7 +101,8 @@ targets_md = os.path.join(d, "kernel_targets.md")
 summ = os.path.join(os.path.dirname(__file__), "..", "bench", "summarize.py")
 subprocess.check_call([sys.executable, summ, os.path.join(d, "kernel_bench.json"), targets_md],
                       stdout=subprocess.DEVNULL)
-targets = [ln for ln in open(targets_md).read().splitlines() if ln.startswith("| 50x50") or ln.startswith("| 50^2")]
+targets = [ln for ln in open(targets_md).read().splitlines()
+           if ln.startswith("| 50x50") or ln.startswith("| 50^2") or ln.startswith("| 1024")]
 
 # findings
 f50 = value("spring_mass", "symplectic_euler_fused", 50, "cpu_s_per_step")
