@@ -26,6 +26,33 @@ struct FusedSymplecticEuler<T>::Impl {
 
 namespace {
 
+// nsteps steps over rows [0, ny) split into one chunk per thread (nt of
+// them): prepare(tid, j0, j1) before each step's barrier (whatever a chunk
+// needs from its neighbours' old state), run(tid, j0, j1) after it.
+template <class Prep, class Run>
+void chunked_steps(int ny, int nt, int nsteps, Prep&& prepare, Run&& run) {
+  auto body = [&](int tid, int nth) {
+    const int j0 = static_cast<int>(static_cast<long>(ny) * tid / nth);
+    const int j1 = static_cast<int>(static_cast<long>(ny) * (tid + 1) / nth);
+    for (int s = 0; s < nsteps; ++s) {
+      prepare(tid, j0, j1);
+      if (nth > 1) {
+#pragma omp barrier
+      }
+      run(tid, j0, j1);
+      if (nth > 1) {
+#pragma omp barrier
+      }
+    }
+  };
+  if (nt == 1) {
+    body(0, 1);
+  } else {
+#pragma omp parallel num_threads(nt)
+    body(omp_get_thread_num(), omp_get_num_threads());
+  }
+}
+
 template <class T, int NC, int INV, bool PAPER>
 struct FusedImpl final : FusedSymplecticEuler<T>::Impl {
   Sweep<T, NC, INV, PAPER> sw;
@@ -147,55 +174,30 @@ struct FusedImpl final : FusedSymplecticEuler<T>::Impl {
     const int rpb = std::max(1, kBlockNodes / sw.g.nx);
     if (flat && !this->row_sweep && rpb >= 2) {
       if (static_cast<int>(fworks.size()) < nt) fworks.resize(nt);
-      auto fbody = [&](int tid, int nth) {
-        const int j0 = static_cast<int>(static_cast<long>(ny) * tid / nth);
-        const int j1 = static_cast<int>(static_cast<long>(ny) * (tid + 1) / nth);
-        FlatWork<T, NC>& w = fworks[tid];
-        w.resize(sw.g.nx, std::min(rpb, j1 - j0) * sw.g.nx);
-        for (int s = 0; s < nsteps; ++s) {
-          fl.prepare(w, xc, j0, j1);
-          if (nth > 1) {
-#pragma omp barrier
-          }
-          flat_chunk(w, xc, vc, j0, j1, std::min(rpb, j1 - j0), dt);
-          if (nth > 1) {
-#pragma omp barrier
-          }
-        }
-      };
-      if (nt == 1) {
-        fbody(0, 1);
-      } else {
-#pragma omp parallel num_threads(nt)
-        fbody(omp_get_thread_num(), omp_get_num_threads());
-      }
+      chunked_steps(
+          ny, nt, nsteps,
+          [&](int tid, int j0, int j1) {
+            FlatWork<T, NC>& w = fworks[tid];
+            w.resize(sw.g.nx, std::min(rpb, j1 - j0) * sw.g.nx);
+            fl.prepare(w, xc, j0, j1);
+          },
+          [&](int tid, int j0, int j1) { flat_chunk(fworks[tid], xc, vc, j0, j1, std::min(rpb, j1 - j0), dt); });
       return;
     }
     if (static_cast<int>(works.size()) < nt) works.resize(nt);
-    auto body = [&](int tid, int nth) {
-      const int j0 = static_cast<int>(static_cast<long>(ny) * tid / nth);
-      const int j1 = static_cast<int>(static_cast<long>(ny) * (tid + 1) / nth);
-      Work<T, NC>& w = works[tid];
-      w.resize(sw.g.nx);
-      for (int s = 0; s < nsteps; ++s) {
-        sw.prepare(w, xc, j0, j1, true);
-        if (nth > 1) {
-#pragma omp barrier
-        }
-        sw.chunk(
-            w, xc, j0, j1, [&](int) { return static_cast<T* const*>(w.frow); },
-            [&](int j, T* const* f) { update_row(xc, vc, j, f, dt); });
-        if (nth > 1) {
-#pragma omp barrier
-        }
-      }
-    };
-    if (nt == 1) {
-      body(0, 1);
-    } else {
-#pragma omp parallel num_threads(nt)
-      body(omp_get_thread_num(), omp_get_num_threads());
-    }
+    chunked_steps(
+        ny, nt, nsteps,
+        [&](int tid, int j0, int j1) {
+          Work<T, NC>& w = works[tid];
+          w.resize(sw.g.nx);
+          sw.prepare(w, xc, j0, j1, true);
+        },
+        [&](int tid, int j0, int j1) {
+          Work<T, NC>& w = works[tid];
+          sw.chunk(
+              w, xc, j0, j1, [&](int) { return static_cast<T* const*>(w.frow); },
+              [&](int j, T* const* f) { update_row(xc, vc, j, f, dt); });
+        });
   }
 };
 
@@ -297,28 +299,16 @@ struct ApproxFlatImpl final : FusedSymplecticEuler<float>::Impl {
     const float a0 = static_cast<float>(1.0 - double(dt) * gamma * inv_m);
     const float a1 = static_cast<float>(double(dt) * c * inv_m);
     if (static_cast<int>(works.size()) < nt) works.resize(nt);
-    auto body = [&](int tid, int nth) {
-      const int j0 = static_cast<int>(static_cast<long>(ny) * tid / nth);
-      const int j1 = static_cast<int>(static_cast<long>(ny) * (tid + 1) / nth);
-      ApproxWork& w = works[tid];
-      w.resize(nx, std::max(1, std::min(rpb, j1 - j0 - 1)) * nx);
-      for (int s = 0; s < nsteps; ++s) {
-        st.prepare(w, xc, j0, j1, ny);
-        if (nth > 1) {
-#pragma omp barrier
-        }
-        chunk(w, xc, vc, j0, j1, std::min(rpb, std::max(1, j1 - j0 - 1)), a0, a1, dt);
-        if (nth > 1) {
-#pragma omp barrier
-        }
-      }
-    };
-    if (nt == 1) {
-      body(0, 1);
-    } else {
-#pragma omp parallel num_threads(nt)
-      body(omp_get_thread_num(), omp_get_num_threads());
-    }
+    chunked_steps(
+        ny, nt, nsteps,
+        [&](int tid, int j0, int j1) {
+          ApproxWork& w = works[tid];
+          w.resize(nx, std::max(1, std::min(rpb, j1 - j0 - 1)) * nx);
+          st.prepare(w, xc, j0, j1, ny);
+        },
+        [&](int tid, int j0, int j1) {
+          chunk(works[tid], xc, vc, j0, j1, std::min(rpb, std::max(1, j1 - j0 - 1)), a0, a1, dt);
+        });
   }
 };
 #endif
