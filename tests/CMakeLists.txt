@@ -31,6 +31,13 @@ add_test(NAME cli.view_xvfb COMMAND ${CMAKE_COMMAND}
 set_tests_properties(cli.view_xvfb PROPERTIES SKIP_REGULAR_EXPRESSION "VIEW_TEST_SKIPPED")
 wavetank_test(kernels_test kernels/kernels_test.cpp)
 wavetank_test(kernels_approx_test kernels/approx_test.cpp)
+if(WAVETANK_NATIVE)
+  # the AVX2 path of the fast kernels, which a native AVX-512 build never compiles
+  add_test(NAME kernels.avx2_build COMMAND ${CMAKE_COMMAND}
+    -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/avx2_build -DGEN=${CMAKE_GENERATOR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/kernels/portable_build.cmake)
+  set_tests_properties(kernels.avx2_build PROPERTIES SKIP_REGULAR_EXPRESSION "PORTABLE_TEST_SKIPPED" TIMEOUT 1200)
+endif()
 wavetank_test(reference_test reference/lattice_test.cpp reference/nonlinear_test.cpp reference/water_test.cpp
   reference/lattice_dispersion_test.cpp)
 target_link_libraries(reference_test PRIVATE wavetank::reference)
