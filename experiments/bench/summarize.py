@@ -6,8 +6,9 @@ Times: cpu_time for one-thread rows (the shared 2-core machine is loaded by
 other work; a one-thread kernel's CPU time is its own), real_time for the
 two-thread rows and the stream triad (wall time is what threads buy). Run with
 --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true the
-medians are used: this VM's clock drifts by tens of percent within seconds,
-and interleaving puts every variant through the same drift.
+fastest repetition of each benchmark is used: this VM's clock drifts by tens
+of percent within seconds, interleaving spreads every variant over the same
+drift, and interference only adds time.
 """
 import json
 import sys
@@ -15,21 +16,29 @@ import sys
 
 def main():
     data = json.load(open(sys.argv[1]))
-    # with --benchmark_repetitions the medians of the (interleaved) repetitions,
-    # else the single runs
-    medians = {b["run_name"]: b for b in data["benchmarks"]
-               if b.get("run_type") == "aggregate" and b.get("aggregate_name") == "median"}
-    runs = medians or {b["name"]: b for b in data["benchmarks"] if b.get("run_type", "iteration") == "iteration"}
+    # with --benchmark_repetitions the fastest of the (interleaved) repetitions:
+    # interference from the shared host only ever adds time, so the minimum
+    # estimates the undisturbed cost (medians still moved by 30 % between runs
+    # here); both sides of every ratio are treated alike
+    groups = {}
+    for b in data["benchmarks"]:
+        if b.get("run_type", "iteration") == "iteration":
+            groups.setdefault(b.get("run_name", b["name"]), []).append(b)
+    runs = {k: min(v, key=lambda b: b["real_time"]) for k, v in groups.items()}
+    # the median repetition, shown beside the target ratios: how far the
+    # verdict depends on the estimator
+    med = {k: sorted(v, key=lambda b: b["real_time"])[(len(v) - 1) // 2] for k, v in groups.items()}
     reps = max((b.get("repetitions", 1) for b in data["benchmarks"]), default=1)
+    medians = reps > 1
 
-    def find(prefix):
-        for name, b in runs.items():
+    def find(prefix, table=None):
+        for name, b in (runs if table is None else table).items():
             if name.startswith(prefix + "/") or name == prefix:
                 return b
         return None
 
-    def t(prefix, wall=False):
-        b = find(prefix)
+    def t(prefix, wall=False, table=None):
+        b = find(prefix, table)
         if b is None:
             return None
         return b["real_time" if wall else "cpu_time"] * {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[b["time_unit"]]
@@ -60,14 +69,17 @@ def main():
                 ("single pass, approximate arithmetic, paper stretch", "BM_FusedApproxPaper<float>"),
                 ("single pass, estimate arithmetic, stable stretch", "BM_FusedEstimate<float>"),
                 ("single pass, estimate arithmetic, paper stretch", "BM_FusedEstimatePaper<float>"))
+    tb50m = t("BM_Textbook/50", table=med)
     for what, name in variants:
-        tv = t(f"{name}/50/1")
+        tv, tvm = t(f"{name}/50/1"), t(f"{name}/50/1", table=med)
         if tv and tb50:
             r = tb50 / tv
+            mnote = f"; median repetitions: {tb50m / tvm:.1f}x" if medians else ""
             row(f"50x50 float 1 thread: fused {what} vs textbook", f"{r:.1f}x", ">= 14x", r >= 14,
-                f"{tv*1e6:.2f} us per step")
+                f"{tv*1e6:.2f} us per step{mnote}")
             r = 4.8e-3 / tv
-            row(f"50x50 float 1 thread: fused {what} vs paper's 4.8 ms", f"{r:.0f}x", ">= 1500x", r >= 1500)
+            mnote = f"median repetition: {4.8e-3 / tvm:.0f}x" if medians else ""
+            row(f"50x50 float 1 thread: fused {what} vs paper's 4.8 ms", f"{r:.0f}x", ">= 1500x", r >= 1500, mnote)
     for n in (50, 1024):
         e1 = t(f"BM_Fused<float>/{n}/1/0")
         for what, name in (("approximate", "BM_FusedApprox<float>"), ("estimate", "BM_FusedEstimate<float>")):
@@ -83,11 +95,13 @@ def main():
             b = find(name.format(n=n))
             if b and stream2:
                 frac = b["bytes_per_second"] / stream2["bytes_per_second"]
+                bm, sm = find(name.format(n=n), med), find("BM_StreamTriad/2", med)
+                mnote = f"; median repetitions: {100 * bm['bytes_per_second'] / sm['bytes_per_second']:.0f}%" if medians else ""
                 # the triad counts 3 arrays as STREAM does; the bus also carries the
                 # write-allocate read of a[], which the in-place step does not need
                 row(f"{n}^2 float 2 threads, {what}: state traffic / stream triad", f"{100*frac:.0f}%", ">= 80%",
                     frac >= 0.8, f"{b['bytes_per_second']/1e9:.2f} vs {stream2['bytes_per_second']/1e9:.2f} GB/s "
-                    f"(wall time); {75*frac:.0f}% of the triad's bus traffic with its write-allocate")
+                    f"(wall time); {75*frac:.0f}% of the triad's bus traffic with its write-allocate{mnote}")
         b = find(f"BM_Fused<float>/{n}/2/0")
         b1 = find(f"BM_Fused<float>/{n}/1/0")
         stream1 = find("BM_StreamTriad/1")
@@ -143,7 +157,7 @@ def main():
     ctx = data["context"]
     out = [f"Run: {ctx.get('date', '?')} on {ctx.get('host_name', '?')}, {ctx.get('num_cpus', '?')} CPUs, "
            f"TSC {float(ctx.get('tsc_ghz', 'nan')):.3f} GHz, load average {ctx.get('load_avg', '?')}; "
-           + (f"medians of {reps} randomly interleaved repetitions" if medians else "one repetition"), ""]
+           + (f"fastest of {reps} randomly interleaved repetitions" if medians else "one repetition"), ""]
     if all(tri) and all(fl):
         out.append(f"Machine limits (same run): stream triad {tri[0]['bytes_per_second']/1e9:.1f} GB/s (1 thread), "
                    f"{tri[1]['bytes_per_second']/1e9:.1f} GB/s (2 threads); in-cache vector mul+add "

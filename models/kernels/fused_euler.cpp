@@ -213,6 +213,7 @@ struct ApproxFlatImpl final : FusedSymplecticEuler<float>::Impl {
   std::vector<unsigned char> kind;  // 1 vertical-only, 2 fixed
   std::vector<ApproxWork> works;
   std::vector<unsigned char> free_xy, free_z;  // bit arrays (kHoldInPass)
+  bool top_row_fixed = true;                    // every node of row ny-1 fixed
   static constexpr int kBlockNodes = 4096;  // whole rows; larger blocks measured faster (fewer tails and rolls)
 
   explicit ApproxFlatImpl(const Model<float>& m) {
@@ -232,6 +233,7 @@ struct ApproxFlatImpl final : FusedSymplecticEuler<float>::Impl {
         const std::size_t k = static_cast<std::size_t>(j) * nx + i;
         const NodeKind kd = m.constraints().kind(static_cast<int>(k));
         if (kd != NodeKind::fixed) free_z[k / 8] |= static_cast<unsigned char>(1u << (k % 8));
+        if (j == ny - 1 && kd != NodeKind::fixed) top_row_fixed = false;
         if (kd == NodeKind::free) free_xy[k / 8] |= static_cast<unsigned char>(1u << (k % 8));
         if (kd == NodeKind::free) continue;
         col.push_back(i);
@@ -285,8 +287,15 @@ struct ApproxFlatImpl final : FusedSymplecticEuler<float>::Impl {
     }
     at(xc, j1 - 1, xb), at(vc, j1 - 1, vb);
     const std::size_t kl = static_cast<std::size_t>(j1 - 1) * nx;
-    if (j1 < ny) st.template block<1>(w, held, kl, xb, vb, nx, a0, a1, dt);
-    else st.template block<2>(w, held, kl, xb, vb, nx, a0, a1, dt);
+    if (j1 < ny) {
+      st.template block<1>(w, held, kl, xb, vb, nx, a0, a1, dt);
+    } else if (top_row_fixed) {
+      // the grid's top row, all fixed (the paper's shore): its only springs
+      // are its own E springs, so nothing in it can move
+      for (int cc = 0; cc < 3; ++cc) std::fill_n(xb[cc], nx, 0.0f), std::fill_n(vb[cc], nx, 0.0f);
+    } else {
+      st.template block<2>(w, held, kl, xb, vb, nx, a0, a1, dt);
+    }
     hold_rows(xc, vc, j1 - 1, j1);
   }
 
