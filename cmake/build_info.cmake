@@ -2,7 +2,9 @@
 # updates the provenance without rebuilding everything else.
 execute_process(COMMAND git -C "${SRC}" rev-parse HEAD
   OUTPUT_VARIABLE GIT_REV OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-execute_process(COMMAND git -C "${SRC}" status --porcelain --untracked-files=no
+# results/ holds what the programs write (a report run leaves it modified
+# until committed): outputs, not inputs of the build, so not "dirty"
+execute_process(COMMAND git -C "${SRC}" status --porcelain --untracked-files=no -- . ":(exclude)results"
   OUTPUT_VARIABLE GIT_DIRTY OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT GIT_REV)
   set(GIT_REV "unknown")

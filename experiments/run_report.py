@@ -94,8 +94,9 @@ def write_report(root, names, timings, failed):
         for fig in rep.get("figures", []):
             lines += ["![%s](%s/%s)" % (fig["file"], name, fig["file"]), "", "- " + fig["finding"], ""]
         if rep.get("kernel_targets"):
-            lines += ["Kernel benchmark targets, measured in this run (`wavetank_bench`, medians of interleaved "
-                      "repetitions; all rows in [kernel_targets.md](%s/kernel_targets.md)):" % name, "",
+            lines += ["Kernel benchmark targets, measured in this run (`wavetank_bench`, fastest of interleaved "
+                      "repetitions, the median beside; all rows in [kernel_targets.md](%s/kernel_targets.md)):" % name,
+                      "",
                       "| quantity | measured | target | status | note |", "|---|---|---|---|---|"]
             lines += rep["kernel_targets"] + [""]
         claims += rep.get("claims", [])
