@@ -1,9 +1,11 @@
-// Approximate-arithmetic spring loop (float, full model) for the fused
-// stepper's "approximate" mode: the same formulas as bond_simd.hpp's coef3
-// with exact 1/l, but
+// Approximate-arithmetic springs (float, full model) for the fused stepper's
+// "approximate" and "estimate" modes (approx_spring; the two-pass sweep's
+// approx_run and the single pass of approx_step.hpp both use it): the same
+// formulas as bond_simd.hpp's coef3 with exact 1/l, but
 //   il   = rsqrt(l^2) refined by one Newton step  y (1.5 - 0.5 x y^2)
 //   1/(l + |D|) = rcp(l + |D|) refined by one Newton step  r (2 - d r)
-// and FMAs where they save an operation. AVX-512 (vrsqrt14ps/vrcp14ps,
+// (with the factors 0.5 / 2 folded into the constants), or for "estimate"
+// the hardware estimates alone, and FMAs where they save an operation. AVX-512 (vrsqrt14ps/vrcp14ps,
 // relative error < 2^-14, after Newton about 2^-23 plus rounding) or AVX2
 // (vrsqrtps/vrcpps, < 1.5 * 2^-12, after Newton about 2^-21); chosen at build
 // time from the -march flags, with the correctly rounded scalar formula as the
