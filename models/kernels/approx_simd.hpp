@@ -71,13 +71,13 @@ inline VF vzero() { return _mm512_setzero_ps(); }
 inline VF vand(VF a, VF bits) {
   return _mm512_castsi512_ps(_mm512_and_epi32(_mm512_castps_si512(a), _mm512_castps_si512(bits)));
 }
-// [prev[W-1], cur[0], ..., cur[W-2]]: the lane to the left of each of cur's
+// [prev[W-1], cur[0], ..., cur[W-2]]: the lane to the left of each of cur's (maskz: GCC 12 warns on the unmasked form)
 inline VF vshift_in(VF prev, VF cur) {
-  return _mm512_castsi512_ps(_mm512_alignr_epi32(_mm512_castps_si512(cur), _mm512_castps_si512(prev), 15));
+  return _mm512_castsi512_ps(_mm512_maskz_alignr_epi32(__mmask16(0xFFFF), _mm512_castps_si512(cur), _mm512_castps_si512(prev), 15));
 }
 // [prev[W-2], prev[W-1], cur[0], ..., cur[W-3]]
 inline VF vshift2_in(VF prev, VF cur) {
-  return _mm512_castsi512_ps(_mm512_alignr_epi32(_mm512_castps_si512(cur), _mm512_castps_si512(prev), 14));
+  return _mm512_castsi512_ps(_mm512_maskz_alignr_epi32(__mmask16(0xFFFF), _mm512_castps_si512(cur), _mm512_castps_si512(prev), 14));
 }
 // lanes [lo, hi)
 inline VM vmask_range(int lo, int hi) { return VM(vmask_first(hi) & ~vmask_first(lo)); }
