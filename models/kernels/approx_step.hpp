@@ -2,7 +2,8 @@
 // without wrapped or half-cell edges): ONE SIMD loop per block of rows that,
 // for the W = kVW nodes t..t+W-1 of a vector,
 //   1. forms the four springs that start there (E, N, NE, NW) with
-//      approx_spring (rsqrt/rcp + one Newton step, FMAs; stiffness c left out),
+//      approx_spring (rsqrt/rcp + one Newton step, or the estimates alone for
+//      Arithmetic::estimate; FMAs; stiffness c left out),
 //   2. keeps E in registers (E[t-1] is the previous vector shifted in by one
 //      lane) and folds N, NE, NW into what the row above will need,
 //        Q[q] = N[q] + NE[q-1] + NW[q+1]   (the pull node q + nx gets from below),
@@ -22,7 +23,8 @@
 // is and-ed with a per-block lane mask (exact zeros). A chunk of rows runs
 // blocks of R rows with the up-springs formed from x, then its last row with
 // the up-springs from last (made before the step's barrier from the old state,
-// when another chunk follows) or none (the grid's top row). Held components
+// when another chunk follows) or none (the grid's top row; skipped by the
+// caller when all of it is fixed). Held components
 // of constrained nodes come out of the update as exact zeros through AVX-512's
 // zero-masking FMA (bit arrays of the free components); with AVX2 the caller
 // re-imposes them after each block. Needs nx >= 2 W (Q is read one
