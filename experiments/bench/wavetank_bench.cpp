@@ -82,40 +82,42 @@ void set_counters(benchmark::State& st, std::size_t springs, double bytes_per_st
 // baseline would not see it).
 constexpr int kRefresh = 500;
 
-template <class T>
-struct Setup {
-  SpringMassModel<T> model;
-  AlignedVector<T> y, y0;
+// keeps a copy of a state and puts it back every kRefresh calls, untimed
+template <class S>
+struct Restart {
+  S start;
   int since = 0;
-  explicit Setup(const Scene& sc) : model(sc), y(2 * model.ndof(), T(0)) {
-    model.apply_impulse(0, y.data(), y.data() + model.ndof());
-    y0 = y;
-  }
-  T* x() { return y.data(); }
-  T* v() { return y.data() + model.ndof(); }
-  void refresh(benchmark::State& st) {
+  void tick(benchmark::State& st, S& s) {
     if (++since < kRefresh) return;
     since = 0;
     st.PauseTiming();
-    std::copy(y0.begin(), y0.end(), y.begin());
+    s = start;
     st.ResumeTiming();
   }
+};
+
+template <class T>
+struct Setup {
+  SpringMassModel<T> model;
+  AlignedVector<T> y;
+  Restart<AlignedVector<T>> restart;
+  explicit Setup(const Scene& sc) : model(sc), y(2 * model.ndof(), T(0)) {
+    model.apply_impulse(0, y.data(), y.data() + model.ndof());
+    restart.start = y;
+  }
+  T* x() { return y.data(); }
+  T* v() { return y.data() + model.ndof(); }
+  void refresh(benchmark::State& st) { restart.tick(st, y); }
 };
 
 void BM_Textbook(benchmark::State& st) {
   const int N = static_cast<int>(st.range(0));
   bench::Textbook tb(N, N, 1.0, 4.0, 7.0, 0.05);
   tb.kick(1.0, 2.0);
-  const bench::Textbook tb0 = tb;  // the same restart as Setup::refresh
-  int since = 0;
+  Restart<bench::Textbook> restart{tb};  // the same restart as Setup::refresh
   for (auto _ : st) {
     tb.step(0.4);
-    if (++since == kRefresh) {
-      since = 0;
-      st.PauseTiming();
-      tb = tb0;
-      st.ResumeTiming();
-    }
+    restart.tick(st, tb);
   }
   benchmark::DoNotOptimize(tb.height(N * N / 2));
   set_counters(st, tb.springs(), 4.0 * 3 * N * N * sizeof(double), 1);
@@ -155,19 +157,6 @@ void BM_Fused(benchmark::State& st) {
     s.refresh(st);
   }
   set_counters(st, count_springs(s.model.params()), 4.0 * s.model.ndof() * sizeof(T), threads);
-}
-
-// fused float, exact 1/l model, approximate arithmetic (rsqrt/rcp + Newton)
-void BM_FusedApprox(benchmark::State& st) {
-  const int N = static_cast<int>(st.range(0)), threads = static_cast<int>(st.range(1));
-  Setup<float> s(grid_scene(N, false));
-  kernels::FusedSymplecticEuler<float> f;
-  f.init(s.model, threads, kernels::Arithmetic::approximate);
-  for (auto _ : st) {
-    f.step(s.x(), s.v(), 0.4, 1);
-    s.refresh(st);
-  }
-  set_counters(st, count_springs(s.model.params()), 4.0 * s.model.ndof() * sizeof(float), threads);
 }
 
 // the single-pass kernel of approx_step.hpp (float, exact-1/l model):
@@ -320,12 +309,13 @@ void grids(benchmark::internal::Benchmark* b, const std::vector<std::vector<int6
 }
 
 void register_all(bool big) {
+  using kernels::Arithmetic;
   grids(benchmark::RegisterBenchmark("BM_Textbook", BM_Textbook), {}, big);
   grids(benchmark::RegisterBenchmark("BM_Reference<float>", BM_Reference<float>), {}, big);
   grids(benchmark::RegisterBenchmark("BM_Reference<double>", BM_Reference<double>), {}, big);
   grids(benchmark::RegisterBenchmark("BM_Fused<float>", BM_Fused<float>), {{1, 2}, {0, 1}}, big);
-  grids(benchmark::RegisterBenchmark("BM_FusedApprox<float>", BM_FusedApprox), {{1, 2}}, big);
-  using kernels::Arithmetic;
+  grids(benchmark::RegisterBenchmark("BM_FusedApprox<float>", BM_FusedSinglePass<false, Arithmetic::approximate>),
+        {{1, 2}}, big);
   grids(benchmark::RegisterBenchmark("BM_FusedApproxPaper<float>", BM_FusedSinglePass<true, Arithmetic::approximate>),
         {{1, 2}}, big);
   grids(benchmark::RegisterBenchmark("BM_FusedEstimate<float>", BM_FusedSinglePass<false, Arithmetic::estimate>),
