@@ -53,14 +53,45 @@ void chunked_steps(int ny, int nt, int nsteps, Prep&& prepare, Run&& run) {
   }
 }
 
+// The held (fixed or vertical-only) nodes by row, CSR, to re-impose after an
+// update: fixed nodes hold all NC components, vertical-only ones ux and uy
+// (none in the height model, NC = 1).
+template <int NC>
+struct HeldRows {
+  int nx = 0;
+  std::vector<int> row_ptr{0}, col;
+  std::vector<unsigned char> kind;  // 1 vertical-only, 2 fixed
+  HeldRows() = default;
+  template <class T>
+  explicit HeldRows(const Model<T>& m) : nx(m.params().nx) {
+    for (int j = 0; j < m.params().ny; ++j) {
+      for (int i = 0; i < nx; ++i) {
+        const NodeKind kd = m.constraints().kind(j * nx + i);
+        if (kd == NodeKind::free || (kd == NodeKind::vertical && NC == 1)) continue;
+        col.push_back(i);
+        kind.push_back(kd == NodeKind::fixed ? 2 : 1);
+      }
+      row_ptr.push_back(static_cast<int>(col.size()));
+    }
+  }
+  template <class T>
+  void hold(T* const* x, T* const* v, int j0, int j1) const {
+    for (int j = j0; j < j1; ++j)
+      for (int q = row_ptr[j]; q < row_ptr[j + 1]; ++q) {
+        const std::size_t k = static_cast<std::size_t>(j) * nx + col[q];
+        const int held = kind[q] == 2 ? NC : 2;
+        for (int c = 0; c < held; ++c) x[c][k] = v[c][k] = T(0);
+      }
+  }
+};
+
 template <class T, int NC, int INV, bool PAPER>
 struct FusedImpl final : FusedSymplecticEuler<T>::Impl {
   Sweep<T, NC, INV, PAPER> sw;
   std::size_t n;
   T gamma, inv_m;
   AlignedVector<T> mass, damp;      // per node, only with half-cell edges (then a = (f - g_k v) / m_k)
-  std::vector<int> row_ptr, col;    // held nodes per row (CSR)
-  std::vector<unsigned char> kind;  // 1 vertical-only, 2 fixed
+  HeldRows<NC> held;
   std::vector<Work<T, NC>> works;
   FlatSweep<T, NC, INV, PAPER> fl;
   bool flat;
@@ -81,16 +112,7 @@ struct FusedImpl final : FusedSymplecticEuler<T>::Impl {
         damp[k] = static_cast<T>(p.gamma * m.mass_factor(static_cast<int>(k)));  // as Model::accel
       }
     }
-    row_ptr.assign(1, 0);
-    for (int j = 0; j < p.ny; ++j) {
-      for (int i = 0; i < p.nx; ++i) {
-        const NodeKind kd = m.constraints().kind(j * p.nx + i);
-        if (kd == NodeKind::free || (kd == NodeKind::vertical && NC == 1)) continue;
-        col.push_back(i);
-        kind.push_back(kd == NodeKind::fixed ? 2 : 1);
-      }
-      row_ptr.push_back(static_cast<int>(col.size()));
-    }
+    held = HeldRows<NC>(m);
   }
 
   void update_row(T* const* x, T* const* v, int j, T* const* f, T dt) const {
@@ -120,21 +142,7 @@ struct FusedImpl final : FusedSymplecticEuler<T>::Impl {
         }
       }
     }
-    for (int q = row_ptr[j]; q < row_ptr[j + 1]; ++q) {
-      const std::size_t k = off + col[q];
-      const int held = kind[q] == 2 ? NC : 2;  // fixed: all; vertical-only: ux, uy
-      for (int c = 0; c < held; ++c) x[c][k] = v[c][k] = T(0);
-    }
-  }
-
-  // re-imposes the held nodes of rows [j0, j1)
-  void hold_rows(T* const* x, T* const* v, int j0, int j1) const {
-    for (int j = j0; j < j1; ++j)
-      for (int q = row_ptr[j]; q < row_ptr[j + 1]; ++q) {
-        const std::size_t k = static_cast<std::size_t>(j) * sw.g.nx + col[q];
-        const int held = kind[q] == 2 ? NC : 2;
-        for (int c = 0; c < held; ++c) x[c][k] = v[c][k] = T(0);
-      }
+    held.hold(x, v, j, j + 1);
   }
 
   // Flat-block path (flat_block.hpp): rows [j0, j1) of one chunk.
@@ -158,7 +166,7 @@ struct FusedImpl final : FusedSymplecticEuler<T>::Impl {
         if (sw.g.diag) fl.template sum<true>(w, c, nx, len, upd);
         else fl.template sum<false>(w, c, nx, len, upd);
       }
-      hold_rows(xc, vc, b0, b1);
+      held.hold(xc, vc, b0, b1);
     }
   }
 
@@ -209,8 +217,7 @@ struct ApproxFlatImpl final : FusedSymplecticEuler<float>::Impl {
   ApproxStep<PAPER, EST> st;
   int nx, ny;
   float gamma, inv_m, c;
-  std::vector<int> row_ptr, col;    // held nodes per row (CSR)
-  std::vector<unsigned char> kind;  // 1 vertical-only, 2 fixed
+  HeldRows<3> held;  // re-imposed after each block unless kHoldInPass
   std::vector<ApproxWork> works;
   std::vector<unsigned char> free_xy, free_z;  // bit arrays (kHoldInPass)
   bool top_row_fixed = true;                    // every node of row ny-1 fixed
@@ -224,7 +231,7 @@ struct ApproxFlatImpl final : FusedSymplecticEuler<float>::Impl {
     gamma = static_cast<float>(p.gamma);
     inv_m = static_cast<float>(1.0 / p.m);
     c = b.E.c;  // the same c for E, N, NE, NW (no half-cell edges here)
-    row_ptr.assign(1, 0);
+    if constexpr (!kHoldInPass) held = HeldRows<3>(m);
     const std::size_t n = static_cast<std::size_t>(nx) * ny;
     free_xy.assign(n / 8 + 8, 0);
     free_z.assign(n / 8 + 8, 0);
@@ -235,11 +242,7 @@ struct ApproxFlatImpl final : FusedSymplecticEuler<float>::Impl {
         if (kd != NodeKind::fixed) free_z[k / 8] |= static_cast<unsigned char>(1u << (k % 8));
         if (j == ny - 1 && kd != NodeKind::fixed) top_row_fixed = false;
         if (kd == NodeKind::free) free_xy[k / 8] |= static_cast<unsigned char>(1u << (k % 8));
-        if (kd == NodeKind::free) continue;
-        col.push_back(i);
-        kind.push_back(kd == NodeKind::fixed ? 2 : 1);
       }
-      row_ptr.push_back(static_cast<int>(col.size()));
     }
   }
   static bool applies(const ModelParams& p) {
@@ -247,13 +250,7 @@ struct ApproxFlatImpl final : FusedSymplecticEuler<float>::Impl {
   }
 
   void hold_rows(float* const* x, float* const* v, int j0, int j1) const {
-    if constexpr (kHoldInPass) return;  // done by the update's masks
-    for (int j = j0; j < j1; ++j)
-      for (int q = row_ptr[j]; q < row_ptr[j + 1]; ++q) {
-        const std::size_t k = static_cast<std::size_t>(j) * nx + col[q];
-        const int held = kind[q] == 2 ? 3 : 2;
-        for (int cc = 0; cc < held; ++cc) x[cc][k] = v[cc][k] = 0.0f;
-      }
+    if constexpr (!kHoldInPass) held.hold(x, v, j0, j1);  // else done by the update's masks
   }
 
   void chunk(ApproxWork& w, float* const* xc, float* const* vc, int j0, int j1, int rpb, float a0, float a1,
