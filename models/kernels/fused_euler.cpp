@@ -259,7 +259,7 @@ struct ApproxFlatImpl final : FusedSymplecticEuler<float>::Impl {
       for (int cc = 0; cc < 3; ++cc) o[cc] = a[cc] + static_cast<std::size_t>(j) * nx;
     };
     float *xb[3], *vb[3];
-    const unsigned char* held[2] = {free_xy.data(), free_z.data()};
+    const unsigned char* free_bits[2] = {free_xy.data(), free_z.data()};
     int prev_len = 0;  // the block before: its last row's up-springs become the front
     bool odd = false;
     for (int b0 = j0; b0 < j1 - 1; b0 += rpb) {  // rows with their up-springs formed from x
@@ -273,7 +273,7 @@ struct ApproxFlatImpl final : FusedSymplecticEuler<float>::Impl {
       }
       at(xc, b0, xb), at(vc, b0, vb);
       prev_len = (b1 - b0) * nx;
-      st.template block<0>(w, held, static_cast<std::size_t>(b0) * nx, xb, vb, prev_len, a0, a1, dt);
+      st.template block<0>(w, free_bits, static_cast<std::size_t>(b0) * nx, xb, vb, prev_len, a0, a1, dt);
       hold_rows(xc, vc, b0, b1);
     }
     if (rpb == 1) {
@@ -285,13 +285,13 @@ struct ApproxFlatImpl final : FusedSymplecticEuler<float>::Impl {
     at(xc, j1 - 1, xb), at(vc, j1 - 1, vb);
     const std::size_t kl = static_cast<std::size_t>(j1 - 1) * nx;
     if (j1 < ny) {
-      st.template block<1>(w, held, kl, xb, vb, nx, a0, a1, dt);
+      st.template block<1>(w, free_bits, kl, xb, vb, nx, a0, a1, dt);
     } else if (top_row_fixed) {
       // the grid's top row, all fixed (the paper's shore): its only springs
       // are its own E springs, so nothing in it can move
       for (int cc = 0; cc < 3; ++cc) std::fill_n(xb[cc], nx, 0.0f), std::fill_n(vb[cc], nx, 0.0f);
     } else {
-      st.template block<2>(w, held, kl, xb, vb, nx, a0, a1, dt);
+      st.template block<2>(w, free_bits, kl, xb, vb, nx, a0, a1, dt);
     }
     hold_rows(xc, vc, j1 - 1, j1);
   }
