@@ -157,7 +157,11 @@ def main():
     ctx = data["context"]
     out = [f"Run: {ctx.get('date', '?')} on {ctx.get('host_name', '?')}, {ctx.get('num_cpus', '?')} CPUs, "
            f"TSC {float(ctx.get('tsc_ghz', 'nan')):.3f} GHz, load average {ctx.get('load_avg', '?')}; "
-           + (f"fastest of {reps} randomly interleaved repetitions" if medians else "one repetition"), ""]
+           + (f"fastest of {reps} randomly interleaved repetitions" if medians else "one repetition"), "",
+           "Every stepping row: the paper's Table 1 parameters (h 1, m 4, c 7, gamma 0.05, s 1), fixed edges, a "
+           "central velocity kick, symplectic Euler at dt 0.4; fused = one pass per step, float unless stated; "
+           "exact 1/l unless 'fast 1/l' or the paper's model; the references are the textbook code (double, same "
+           "step), the paper's 4.8 ms (Pentium II, 50 x 50) and this run's stream triad.", ""]
     if all(tri) and all(fl):
         out.append(f"Machine limits (same run): stream triad {tri[0]['bytes_per_second']/1e9:.1f} GB/s (1 thread), "
                    f"{tri[1]['bytes_per_second']/1e9:.1f} GB/s (2 threads); in-cache vector mul+add "
