@@ -3,6 +3,9 @@
 #include "models/kernels/fused_euler.hpp"
 
 #include <omp.h>
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
 
 #include <algorithm>
 #include <stdexcept>
@@ -26,12 +29,42 @@ struct FusedSymplecticEuler<T>::Impl {
 
 namespace {
 
+// Float subnormals (|u| < 2^-126) flushed to zero, inputs and results
+// (MXCSR FTZ and DAZ), for the lifetime of the guard on the calling thread;
+// the caller's mode is restored after. Ahead of a wave front the spring-mass
+// state is exactly tiny rather than zero (each step reaches one node further,
+// with factorially small weights), so dz^2 and the forces there are float
+// subnormals from the first steps on, and every operation on one takes a
+// microcode assist (measured: 12-17 % of the single-pass 50 x 50 step). Only
+// the approximate / estimate arithmetic uses it: the exact arithmetic keeps
+// the reference's results bit for bit, subnormals included.
+struct FlushSubnormals {
+#if defined(__SSE__)
+  unsigned saved = 0;
+  bool on = false;
+  explicit FlushSubnormals(bool enable) : on(enable) {
+    if (!on) return;
+    saved = _mm_getcsr();
+    _mm_setcsr(saved | 0x8040u);  // FTZ (bit 15) | DAZ (bit 6)
+  }
+  ~FlushSubnormals() {  // the two modes back; exception flags raised meanwhile stay raised
+    if (on) _mm_setcsr((_mm_getcsr() & ~0x8040u) | (saved & 0x8040u));
+  }
+#else
+  explicit FlushSubnormals(bool) {}
+#endif
+  FlushSubnormals(const FlushSubnormals&) = delete;
+  FlushSubnormals& operator=(const FlushSubnormals&) = delete;
+};
+
 // nsteps steps over rows [0, ny) split into one chunk per thread (nt of
 // them): prepare(tid, j0, j1) before each step's barrier (whatever a chunk
-// needs from its neighbours' old state), run(tid, j0, j1) after it.
+// needs from its neighbours' old state), run(tid, j0, j1) after it. flush:
+// every thread runs under FlushSubnormals.
 template <class Prep, class Run>
-void chunked_steps(int ny, int nt, int nsteps, Prep&& prepare, Run&& run) {
+void chunked_steps(int ny, int nt, int nsteps, Prep&& prepare, Run&& run, bool flush = false) {
   auto body = [&](int tid, int nth) {
+    const FlushSubnormals guard(flush);
     const int j0 = static_cast<int>(static_cast<long>(ny) * tid / nth);
     const int j1 = static_cast<int>(static_cast<long>(ny) * (tid + 1) / nth);
     for (int s = 0; s < nsteps; ++s) {
@@ -96,6 +129,7 @@ struct FusedImpl final : FusedSymplecticEuler<T>::Impl {
   FlatSweep<T, NC, INV, PAPER> fl;
   bool flat;
   std::vector<FlatWork<T, NC>> fworks;
+  static constexpr bool kFlush = INV == -1;  // the approximate arithmetic flushes subnormals (FlushSubnormals)
 
   explicit FusedImpl(const Model<T>& m) : sw{Geom(m.params()), Bonds<T>(m.params())} {
     const ModelParams& p = m.params();
@@ -189,7 +223,8 @@ struct FusedImpl final : FusedSymplecticEuler<T>::Impl {
             w.resize(sw.g.nx, std::min(rpb, j1 - j0) * sw.g.nx);
             fl.prepare(w, xc, j0, j1);
           },
-          [&](int tid, int j0, int j1) { flat_chunk(fworks[tid], xc, vc, j0, j1, std::min(rpb, j1 - j0), dt); });
+          [&](int tid, int j0, int j1) { flat_chunk(fworks[tid], xc, vc, j0, j1, std::min(rpb, j1 - j0), dt); },
+          kFlush);
       return;
     }
     if (static_cast<int>(works.size()) < nt) works.resize(nt);
@@ -205,7 +240,8 @@ struct FusedImpl final : FusedSymplecticEuler<T>::Impl {
           sw.chunk(
               w, xc, j0, j1, [&](int) { return static_cast<T* const*>(w.frow); },
               [&](int j, T* const* f) { update_row(xc, vc, j, f, dt); });
-        });
+        },
+        kFlush);
   }
 };
 
@@ -314,7 +350,8 @@ struct ApproxFlatImpl final : FusedSymplecticEuler<float>::Impl {
         },
         [&](int tid, int j0, int j1) {
           chunk(works[tid], xc, vc, j0, j1, std::min(rpb, std::max(1, j1 - j0 - 1)), a0, a1, dt);
-        });
+        },
+        true);  // subnormals flushed (FlushSubnormals)
   }
 };
 #endif

@@ -15,6 +15,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
 
 #include "models/grid.hpp"
 #include "models/kernels/approx_simd.hpp"
@@ -231,6 +235,53 @@ TEST(ApproxArithmetic, ThreadsAndBlocksDoNotChangeTheValues) {
     b.step(y2.data(), y2.data() + nd, sc.time.dt, 25);
     for (std::size_t q = 0; q < 2 * nd; ++q) ASSERT_EQ(y1[q], y2[q]) << toml << " value " << q;
   }
+}
+
+// The approximate and estimate arithmetic flush float subnormals to zero
+// (FTZ and DAZ, fused_euler.cpp's FlushSubnormals): a resting grid whose only
+// non-zero values are subnormal (|u| < 2^-126) steps to exactly zero, where
+// the exact arithmetic keeps them as the reference does. The caller's MXCSR
+// is restored, and so is every OpenMP worker's: an exact two-thread step
+// after an approximate one still keeps the subnormals in the worker's rows.
+TEST(ApproxArithmetic, SubnormalsAreFlushedOnlyInsideTheFastArithmetic) {
+#if defined(__SSE__)
+  const Scene sc = test::scene_from("[grid]\nnx = 50\nny = 50\n", {"boundary.kind=\"vertical\""});
+  SpringMassModel<float> m(sc);
+  const std::size_t nd = m.ndof(), n = m.nodes();
+  AlignedVector<float> y0(2 * nd, 0.0f);
+  const float tiny = 3e-39f;  // subnormal
+  ASSERT_LT(tiny, std::numeric_limits<float>::min());
+  for (const std::size_t k : {std::size_t(7 * 50 + 20), std::size_t(40 * 50 + 30)}) {  // one node in each thread's rows
+    y0[2 * n + k] = tiny;       // z
+    y0[nd + 2 * n + k] = tiny;  // v_z
+  }
+  const unsigned mode = 0xFFC0u;  // MXCSR without the sticky exception flags
+  const unsigned csr = _mm_getcsr() & mode;
+  for (const int threads : {1, 2}) {
+    for (const auto arith : {kernels::Arithmetic::approximate, kernels::Arithmetic::estimate}) {
+      AlignedVector<float> y = y0;
+      kernels::FusedSymplecticEuler<float> ap;
+      ap.init(m, threads, arith);
+      ap.step(y.data(), y.data() + nd, sc.time.dt, 1);
+      EXPECT_EQ(_mm_getcsr() & mode, csr) << "the caller's floating-point mode must come back";
+      for (std::size_t q = 0; q < 2 * nd; ++q) ASSERT_EQ(y[q], 0.0f) << threads << " threads, value " << q;
+    }
+    AlignedVector<float> ye = y0, yr = y0;
+    kernels::FusedSymplecticEuler<float> ex, ex1;
+    ex.init(m, threads);
+    ex1.init(m, 1);
+    ex.step(ye.data(), ye.data() + nd, sc.time.dt, 1);
+    ex1.step(yr.data(), yr.data() + nd, sc.time.dt, 1);
+    int kept = 0;
+    for (std::size_t q = 0; q < 2 * nd; ++q) {
+      ASSERT_EQ(ye[q], yr[q]) << threads << " threads, value " << q;
+      kept += ye[q] != 0.0f;
+    }
+    EXPECT_GE(kept, 4) << "the exact arithmetic keeps the subnormal z and v_z of both nodes";
+  }
+#else
+  GTEST_SKIP() << "no SSE control register on this target";
+#endif
 }
 
 // Many steps: the approximate trajectory stays within a bound that grows
