@@ -146,7 +146,7 @@ inline ApproxFam approx_fam(const BondK<float>& K) {
 // once per node), r = D + d. AX / AY: the family's Dx / Dy is non-zero (adding
 // a zero is skipped; the values are the same). Formulas, u = 2 il:
 //   l^2 = rx^2 + ry^2 + dz^2,  y0 = rsqrt(l^2),  u = y0 (3 - l^2 y0^2)
-//   paper:  coef/c = 1 - (k2/2) u
+//   paper:  coef/c = 1 - (k2/2) u = 1 - ((k2/2) y0) (3 - l^2 y0^2)
 //   stable: num = dx (rx + Dx) + dy (ry + Dy) + dz^2   (= 2 D.d + |d|^2)
 //           den2 = l^2 u + 2|D| (= 2 (l + |D|)),  q = rcp(den2) (2 - den2 rcp)
 //           coef/c = (num q + k2/2) u
@@ -162,13 +162,18 @@ template <bool AX, bool AY, bool PAPER, bool EST = false, bool MASK = false>
   const VF dz2 = vmul(dz, dz);
   const VF l2 = vfma(rx, rx, vfma(ry, ry, dz2));
   const VF y0 = vrsqrt(l2);
-  // Newton: u = 2 il with the halved / doubled constants; estimate: u = il, unscaled
-  const VF u = EST ? y0 : vmul(y0, vfnma(l2, vmul(y0, y0), vset(3.0f)));
   const float k2 = EST ? K.k2 : K.hk2, Dn = EST ? K.Dn : K.Dn2;
   VF cf;
-  if constexpr (PAPER) {
-    cf = vfnma(vset(k2), u, vset(1.0f));
+  if constexpr (PAPER && !EST) {
+    // 1 - (k2/2) y0 (3 - l^2 y0^2) with (k2/2) y0 formed beside y0^2: one
+    // dependent operation fewer after the estimate than forming u first
+    // (measured 7 % off the 50 x 50 single-pass step)
+    cf = vfnma(vmul(vset(k2), y0), vfnma(l2, vmul(y0, y0), vset(3.0f)), vset(1.0f));
+  } else if constexpr (PAPER) {
+    cf = vfnma(vset(k2), y0, vset(1.0f));
   } else {
+    // Newton: u = 2 il with the halved / doubled constants; estimate: u = il, unscaled
+    const VF u = EST ? y0 : vmul(y0, vfnma(l2, vmul(y0, y0), vset(3.0f)));
     const VF ax = AX ? vadd(rx, vset(K.Dx)) : dx;
     const VF ay = AY ? vadd(ry, vset(K.Dy)) : dy;
     const VF num = vfma(dx, ax, vfma(dy, ay, dz2));
