@@ -3,9 +3,6 @@
 #include "models/kernels/fused_euler.hpp"
 
 #include <omp.h>
-#if defined(__SSE__)
-#include <xmmintrin.h>
-#endif
 
 #include <algorithm>
 #include <stdexcept>
@@ -16,6 +13,7 @@
 #include "models/kernels/approx_step.hpp"
 #include "models/kernels/fast_forces.hpp"
 #include "models/kernels/flat_block.hpp"
+#include "models/kernels/flush.hpp"
 #include "models/kernels/sweep.hpp"
 
 namespace wavetank::kernels {
@@ -28,34 +26,6 @@ struct FusedSymplecticEuler<T>::Impl {
 };
 
 namespace {
-
-// Float subnormals (|u| < 2^-126) flushed to zero, inputs and results
-// (MXCSR FTZ and DAZ), for the lifetime of the guard on the calling thread;
-// the caller's mode is restored after. Ahead of a wave front the spring-mass
-// state is exactly tiny rather than zero (each step reaches one node further,
-// with factorially small weights), so dz^2 and the forces there are float
-// subnormals from the first steps on, and every operation on one takes a
-// microcode assist (measured: 12-17 % of the single-pass 50 x 50 step). Only
-// the approximate / estimate arithmetic uses it: the exact arithmetic keeps
-// the reference's results bit for bit, subnormals included.
-struct FlushSubnormals {
-#if defined(__SSE__)
-  unsigned saved = 0;
-  bool on = false;
-  explicit FlushSubnormals(bool enable) : on(enable) {
-    if (!on) return;
-    saved = _mm_getcsr();
-    _mm_setcsr(saved | 0x8040u);  // FTZ (bit 15) | DAZ (bit 6)
-  }
-  ~FlushSubnormals() {  // the two modes back; exception flags raised meanwhile stay raised
-    if (on) _mm_setcsr((_mm_getcsr() & ~0x8040u) | (saved & 0x8040u));
-  }
-#else
-  explicit FlushSubnormals(bool) {}
-#endif
-  FlushSubnormals(const FlushSubnormals&) = delete;
-  FlushSubnormals& operator=(const FlushSubnormals&) = delete;
-};
 
 // nsteps steps over rows [0, ny) split into one chunk per thread (nt of
 // them): prepare(tid, j0, j1) before each step's barrier (whatever a chunk
@@ -346,6 +316,7 @@ struct ApproxFlatImpl final : FusedSymplecticEuler<float>::Impl {
         [&](int tid, int j0, int j1) {
           ApproxWork& w = works[tid];
           w.resize(nx, std::max(1, std::min(rpb, j1 - j0 - 1)) * nx);
+          w.place(x, v, n);
           st.prepare(w, xc, j0, j1, ny);
         },
         [&](int tid, int j0, int j1) {

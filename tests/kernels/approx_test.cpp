@@ -284,6 +284,28 @@ TEST(ApproxArithmetic, SubnormalsAreFlushedOnlyInsideTheFastArithmetic) {
 #endif
 }
 
+// Where the state lies (ApproxWork::place picks the ring's layout from the
+// state's addresses) must not change the values: the same state stepped at
+// five places in memory comes out bitwise the same.
+TEST(ApproxArithmetic, StatePlacementDoesNotChangeTheValues) {
+  const Scene sc = test::scene_from("[grid]\nnx = 50\nny = 50\n", {"model.stretch=\"paper\""});
+  SpringMassModel<float> m(sc);
+  const std::size_t nd = m.ndof();
+  AlignedVector<float> y0 = test::random_vector<float>(2 * nd, 0.2, 5);
+  m.project(0.0, y0.data(), y0.data() + nd);
+  kernels::FusedSymplecticEuler<float> ap;
+  ap.init(m, 1, kernels::Arithmetic::approximate);
+  AlignedVector<float> first;
+  for (const std::size_t off : {0, 16, 101, 512, 999}) {
+    AlignedVector<float> buf(2 * nd + 1024, 0.0f);
+    float* y = buf.data() + off;
+    std::copy(y0.begin(), y0.end(), y);
+    ap.step(y, y + nd, sc.time.dt, 10);
+    if (first.empty()) first.assign(y, y + 2 * nd);
+    for (std::size_t q = 0; q < 2 * nd; ++q) ASSERT_EQ(y[q], first[q]) << "offset " << off << " value " << q;
+  }
+}
+
 // Many steps: the approximate trajectory stays within a bound that grows
 // linearly with the step count (the per-step bound of the test above times
 // the steps, times 4 for the growth of a perturbation of a stable scheme over
