@@ -30,7 +30,8 @@ add_test(NAME cli.view_xvfb COMMAND ${CMAKE_COMMAND}
   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/view_work -P ${CMAKE_CURRENT_SOURCE_DIR}/surface/view.cmake)
 set_tests_properties(cli.view_xvfb PROPERTIES SKIP_REGULAR_EXPRESSION "VIEW_TEST_SKIPPED")
 wavetank_test(kernels_test kernels/kernels_test.cpp)
-wavetank_test(kernels_approx_test kernels/approx_test.cpp)
+wavetank_test(kernels_approx_test kernels/approx_test.cpp kernels/shade_test.cpp)
+target_link_libraries(kernels_approx_test PRIVATE wavetank::surface)
 if(WAVETANK_NATIVE)
   # the AVX2 path of the fast kernels, which a native AVX-512 build never compiles
   add_test(NAME kernels.avx2_build COMMAND ${CMAKE_COMMAND}

@@ -6,6 +6,9 @@
 //   rhs        the generic right-hand side Model::accel (fast spring_forces)
 //   force      the fast force pass alone: edge-centric sweep / node-centric
 //   height     the height model's fast force pass
+//   shaded     the single-pass step plus the float normals and diffuse
+//              colours (kernels::FastShade): the paper's whole per-node pass,
+//              which its 4.8 ms included; shade: that pass alone
 // Counters: ns_per_step, ns_per_spring, cycles_per_spring (cycles = ns x the
 // TSC rate measured at start-up against steady_clock; the context also has
 // /proc/cpuinfo's MHz), bytes_per_second of state traffic (the minimum a
@@ -31,6 +34,7 @@
 #include "models/kernels/approx_simd.hpp"
 #include "models/kernels/fast_forces.hpp"
 #include "models/kernels/fused_euler.hpp"
+#include "models/kernels/shade.hpp"
 #include "models/model.hpp"
 #include "models/scene_io.hpp"
 
@@ -79,7 +83,8 @@ void set_counters(benchmark::State& st, std::size_t springs, double bytes_per_st
 // exp(-dt gamma / m) a step, and after ~10^4 steps float products such as
 // dz^2 become subnormal, which costs microcode assists and would time a
 // state no simulation cares about (a float-only penalty: the double textbook
-// baseline would not see it).
+// baseline would not see it). The fast arithmetic flushes subnormals itself
+// (kernels/flush.hpp); the exact float paths keep them, so the restart stays.
 constexpr int kRefresh = 500;
 
 // keeps a copy of a state and puts it back every kRefresh calls, untimed
@@ -173,6 +178,42 @@ void BM_FusedSinglePass(benchmark::State& st) {
     s.refresh(st);
   }
   set_counters(st, count_springs(s.model.params()), 4.0 * s.model.ndof() * sizeof(float), threads);
+}
+
+// the paper's whole per-node pass (its 4.8 ms included it): the single-pass
+// step, then the float vertex normals and diffuse colours of the new state
+// (kernels::FastShade); one thread (args N / 1)
+template <bool PAPER, kernels::Arithmetic A>
+void BM_FusedShaded(benchmark::State& st) {
+  const int N = static_cast<int>(st.range(0));
+  Setup<float> s(grid_scene(N, false, PAPER));
+  kernels::FusedSymplecticEuler<float> f;
+  f.init(s.model, 1, A);
+  const kernels::FastShade shade(s.model.params());
+  AlignedVector<float> nrm(3 * s.model.nodes()), rgb(3 * s.model.nodes());
+  for (auto _ : st) {
+    f.step(s.x(), s.v(), 0.4, 1);
+    shade.run(s.x(), 3, nrm.data(), rgb.data());
+    s.refresh(st);
+  }
+  benchmark::DoNotOptimize(rgb.data());
+  set_counters(st, count_springs(s.model.params()), 4.0 * s.model.ndof() * sizeof(float), 1);
+}
+
+// the normals-and-colours pass alone (x read, 6 values a node written)
+void BM_Shade(benchmark::State& st) {
+  const int N = static_cast<int>(st.range(0));
+  Setup<float> s(grid_scene(N, false, true));
+  kernels::FusedSymplecticEuler<float> f;
+  f.init(s.model, 1, kernels::Arithmetic::approximate);
+  f.step(s.x(), s.v(), 0.4, 20);  // a rippled state
+  const kernels::FastShade shade(s.model.params());
+  AlignedVector<float> nrm(3 * s.model.nodes()), rgb(3 * s.model.nodes());
+  for (auto _ : st) {
+    shade.run(s.x(), 3, nrm.data(), rgb.data());
+    benchmark::ClobberMemory();
+  }
+  set_counters(st, count_springs(s.model.params()), 9.0 * s.model.nodes() * sizeof(float), 1);
 }
 
 // the paper's own model and arithmetic: stretch c (1 - s|D|/l), the bit-trick
@@ -322,6 +363,11 @@ void register_all(bool big) {
         {{1, 2}}, big);
   grids(benchmark::RegisterBenchmark("BM_FusedEstimatePaper<float>", BM_FusedSinglePass<true, Arithmetic::estimate>),
         {{1, 2}}, big);
+  grids(benchmark::RegisterBenchmark("BM_FusedApproxPaperShaded<float>",
+                                     BM_FusedShaded<true, Arithmetic::approximate>), {{1}}, big);
+  grids(benchmark::RegisterBenchmark("BM_FusedEstimatePaperShaded<float>",
+                                     BM_FusedShaded<true, Arithmetic::estimate>), {{1}}, big);
+  grids(benchmark::RegisterBenchmark("BM_Shade<float>", BM_Shade), {{1}}, big);
   grids(benchmark::RegisterBenchmark("BM_FusedPaperModel<float>", BM_FusedPaperModel), {{1, 2}}, big);
   grids(benchmark::RegisterBenchmark("BM_FusedRowSweep<float>", BM_FusedRowSweep), {{1, 2}}, big);
   grids(benchmark::RegisterBenchmark("BM_Fused<double>", BM_Fused<double>), {{1, 2}, {0, 1}}, big);
