@@ -31,6 +31,111 @@ void colour(const ShadeLight& L, float n0, float n1, float n2, float* rgb, std::
   for (int c = 0; c < 3; ++c) rgb[c * nodes + k] = std::min(1.0f, L.base[c] * f);
 }
 
+#if defined(__AVX512F__) || defined(__AVX2__)
+#if defined(__AVX512F__)
+inline VF vsel(VM k, VF a, VF b) { return _mm512_mask_mov_ps(a, k, b); }  // b in the lanes of k
+inline VM vexcept(VM a, VM b) { return VM(a & ~b); }
+inline VM veither(VM a, VM b) { return VM(a | b); }
+#else
+inline VF vsel(VM k, VF a, VF b) { return _mm256_blendv_ps(a, b, _mm256_castsi256_ps(k)); }
+inline VM vexcept(VM a, VM b) { return _mm256_andnot_si256(b, a); }
+inline VM veither(VM a, VM b) { return _mm256_or_si256(a, b); }
+#endif
+
+// One vector of nodes k.. in the lanes m: du = p(i+1) - p(i-1), one-sided in
+// the lanes eL / eR of i = 0 / i = nx-1 (the centre node replaces the
+// missing one and the rest offset is h, not 2h); dv from the rows at k - dn,
+// k + up with rest offset sy. XY: the x, y displacements exist (else zero).
+struct ShadeVec {
+  VF zero, one, three, half, h1, h2, lx, ly, lz, amb, dif, base[3];
+  std::size_t nodes;
+  float *n0, *n1, *n2, *rgb;
+  ShadeVec(const ShadeLight& L, float h, std::size_t nodes_, float* n, float* rgb_)
+      : zero(vzero()), one(vset(1.0f)), three(vset(3.0f)), half(vset(0.5f)), h1(vset(h)), h2(vset(2 * h)),
+        lx(vset(L.dir[0])), ly(vset(L.dir[1])), lz(vset(L.dir[2])), amb(vset(L.ambient)), dif(vset(L.diffuse)),
+        base{vset(L.base[0]), vset(L.base[1]), vset(L.base[2])}, nodes(nodes_), n0(n), n1(n + nodes_),
+        n2(n + 2 * nodes_), rgb(rgb_) {}
+  template <bool XY>
+  [[gnu::always_inline]] inline void operator()(const float* ux, const float* uy, const float* uz, std::size_t k, VM m,
+                                                VM eL, VM eR, std::size_t dn, std::size_t up, VF sy) const {
+    const VM mL = vexcept(m, eL), mR = vexcept(m, eR);
+    auto drow = [&](const float* a) {
+      const VF c = vload_m(a + k, m);
+      return vsub(vsel(eR, vload_m(a + k + 1, mR), c), vsel(eL, vload_m(a + k - 1, mL), c));
+    };
+    auto dcol = [&](const float* a) { return vsub(vload_m(a + k + up, m), vload_m(a + k - dn, m)); };
+    const VF sx = vsel(veither(eL, eR), h2, h1);
+    const VF dux = XY ? vadd(sx, drow(ux)) : sx, duy = XY ? drow(uy) : zero, duz = drow(uz);
+    const VF dvx = XY ? dcol(ux) : zero, dvy = XY ? vadd(sy, dcol(uy)) : sy, dvz = dcol(uz);
+    const VF c0 = vfnma(duz, dvy, vmul(duy, dvz));
+    const VF c1 = vfnma(dux, dvz, vmul(duz, dvx));
+    const VF c2 = vfnma(duy, dvx, vmul(dux, dvy));
+    const VF l2 = vfma(c0, c0, vfma(c1, c1, vmul(c2, c2)));
+    const VF y0 = vrsqrt(l2);
+    const VF il = vmul(vmul(half, y0), vfnma(l2, vmul(y0, y0), three));
+#if defined(__AVX512F__)
+    const __mmask16 ok = _mm512_cmp_ps_mask(l2, zero, _CMP_GT_OQ);
+    const VF o0 = _mm512_maskz_mul_ps(ok, c0, il), o1 = _mm512_maskz_mul_ps(ok, c1, il);
+    const VF o2 = _mm512_mask_mul_ps(one, ok, c2, il);  // (0, 0, 1) where du x dv = 0
+    const VF nl = _mm512_maskz_max_ps(__mmask16(0xFFFF), zero, vfma(o0, lx, vfma(o1, ly, vmul(o2, lz))));
+#else
+    const VF ok = _mm256_cmp_ps(l2, zero, _CMP_GT_OQ);
+    const VF o0 = _mm256_and_ps(ok, vmul(c0, il)), o1 = _mm256_and_ps(ok, vmul(c1, il));
+    const VF o2 = _mm256_blendv_ps(one, vmul(c2, il), ok);
+    const VF nl = _mm256_max_ps(zero, vfma(o0, lx, vfma(o1, ly, vmul(o2, lz))));
+#endif
+    vstore_m(n0 + k, m, o0);
+    vstore_m(n1 + k, m, o1);
+    vstore_m(n2 + k, m, o2);
+    if (rgb) {
+      const VF f = vfma(dif, nl, amb);
+      for (int c = 0; c < 3; ++c) {
+#if defined(__AVX512F__)
+        const VF col = _mm512_maskz_min_ps(__mmask16(0xFFFF), one, vmul(base[c], f));
+#else
+        const VF col = _mm256_min_ps(one, vmul(base[c], f));
+#endif
+        vstore_m(rgb + c * nodes + k, m, col);
+      }
+    }
+  }
+};
+
+// rows 0 and ny-1 (dv one-sided) vector by vector along the row; the
+// interior rows as one flat range (no part-empty vector at each row's end)
+// when rows are at least a vector wide: a vector then spans at most two rows,
+// so its i = 0 / i = nx-1 lanes are those whose column c0 + lane is 0 or nx /
+// nx-1
+template <bool XY>
+void sweep(const ShadeVec& sv, const float* ux, const float* uy, const float* uz, int nx, int ny, std::size_t W, float h) {
+  auto row = [&](int j) {
+    const std::size_t r = static_cast<std::size_t>(j) * W;
+    const std::size_t dn = j > 0 ? W : 0, up = j < ny - 1 ? W : 0;
+    const VF sy = vset(static_cast<float>((j < ny - 1) + (j > 0)) * h);
+    for (int i = 0; i < nx; i += kVW)
+      sv.template operator()<XY>(ux, uy, uz, r + i, vmask_first(nx - i), vmask_range(-i, 1 - i),
+                                 vmask_range(nx - 1 - i, nx - i), dn, up, sy);
+  };
+  row(0);
+  row(ny - 1);
+  if (nx < kVW) {
+    for (int j = 1; j < ny - 1; ++j) row(j);
+    return;
+  }
+  const std::size_t end = static_cast<std::size_t>(ny - 1) * W;
+  int c = 0;  // column of k
+  const int inx = nx;
+  for (std::size_t k = W; k < end; k += kVW) {
+    const VM m = vmask_first(static_cast<int>(std::min<std::size_t>(kVW, end - k)));
+    const VM eL = veither(vmask_range(-c, 1 - c), vmask_range(inx - c, inx + 1 - c));
+    const VM eR = vmask_range(inx - 1 - c, inx - c);
+    sv.template operator()<XY>(ux, uy, uz, k, m, eL, eR, W, W, sv.h2);
+    c += kVW;
+    if (c >= inx) c -= inx;
+  }
+}
+#endif
+
 }  // namespace
 
 void FastShade::run(const float* x, int components, float* n, float* rgb) const {
@@ -85,99 +190,12 @@ void FastShade::run(const float* x, int components, float* n, float* rgb) const 
     return;
 #if defined(__AVX512F__) || defined(__AVX2__)
   }
-  // every node, SIMD along the rows: du = p(i+1) - p(i-1), one-sided in the
-  // lanes of i = 0 and i = nx-1 (the centre node replaces the missing one and
-  // the rest-position difference is h, not 2h); likewise dv in rows 0, ny-1
-  const VF zero = vzero(), one = vset(1.0f), three = vset(3.0f), half = vset(0.5f);
-  const VF lx = vset(L_.dir[0]), ly = vset(L_.dir[1]), lz = vset(L_.dir[2]);
-  const VF amb = vset(L_.ambient), dif = vset(L_.diffuse);
-  const VF base[3] = {vset(L_.base[0]), vset(L_.base[1]), vset(L_.base[2])};
+  // every node, SIMD along the rows (ShadeVec); the height model (no x, y
+  // displacements) reads zeros
+  const ShadeVec sv(L_, h, nodes, n, rgb);
   const std::size_t W = static_cast<std::size_t>(nx_);
-#if defined(__AVX512F__)
-  auto sel = [](VM k, VF a, VF b) { return _mm512_mask_mov_ps(a, k, b); };  // b in the lanes of k
-  auto except = [](VM a, VM b) { return VM(a & ~b); };
-  auto either = [](VM a, VM b) { return VM(a | b); };
-#else
-  auto sel = [](VM k, VF a, VF b) { return _mm256_blendv_ps(a, b, _mm256_castsi256_ps(k)); };
-  auto except = [](VM a, VM b) { return _mm256_andnot_si256(b, a); };
-  auto either = [](VM a, VM b) { return _mm256_or_si256(a, b); };
-#endif
-  // one vector of nodes k.. in the lanes m; eL / eR: the lanes of i = 0 /
-  // i = nx-1; the rows below / above at k - dn, k + up; sy: their rest offset
-  auto vec = [&](std::size_t k, VM m, VM eL, VM eR, std::size_t dn, std::size_t up, VF sy) __attribute__((always_inline)) {
-    const VM mL = except(m, eL), mR = except(m, eR);
-    const VF sx = sel(either(eL, eR), vset(2 * h), vset(h));
-    // a[q + 1] - a[q - 1] along the row, one-sided at the ends
-    auto drow = [&](const float* a) {
-      if (!a) return zero;
-      const VF c = vload_m(a + k, m);
-      return vsub(sel(eR, vload_m(a + k + 1, mR), c), sel(eL, vload_m(a + k - 1, mL), c));
-    };
-    auto dcol = [&](const float* a) { return a ? vsub(vload_m(a + k + up, m), vload_m(a + k - dn, m)) : zero; };
-    const VF dux = vadd(sx, drow(u.x)), duy = drow(u.y), duz = drow(u.z);
-    const VF dvx = dcol(u.x), dvy = vadd(sy, dcol(u.y)), dvz = dcol(u.z);
-    const VF c0 = vfnma(duz, dvy, vmul(duy, dvz));
-    const VF c1 = vfnma(dux, dvz, vmul(duz, dvx));
-    const VF c2 = vfnma(duy, dvx, vmul(dux, dvy));
-    const VF l2 = vfma(c0, c0, vfma(c1, c1, vmul(c2, c2)));
-    const VF y0 = vrsqrt(l2);
-    const VF il = vmul(vmul(half, y0), vfnma(l2, vmul(y0, y0), three));
-#if defined(__AVX512F__)
-    const __mmask16 ok = _mm512_cmp_ps_mask(l2, zero, _CMP_GT_OQ);
-    const VF o0 = _mm512_maskz_mul_ps(ok, c0, il), o1 = _mm512_maskz_mul_ps(ok, c1, il);
-    const VF o2 = _mm512_mask_mul_ps(one, ok, c2, il);  // (0, 0, 1) where du x dv = 0
-    const VF nl = _mm512_maskz_max_ps(__mmask16(0xFFFF), zero, vfma(o0, lx, vfma(o1, ly, vmul(o2, lz))));
-#else
-    const VF ok = _mm256_cmp_ps(l2, zero, _CMP_GT_OQ);
-    const VF o0 = _mm256_and_ps(ok, vmul(c0, il)), o1 = _mm256_and_ps(ok, vmul(c1, il));
-    const VF o2 = _mm256_blendv_ps(one, vmul(c2, il), ok);
-    const VF nl = _mm256_max_ps(zero, vfma(o0, lx, vfma(o1, ly, vmul(o2, lz))));
-#endif
-    vstore_m(n0 + k, m, o0);
-    vstore_m(n1 + k, m, o1);
-    vstore_m(n2 + k, m, o2);
-    if (rgb) {
-      const VF f = vfma(dif, nl, amb);
-      for (int c = 0; c < 3; ++c) {
-#if defined(__AVX512F__)
-        const VF col = _mm512_maskz_min_ps(__mmask16(0xFFFF), one, vmul(base[c], f));
-#else
-        const VF col = _mm256_min_ps(one, vmul(base[c], f));
-#endif
-        vstore_m(rgb + c * nodes + k, m, col);
-      }
-    }
-  };
-  // rows 0 and ny-1 (dv one-sided) and, for rows narrower than a vector,
-  // every row: vectors along the row
-  auto row = [&](int j) {
-    const std::size_t r = static_cast<std::size_t>(j) * W;
-    const std::size_t dn = j > 0 ? W : 0, up = j < ny_ - 1 ? W : 0;
-    const VF sy = vset(static_cast<float>((j < ny_ - 1) + (j > 0)) * h);
-    for (int i = 0; i < nx_; i += kVW)
-      vec(r + i, vmask_first(nx_ - i), vmask_range(-i, 1 - i), vmask_range(nx_ - 1 - i, nx_ - i), dn, up, sy);
-  };
-  row(0);
-  row(ny_ - 1);
-  if (nx_ < kVW) {
-    for (int j = 1; j < ny_ - 1; ++j) row(j);
-  } else {
-    // interior rows as one flat range (no part-empty vector at each row's
-    // end); a vector spans at most two rows, so its i = 0 / nx-1 lanes are
-    // those whose column c0 + lane is 0 or nx / nx-1
-    const VF sy = vset(2 * h);
-    const std::size_t end = static_cast<std::size_t>(ny_ - 1) * W;
-    std::size_t c0 = 0;  // column of k
-    for (std::size_t k = W; k < end; k += kVW) {
-      const VM m = vmask_first(static_cast<int>(std::min<std::size_t>(kVW, end - k)));
-      const int c = static_cast<int>(c0);
-      const VM eL = either(vmask_range(-c, 1 - c), vmask_range(nx_ - c, nx_ + 1 - c));
-      const VM eR = vmask_range(nx_ - 1 - c, nx_ - c);
-      vec(k, m, eL, eR, W, W, sy);
-      c0 += kVW;
-      if (c0 >= W) c0 -= W;
-    }
-  }
+  if (components == 3) sweep<true>(sv, u.x, u.y, u.z, nx_, ny_, W, h);
+  else sweep<false>(sv, nullptr, nullptr, u.z, nx_, ny_, W, h);
 #endif
 }
 
