@@ -80,6 +80,18 @@ def main():
             r = 4.8e-3 / tv
             mnote = f"median repetition: {4.8e-3 / tvm:.0f}x" if medians else ""
             row(f"50x50 float 1 thread: fused {what} vs paper's 4.8 ms", f"{r:.0f}x", ">= 1500x", r >= 1500, mnote)
+    # like for like with the paper's 4.8 ms, which was one pass computing the
+    # forces, the update, the vertex normals and colours: the single pass plus
+    # kernels::FastShade (normals and diffuse colours, float)
+    sh50 = t("BM_Shade<float>/50/1")
+    for what, name in (("approximate", "BM_FusedApproxPaperShaded<float>"), ("estimate", "BM_FusedEstimatePaperShaded<float>")):
+        tv, tvm = t(f"{name}/50/1"), t(f"{name}/50/1", table=med)
+        if tv:
+            mnote = f"; median repetition: {4.8e-3 / tvm:.0f}x" if medians else ""
+            snote = f"; normals and colours alone {sh50*1e6:.2f} us" if sh50 else ""
+            row(f"50x50 float 1 thread: the paper's whole per-node pass (single pass, {what} arithmetic, paper "
+                "stretch, then normals and colours) vs paper's 4.8 ms", f"{4.8e-3 / tv:.0f}x", "reported", None,
+                f"{tv*1e6:.2f} us per step{snote}{mnote}; the 4.8 ms included normals and colours, the rows above do not")
     for n in (50, 1024):
         e1 = t(f"BM_Fused<float>/{n}/1/0")
         for what, name in (("approximate", "BM_FusedApprox<float>"), ("estimate", "BM_FusedEstimate<float>")):
