@@ -65,13 +65,15 @@ int main(int argc, char** argv) {
                      " --benchmark_format=console --benchmark_out_format=json --benchmark_out='" + tb_json + "'");
   check(rc == 0, "timing_bench exits 0");
   // wavetank_bench: its 50 x 50 rows and the machine limits (stream triad,
-  // in-cache multiply-add) -- what experiments/bench/summarize.py needs at
-  // 50^2; its thread counts are its own (rows name them)
+  // in-cache multiply-add), and the errors of the fast arithmetic
+  // (FastInvSqrtError: the issue asks for the error beside the speed) --
+  // what experiments/bench/summarize.py needs at 50^2; its thread counts are
+  // its own (rows name them)
   // and its 1024^2 rows (the bandwidth target); the default run takes the
   // medians of 5 randomly interleaved repetitions (the VM's clock drifts)
   const int rk = run(std::string("'" WAVETANK_KERNEL_BENCH "' '--benchmark_filter=") +
-                     (a.quick ? "(/50/|/50$|StreamTriad|InCacheMulAdd)' --benchmark_min_time=0.002"
-                              : "(/50/|/50$|/1024/|StreamTriad|InCacheMulAdd)' --benchmark_repetitions=5 "
+                     (a.quick ? "(/50/|/50$|StreamTriad|InCacheMulAdd|FastInvSqrtError)' --benchmark_min_time=0.002"
+                              : "(/50/|/50$|/1024/|StreamTriad|InCacheMulAdd|FastInvSqrtError)' --benchmark_repetitions=5 "
                                 "--benchmark_enable_random_interleaving=true") +
                      " --benchmark_format=console --benchmark_out_format=json --benchmark_out='" + kb_json + "'");
   check(rk == 0, "wavetank_bench exits 0");
