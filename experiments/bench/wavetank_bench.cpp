@@ -339,7 +339,9 @@ void BM_FastInvSqrtError(benchmark::State& st) {
   st.counters["rest_tension_side_float"] = 7.0 * (1.0 - double(fast_inv_sqrt(1.0f, 1)));
   st.counters["rest_tension_diag_float"] = 7.0 * (1.0 - std::sqrt(2.0) * double(fast_inv_sqrt(2.0f, 1)));
 }
-BENCHMARK(BM_FastInvSqrtError)->Iterations(1);
+// one repetition even under --benchmark_repetitions: the aggregates of these
+// constant counters (stddev, cv = 0/0) would be NaN, which JSON cannot hold
+BENCHMARK(BM_FastInvSqrtError)->Iterations(1)->Repetitions(1);
 
 void grids(benchmark::internal::Benchmark* b, const std::vector<std::vector<int64_t>>& extra, bool big) {
   std::vector<int64_t> ns = {50, 128, 256, 512, 1024};
