@@ -6,9 +6,9 @@ Times: cpu_time for one-thread rows (the shared 2-core machine is loaded by
 other work; a one-thread kernel's CPU time is its own), real_time for the
 two-thread rows and the stream triad (wall time is what threads buy). Run with
 --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true the
-fastest repetition of each benchmark is used: this VM's clock drifts by tens
-of percent within seconds, interleaving spreads every variant over the same
-drift, and interference only adds time.
+fastest repetition of each benchmark is used: timings on this shared VM move
+by tens of percent within a run (host load), interleaving spreads every
+variant over the same disturbances, and interference only adds time.
 """
 import json
 import sys
