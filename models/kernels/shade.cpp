@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "models/kernels/approx_simd.hpp"
 #include "models/kernels/flush.hpp"
@@ -15,6 +16,9 @@ FastShade::FastShade(const ModelParams& p, const ShadeLight& light)
     : nx_(p.nx), ny_(p.ny), h_(static_cast<float>(p.h)), px_(p.periodic_x()), py_(p.periodic_y()), L_(light) {
   const double d0 = L_.dir[0], d1 = L_.dir[1], d2 = L_.dir[2];
   const double len = std::sqrt(d0 * d0 + d1 * d1 + d2 * d2);
+  if (!(len > 0) || !std::isfinite(len))
+    throw std::invalid_argument("FastShade: the light direction must be a finite non-zero vector");
+  if (p.nx < 1 || p.ny < 1) throw std::invalid_argument("FastShade: empty grid");
   for (int c = 0; c < 3; ++c) L_.dir[c] = static_cast<float>(L_.dir[c] / len);
 }
 

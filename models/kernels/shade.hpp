@@ -28,6 +28,7 @@ struct ShadeLight {
 
 class FastShade {
  public:
+  // throws std::invalid_argument for a zero or non-finite light direction
   FastShade(const ModelParams& p, const ShadeLight& light = {});
   // x: the model's displacement block (components 3: ux, uy, uz, each nodes
   // long; components 1: heights only). n: 3 x nodes (nx, ny, nz, SoA); rgb:

@@ -12,6 +12,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 
 #include "models/kernels/shade.hpp"
 #include "models/model.hpp"
@@ -111,6 +113,15 @@ TEST(FastShade, FlatGridFacesUp) {
     for (int c = 0; c < 3; ++c)
       ASSERT_NEAR(rgb[c * n + k], L.base[c] * (L.ambient + L.diffuse * L.dir[2] / len), 1e-6) << k;
   }
+}
+
+TEST(FastShade, RefusesADegenerateLight) {
+  const Scene sc = test::scene_from("[grid]\nnx = 8\nny = 8\n", {});
+  kernels::ShadeLight L;
+  L.dir[0] = L.dir[1] = L.dir[2] = 0.0f;
+  EXPECT_THROW(kernels::FastShade(sc.params, L), std::invalid_argument);
+  L.dir[2] = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_THROW(kernels::FastShade(sc.params, L), std::invalid_argument);
 }
 
 }  // namespace
