@@ -29,6 +29,21 @@ struct Comp {  // the three displacement components (y and x null for the height
   float at(const float* a, std::size_t k) const { return a ? a[k] : 0.0f; }
 };
 
+// the two neighbours of index i along an axis of n nodes (wrapped when
+// periodic, else clamped: one-sided at the edges); returns their rest
+// distance (2h, or h one-sided)
+float neighbours(int i, int n, bool periodic, float h, int& lo, int& hi) {
+  lo = i - 1, hi = i + 1;
+  if (periodic) {
+    if (lo < 0) lo += n;
+    if (hi >= n) hi -= n;
+    return 2 * h;
+  }
+  lo = std::max(lo, 0);
+  hi = std::min(hi, n - 1);
+  return static_cast<float>(hi - lo) * h;
+}
+
 void colour(const ShadeLight& L, float n0, float n1, float n2, float* rgb, std::size_t k, std::size_t nodes) {
   const float nl = std::max(0.0f, n0 * L.dir[0] + n1 * L.dir[1] + n2 * L.dir[2]);
   const float f = L.ambient + L.diffuse * nl;
@@ -152,26 +167,9 @@ void FastShade::run(const float* x, int components, float* n, float* rgb) const 
   float* n2 = n + 2 * nodes;
   // one node, Model::normals' rule in float
   auto node = [&](int i, int j) {
-    int i0 = i - 1, i1 = i + 1, j0 = j - 1, j1 = j + 1;
-    float sx = 0, sy = 0;  // rest-position difference of the two x (y) neighbours
-    if (px_) {
-      sx = 2 * h;
-      if (i0 < 0) i0 += nx_;
-      if (i1 >= nx_) i1 -= nx_;
-    } else {
-      i0 = std::max(i0, 0);
-      i1 = std::min(i1, nx_ - 1);
-      sx = static_cast<float>(i1 - i0) * h;
-    }
-    if (py_) {
-      sy = 2 * h;
-      if (j0 < 0) j0 += ny_;
-      if (j1 >= ny_) j1 -= ny_;
-    } else {
-      j0 = std::max(j0, 0);
-      j1 = std::min(j1, ny_ - 1);
-      sy = static_cast<float>(j1 - j0) * h;
-    }
+    int i0, i1, j0, j1;
+    // rest-position difference of the two x (y) neighbours
+    const float sx = neighbours(i, nx_, px_, h, i0, i1), sy = neighbours(j, ny_, py_, h, j0, j1);
     auto K = [&](int ii, int jj) { return static_cast<std::size_t>(jj) * nx_ + ii; };
     const std::size_t a = K(i0, j), b = K(i1, j), c = K(i, j0), d = K(i, j1), k = K(i, j);
     const float du[3] = {sx + (u.at(u.x, b) - u.at(u.x, a)), u.at(u.y, b) - u.at(u.y, a), u.z[b] - u.z[a]};
