@@ -1,5 +1,5 @@
 # wavetank: a numerical wave tank around the spring-mass water surface of
-# Markhichev & Soupikov (Intel, ~2000). See README.md and ../shared/docs.
+# Markhichev & Soupikov (Intel, ~2000). See README.md and docs/.
 cmake_minimum_required(VERSION 3.25)
 # C is enabled because SUNDIALS' CMake config probes OpenMP for C.
 project(wavetank VERSION 0.1 LANGUAGES C CXX)
@@ -64,8 +64,12 @@ add_custom_target(wavetank_build_info
 
 enable_testing()
 add_subdirectory(models)
+add_subdirectory(io)
 add_subdirectory(integrators)
+add_subdirectory(run)
 add_subdirectory(reference)
+add_subdirectory(surface)
+add_subdirectory(app)
 add_subdirectory(experiments)
 if(WAVETANK_TESTS)
   add_subdirectory(tests)

@@ -1,7 +1,4 @@
-# The command-line program and one folder per experiment.
-add_subdirectory(render)
-add_subdirectory(view)
-add_subdirectory(cli)
+# One folder per experiment.
 add_subdirectory(common)
 wavetank_experiment(paper_scene paper_scene/main.cpp)
 wavetank_experiment(stability stability/main.cpp)
@@ -19,7 +16,7 @@ wavetank_experiment(superposition superposition/main.cpp)
 # step, every model and a representative set of integrators) and the
 # experiment program that runs it and wavetank_bench and tidies their JSON.
 add_executable(timing_bench timing/timing_bench.cpp)
-target_link_libraries(timing_bench PRIVATE wavetank::integrators benchmark::benchmark)
+target_link_libraries(timing_bench PRIVATE wavetank::run benchmark::benchmark)
 wavetank_experiment(timing timing/main.cpp)
 target_compile_definitions(timing PRIVATE WAVETANK_TIMING_BENCH="$<TARGET_FILE:timing_bench>"
   WAVETANK_KERNEL_BENCH="$<TARGET_FILE:wavetank_bench>")

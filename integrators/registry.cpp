@@ -2,7 +2,7 @@
 #include "integrators/registry.hpp"
 
 #include "integrators/explicit_methods.hpp"
-#include "integrators/fused_symplectic_euler.hpp"
+#include "integrators/fused/fused_symplectic_euler.hpp"
 #include "integrators/gsl_adapters.hpp"
 #include "integrators/implicit_methods.hpp"
 #include "integrators/sundials_adapters.hpp"

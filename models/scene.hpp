@@ -1,5 +1,5 @@
 // A scene: everything a run needs besides the integrator's code. Read from
-// TOML (models/scene_io.cpp, keys documented in experiments/scenes/README.md),
+// TOML (io/scene_io.cpp, keys documented in experiments/scenes/README.md),
 // defaults from the paper's Table 1 and its Fig. 4 setting.
 #pragma once
 #include <array>

@@ -5,7 +5,7 @@ add_library(wavetank_reference
   record.cpp compare.cpp ocean.cpp cauchy_poisson.cpp)
 add_library(wavetank::reference ALIAS wavetank_reference)
 target_link_libraries(wavetank_reference
-  PUBLIC wavetank::models
+  PUBLIC wavetank::models wavetank::io
   PRIVATE PkgConfig::FFTW3 GSL::gsl)
 # GCC 12 reports a false -Wmaybe-uninitialized inside its own AVX-512
 # intrinsics header when Eigen's dense eigen-solver is built with -march=native.

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "models/result_writer.hpp"
+#include "io/result_writer.hpp"
 
 namespace wavetank {
 

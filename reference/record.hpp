@@ -7,7 +7,7 @@
 #pragma once
 #include <functional>
 
-#include "models/result.hpp"
+#include "io/result.hpp"
 #include "models/scene.hpp"
 
 namespace wavetank {

@@ -2,7 +2,7 @@
 include(GoogleTest)
 function(wavetank_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE wavetank::integrators GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE wavetank::run GTest::gtest GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "WAVETANK_SOURCE=${PROJECT_SOURCE_DIR}")
 endfunction()
 

@@ -33,10 +33,10 @@
 #include "models/grid.hpp"
 #include "models/kernels/approx_simd.hpp"
 #include "models/kernels/fast_forces.hpp"
-#include "models/kernels/fused_euler.hpp"
-#include "models/kernels/shade.hpp"
+#include "integrators/fused/fused_euler.hpp"
+#include "surface/kernels/fast_shade.hpp"
 #include "models/model.hpp"
-#include "models/scene_io.hpp"
+#include "io/scene_io.hpp"
 
 namespace {
 

@@ -1,7 +1,7 @@
 # wavetank::experiment: what every experiment program shares.
 add_library(wavetank_experiment experiment.cpp)
 add_library(wavetank::experiment ALIAS wavetank_experiment)
-target_link_libraries(wavetank_experiment PUBLIC wavetank::integrators wavetank::reference)
+target_link_libraries(wavetank_experiment PUBLIC wavetank::run wavetank::reference)
 
 # wavetank_experiment(NAME sources...): the program experiments/NAME/NAME, its
 # --quick run as a ctest test (label "experiment") that checks its outputs.

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "integrators/registry.hpp"
-#include "integrators/run.hpp"
+#include "run/driver.hpp"
 #include "models/aligned.hpp"
 #include "models/model.hpp"
 

@@ -7,8 +7,8 @@
 #include <iostream>
 #include <sstream>
 
-#include "models/provenance.hpp"
-#include "models/scene_io.hpp"
+#include "io/provenance.hpp"
+#include "io/scene_io.hpp"
 
 namespace fs = std::filesystem;
 

@@ -19,7 +19,7 @@
 #include "experiments/dispersion/crossings.hpp"
 #include "experiments/dispersion/parts.hpp"
 #include "experiments/propagation/front.hpp"
-#include "models/scene_io.hpp"
+#include "io/scene_io.hpp"
 #include "reference/linear_reference.hpp"
 #include "reference/ocean.hpp"
 

@@ -15,7 +15,7 @@
 #include "experiments/common/experiment.hpp"
 #include "experiments/dispersion/crossings.hpp"
 #include "experiments/dispersion/parts.hpp"
-#include "models/scene_io.hpp"
+#include "io/scene_io.hpp"
 #include "reference/dispersion.hpp"
 
 using namespace wavetank;

@@ -7,11 +7,11 @@
 
 #include "experiments/common/experiment.hpp"
 #include "integrators/registry.hpp"
-#include "integrators/run.hpp"
+#include "run/driver.hpp"
 #include "models/folding.hpp"
-#include "models/provenance.hpp"
-#include "models/result_writer.hpp"
-#include "models/scene_io.hpp"
+#include "io/provenance.hpp"
+#include "io/result_writer.hpp"
+#include "io/scene_io.hpp"
 
 using namespace wavetank;
 

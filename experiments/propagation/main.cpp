@@ -20,8 +20,8 @@
 #include "experiments/common/field_run.hpp"
 #include "experiments/common/fit.hpp"
 #include "experiments/propagation/front.hpp"
-#include "models/npy.hpp"
-#include "models/scene_io.hpp"
+#include "io/npy.hpp"
+#include "io/scene_io.hpp"
 #include "reference/dispersion.hpp"
 #include "reference/linear_reference.hpp"
 

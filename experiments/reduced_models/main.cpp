@@ -21,8 +21,8 @@
 #include "experiments/common/experiment.hpp"
 #include "experiments/common/field_run.hpp"
 #include "integrators/registry.hpp"
-#include "integrators/run.hpp"
-#include "models/scene_io.hpp"
+#include "run/driver.hpp"
+#include "io/scene_io.hpp"
 #include "reference/dispersion.hpp"
 #include "reference/linear_reference.hpp"
 

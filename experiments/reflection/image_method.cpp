@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "experiments/common/direct_run.hpp"
-#include "models/scene_io.hpp"
+#include "io/scene_io.hpp"
 
 namespace wavetank::reflect {
 

@@ -8,7 +8,7 @@
 
 #include "experiments/common/direct_run.hpp"
 #include "reference/dispersion.hpp"
-#include "models/scene_io.hpp"
+#include "io/scene_io.hpp"
 
 namespace wavetank::reflect {
 

@@ -11,7 +11,7 @@
 #include "experiments/common/experiment.hpp"
 #include "experiments/reflection/image_method.hpp"
 #include "experiments/reflection/island_wake.hpp"
-#include "models/npy.hpp"
+#include "io/npy.hpp"
 
 using namespace wavetank;
 using namespace wavetank::reflect;

@@ -10,11 +10,11 @@
 #include <sstream>
 
 #include "experiments/common/experiment.hpp"
-#include "experiments/common/stability.hpp"
+#include "reference/stability_bound.hpp"
 #include "integrators/registry.hpp"
-#include "integrators/run.hpp"
+#include "run/driver.hpp"
 #include "models/folding.hpp"
-#include "models/scene_io.hpp"
+#include "io/scene_io.hpp"
 
 using namespace wavetank;
 

@@ -19,8 +19,8 @@
 #include "experiments/common/experiment.hpp"
 #include "experiments/common/field_run.hpp"
 #include "experiments/common/fit.hpp"
-#include "models/npy.hpp"
-#include "models/scene_io.hpp"
+#include "io/npy.hpp"
+#include "io/scene_io.hpp"
 
 using namespace wavetank;
 

@@ -1,5 +1,5 @@
 // surface_lod: how much the view-dependent adaptive triangulation
-// (models/surface/adaptive_mesh.hpp) saves on the paper's 50 x 50 surface,
+// (surface/adaptive_mesh.hpp) saves on the paper's 50 x 50 surface,
 // at what screen-space error, and what it costs to render. Reproduces the
 // paper's Figs. 8 and 9 (full vs simplified, wireframe and shaded).
 // Surface: experiments/scenes/paper_fig4.toml stepped with the paper's
@@ -14,14 +14,14 @@
 #include <string>
 #include <vector>
 
-#include "experiments/render/offscreen.hpp"
+#include "app/render/offscreen.hpp"
 #include "integrators/registry.hpp"
-#include "integrators/run.hpp"
-#include "models/provenance.hpp"
-#include "models/scene_io.hpp"
-#include "models/surface/mesh_check.hpp"
-#include "models/surface/ply.hpp"
-#include "models/surface/shading.hpp"
+#include "run/driver.hpp"
+#include "io/provenance.hpp"
+#include "io/scene_io.hpp"
+#include "surface/mesh_check.hpp"
+#include "surface/ply.hpp"
+#include "surface/shading.hpp"
 
 namespace fs = std::filesystem;
 using namespace wavetank;

@@ -26,7 +26,7 @@
 #include "integrators/registry.hpp"
 #include "models/aligned.hpp"
 #include "models/model.hpp"
-#include "models/scene_io.hpp"
+#include "io/scene_io.hpp"
 
 namespace {
 

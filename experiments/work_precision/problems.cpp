@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "integrators/registry.hpp"
-#include "integrators/run.hpp"
-#include "models/scene_io.hpp"
+#include "run/driver.hpp"
+#include "io/scene_io.hpp"
 
 namespace wavetank::wp {
 

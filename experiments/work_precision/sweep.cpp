@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "integrators/registry.hpp"
-#include "integrators/run.hpp"
+#include "run/driver.hpp"
 
 namespace wavetank::wp {
 

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "integrators/registry.hpp"
-#include "integrators/run.hpp"
+#include "run/driver.hpp"
 #include "tests/models/test_util.hpp"
 
 namespace wavetank {

@@ -12,7 +12,7 @@
 #include <stdexcept>
 
 #include "integrators/registry.hpp"
-#include "integrators/run.hpp"
+#include "run/driver.hpp"
 #include "tests/models/test_util.hpp"
 
 namespace wavetank {

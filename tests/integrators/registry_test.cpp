@@ -7,7 +7,7 @@
 #include <set>
 
 #include "integrators/registry.hpp"
-#include "integrators/run.hpp"
+#include "run/driver.hpp"
 #include "tests/models/test_util.hpp"
 
 namespace wavetank {

@@ -22,7 +22,7 @@
 
 #include "models/grid.hpp"
 #include "models/kernels/approx_simd.hpp"
-#include "models/kernels/fused_euler.hpp"
+#include "integrators/fused/fused_euler.hpp"
 #include "models/kernels/sweep.hpp"
 #include "models/model.hpp"
 #include "tests/models/test_util.hpp"

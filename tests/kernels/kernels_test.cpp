@@ -16,7 +16,7 @@
 #include "integrators/registry.hpp"
 #include "models/grid.hpp"
 #include "models/kernels/fast_forces.hpp"
-#include "models/kernels/fused_euler.hpp"
+#include "integrators/fused/fused_euler.hpp"
 #include "models/model.hpp"
 #include "tests/models/test_util.hpp"
 

@@ -1,4 +1,4 @@
-// The float normals-and-colours pass (models/kernels/shade.hpp) against the
+// The float normals-and-colours pass (surface/kernels/fast_shade.hpp) against the
 // double reference (Model::normals, diffuse_colours). Bound, per node: the
 // tangents du, dv are formed in float from float displacements (a few
 // roundings u = 2^-24 of |du|, |dv|), the cross product adds two roundings,
@@ -15,9 +15,9 @@
 #include <limits>
 #include <stdexcept>
 
-#include "models/kernels/shade.hpp"
+#include "surface/kernels/fast_shade.hpp"
 #include "models/model.hpp"
-#include "models/surface/shading.hpp"
+#include "surface/shading.hpp"
 #include "tests/models/test_util.hpp"
 
 namespace wavetank {

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "integrators/registry.hpp"
-#include "integrators/run.hpp"
+#include "run/driver.hpp"
 #include "models/grid.hpp"
 #include "tests/models/test_util.hpp"
 

@@ -1,7 +1,7 @@
 // Scene validation: every bad input is rejected naming the right key.
 #include <gtest/gtest.h>
 
-#include "models/scene_io.hpp"
+#include "io/scene_io.hpp"
 #include "tests/models/test_util.hpp"
 
 namespace wavetank {

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "models/aligned.hpp"
-#include "models/scene_io.hpp"
+#include "io/scene_io.hpp"
 
 namespace wavetank::test {
 

@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "models/model.hpp"
-#include "models/scene_io.hpp"
+#include "io/scene_io.hpp"
 #include "reference/dispersion.hpp"
 
 using namespace wavetank;

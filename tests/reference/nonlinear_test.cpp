@@ -5,7 +5,7 @@
 // ~ A^2: halving A divides it by 4.
 #include <gtest/gtest.h>
 
-#include "integrators/run.hpp"
+#include "run/driver.hpp"
 #include "integrators/symplectic_euler.hpp"
 #include "reference/linear_reference.hpp"
 #include "tests/reference/ref_util.hpp"

@@ -1,4 +1,4 @@
-// Off-screen rendering (experiments/render): a flat lit surface covers the
+// Off-screen rendering (app/render): a flat lit surface covers the
 // image region its corners project to and leaves the rest background; the
 // software renderer is deterministic; PNG round trip.
 #include <gtest/gtest.h>
@@ -6,8 +6,8 @@
 #include <cmath>
 #include <filesystem>
 
-#include "experiments/render/offscreen.hpp"
-#include "models/surface/shading.hpp"
+#include "app/render/offscreen.hpp"
+#include "surface/shading.hpp"
 
 namespace wavetank {
 namespace {

@@ -1,4 +1,4 @@
-// Adaptive triangulation (models/surface): topology (no cracks, no
+// Adaptive triangulation (surface/): topology (no cracks, no
 // T-junctions), the screen-space bound at every dropped node, full detail at
 // bound zero, determinism, folded surfaces; PLY round trip.
 #include <gtest/gtest.h>
@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <set>
 
-#include "models/surface/adaptive_mesh.hpp"
-#include "models/surface/mesh_check.hpp"
-#include "models/surface/ply.hpp"
+#include "surface/adaptive_mesh.hpp"
+#include "surface/mesh_check.hpp"
+#include "surface/ply.hpp"
 
 namespace wavetank {
 namespace {

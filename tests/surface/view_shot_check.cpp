@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "experiments/render/image.hpp"
+#include "app/render/image.hpp"
 
 int main(int argc, char** argv) {
   using namespace wavetank;

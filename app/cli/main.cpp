@@ -1,0 +1,101 @@
+// wavetank-cli: the command-line program (CLI11 kept to this one file).
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "app/cli/commands.hpp"
+#include "app/view/view.hpp"
+#include "io/provenance.hpp"
+
+int main(int argc, char** argv) {
+  using namespace wavetank;
+  set_command_line(argc, argv);
+  CLI::App app{"wavetank: a numerical wave tank around the spring-mass water surface"};
+  app.require_subcommand(1);
+
+  SimulateArgs sim;
+  auto* s = app.add_subcommand("simulate", "run a scene with an integrator and write a result directory");
+  s->add_option("scene", sim.scene, "scene TOML file")->required();
+  s->add_option("--set", sim.set, "override a scene key: key=value (repeatable), e.g. --set model.c=10");
+  s->add_option("--integrator", sim.integrator, "integrator name (see `wavetank integrators`)");
+  s->add_option("--dt", sim.dt, "time step (fixed-step methods; step hint for adaptive ones)");
+  s->add_option("--rtol", sim.rtol, "relative tolerance (adaptive methods)");
+  s->add_option("--atol", sim.atol, "absolute tolerance (adaptive methods)");
+  s->add_option("--out", sim.out, "result directory")->required();
+  s->add_flag("--quiet", sim.quiet, "no progress line");
+
+  std::string vscene;
+  std::vector<std::string> vset;
+  auto* v = app.add_subcommand("validate", "check a scene and print it fully resolved (JSON)");
+  v->add_option("scene", vscene, "scene TOML file")->required();
+  v->add_option("--set", vset, "override a scene key: key=value");
+
+  ReferenceArgs ref;
+  auto* r = app.add_subcommand("reference", "compute an exact/spectral reference for a scene (same result format)");
+  r->add_option("scene", ref.scene, "scene TOML file")->required();
+  r->add_option("--set", ref.set, "override a scene key: key=value (repeatable)");
+  r->add_option("--kind", ref.kind, "lattice | scheme | membrane | water | ocean");
+  r->add_option("--out", ref.out, "result directory")->required();
+  r->add_option("--metres-per-h", ref.metres_per_h, "water/ocean: metres per grid step h");
+  r->add_option("--seconds-per-unit", ref.seconds_per_unit,
+                "water/ocean: seconds per scene time unit (water: 0 = match the lattice)");
+  r->add_option("--depth", ref.depth_m, "water/ocean: depth in metres (water default 0.5, ocean deep)");
+  r->add_option("--match-wavelength", ref.match_wavelength_h, "water: wavelength (in h) where time is matched");
+  r->add_option("--spectrum", ref.spectrum, "ocean: phillips | jonswap");
+  r->add_option("--wind-speed", ref.wind_speed, "ocean: wind speed U10 in m/s");
+  r->add_option("--wind-dir", ref.wind_dir_deg, "ocean: wind direction in degrees from +x");
+  r->add_option("--fetch", ref.fetch_m, "ocean (jonswap): fetch in metres");
+  r->add_option("--seed", ref.seed, "ocean: random seed (std::mt19937_64)");
+  r->add_flag("--quiet", ref.quiet, "no progress line");
+
+  std::string ca, cb, cout_csv;
+  auto* c = app.add_subcommand("compare", "per-snapshot error norms of RESULT_A against RESULT_B");
+  c->add_option("result_a", ca, "result directory A")->required();
+  c->add_option("result_b", cb, "result directory B (the reference)")->required();
+  c->add_option("--out", cout_csv, "also write the table as CSV");
+
+  std::string mresult, mout;
+  long msnap = 0;
+  bool mascii = false;
+  auto* me = app.add_subcommand("mesh", "export a snapshot of a result directory as a PLY triangle mesh");
+  me->add_option("result", mresult, "result directory (with positions.npy)")->required();
+  me->add_option("--snapshot", msnap, "snapshot index (see snapshots.csv)");
+  me->add_option("--out", mout, "PLY file")->required();
+  me->add_flag("--ascii", mascii, "ASCII PLY (default binary little-endian)");
+
+  bool ijson = false;
+  auto* il = app.add_subcommand("integrators", "list the registered integrators");
+  il->add_flag("--json", ijson, "machine-readable");
+
+  ViewArgs view;
+  auto* vw = app.add_subcommand("view", "run a scene live in a window (GLFW + OpenGL); keys in the title/--help");
+  vw->add_option("scene", view.scene, "scene TOML file")->required();
+  vw->add_option("--set", view.set, "override a scene key: key=value");
+  vw->add_option("--width", view.width, "window width, pixels");
+  vw->add_option("--height", view.height, "window height, pixels");
+  vw->add_option("--tau", view.tau_px, "adaptive triangulation error bound, pixels");
+  bool no_overlay = false;
+  vw->add_flag("--no-overlay", no_overlay, "no on-screen text (it is also in the title bar)");
+  vw->add_option("--frames", view.frames, "scripted: one step per frame, quit after N frames");
+  vw->add_option("--click", view.click, "scripted: click at pixel X,Y")->delimiter(',')->expected(2);
+  vw->add_option("--click-frame", view.click_frame, "scripted: frame of the click");
+  vw->add_option("--screenshot", view.screenshot, "scripted: PNG of the last frame");
+  vw->footer("keys: space pause, S step, R reset, A adaptive, W wireframe, B boundary kind, +/- bound, Esc quit");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
+  }
+  if (s->parsed()) return cmd_simulate(sim);
+  if (v->parsed()) return cmd_validate(vscene, vset);
+  if (il->parsed()) return cmd_integrators(ijson);
+  if (me->parsed()) return cmd_mesh(mresult, msnap, mout, mascii);
+  if (vw->parsed()) {
+    view.overlay = !no_overlay;
+    return cmd_view(view);
+  }
+  if (r->parsed()) return cmd_reference(ref);
+  if (c->parsed()) return cmd_compare(ca, cb, cout_csv);
+  return 2;
+}

@@ -1,0 +1,74 @@
+// `wavetank reference`: scene -> exact/spectral reference result directory,
+// in the same format as `simulate` (series.csv, snapshots.csv, heights.npy,
+// meta.json with "kind": "reference"), so `compare` treats both alike.
+#include <iostream>
+
+#include "app/cli/commands.hpp"
+#include "io/provenance.hpp"
+#include "io/result_writer.hpp"
+#include "io/scene_io.hpp"
+#include "reference/linear_reference.hpp"
+#include "reference/ocean.hpp"
+#include "reference/record.hpp"
+
+namespace wavetank {
+
+int cmd_reference(const ReferenceArgs& a) {
+  Scene sc;
+  if (!load_checked(a.scene, a.set, sc)) return 2;
+  ReferenceKind kind;
+  if (!parse_reference_kind(a.kind, kind)) {
+    std::cerr << "wavetank: --kind: '" << a.kind << "' is not one of: lattice, scheme, membrane, water, ocean\n";
+    return 2;
+  }
+  return run_guarded([&] {
+    // build (and validate) the reference before anything is written
+    std::unique_ptr<LinearReference> lin;
+    std::unique_ptr<OceanSurface> ocean;
+    nlohmann::json info;
+    StateFn fn;
+    if (kind == ReferenceKind::ocean) {
+      OceanParams op;
+      if (a.spectrum != "phillips" && a.spectrum != "jonswap")
+        throw SceneError("spectrum", "'" + a.spectrum + "' is not one of: phillips, jonswap");
+      op.spectrum = a.spectrum == "jonswap" ? OceanSpectrum::jonswap : OceanSpectrum::phillips;
+      op.wind_speed = a.wind_speed;
+      op.wind_dir_deg = a.wind_dir_deg;
+      op.fetch_m = a.fetch_m;
+      op.seed = a.seed;
+      op.metres_per_h = a.metres_per_h;
+      op.seconds_per_unit = a.seconds_per_unit > 0 ? a.seconds_per_unit : 1.0;
+      if (a.depth_m > 0) op.depth_m = a.depth_m;
+      ocean = std::make_unique<OceanSurface>(sc, op);
+      info = ocean->describe();
+      fn = [&](double t, double* z, double* vz) { ocean->state_at(t, z, vz); };
+    } else {
+      WaterMapping wm;
+      wm.metres_per_h = a.metres_per_h;
+      wm.seconds_per_unit = a.seconds_per_unit;
+      if (a.depth_m > 0) wm.depth_m = a.depth_m;
+      wm.match_wavelength_h = a.match_wavelength_h;
+      if (!(wm.metres_per_h > 0)) throw SceneError("metres_per_h", "must be > 0");
+      lin = std::make_unique<LinearReference>(sc, kind, wm);
+      info = lin->describe();
+      fn = [&](double t, double* z, double* vz) { lin->state_at(t, z, vz); };
+    }
+    ResultWriter writer(a.out, sc.params, sc.record.probes.size());
+    record_reference(sc, fn, writer);
+    nlohmann::json meta;
+    meta["kind"] = "reference";
+    meta["reference"] = info;
+    meta["provenance"] = provenance();
+    meta["scene"] = scene_to_json(sc);
+    meta["precision"] = info.value("transform_precision", "double");
+    meta["run"] = {{"status", "completed"}, {"t_stop", sc.time.t_end}, {"t_end", sc.time.t_end}};
+    meta["snapshot_times"] = sc.record.snapshots;
+    writer.commit(meta);
+    if (!a.quiet)
+      std::cerr << "[reference] " << sc.name << ": " << a.kind << " via " << info.value("route", "?") << " -> "
+                << a.out << "\n";
+    return 0;
+  });
+}
+
+}  // namespace wavetank

@@ -1,0 +1,145 @@
+// `wavetank simulate`: scene + integrator -> result directory.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "app/cli/commands.hpp"
+#include "integrators/registry.hpp"
+#include "run/driver.hpp"
+#include "io/provenance.hpp"
+#include "io/result_writer.hpp"
+#include "io/scene_io.hpp"
+
+namespace wavetank {
+
+namespace {
+
+nlohmann::json stats_json(const IntegratorStats& s) {
+  return {{"steps", s.steps},         {"rhs_evals", s.rhs_evals},   {"jac_evals", s.jac_evals},
+          {"jv_evals", s.jv_evals},   {"lin_iters", s.lin_iters},   {"nonlin_iters", s.nonlin_iters},
+          {"rejected", s.rejected},   {"failures", s.failures}};
+}
+
+template <class T>
+int simulate_as(const Scene& sc, const SimulateArgs& a) {
+  auto model = make_model<T>(sc);
+  auto integ = make_integrator<T>(sc.time.integrator);
+  const auto cfg = integrator_config(sc);
+  ResultWriter writer(a.out, sc.params, sc.record.probes.size());
+  const RunReport rep = run_scene(sc, *model, *integ, cfg, &writer);
+  const auto* info = find_integrator(sc.time.integrator);
+  nlohmann::json meta;
+  meta["kind"] = "simulation";
+  meta["provenance"] = provenance();
+  meta["scene"] = scene_to_json(sc);
+  meta["model"] = model->name();
+  meta["precision"] = sizeof(T) == 4 ? "float" : "double";
+  meta["integrator"] = {{"name", info->name},     {"order", info->order},       {"implicit", info->implicit},
+                        {"adaptive", info->adaptive}, {"symplectic", info->symplectic}, {"library", info->library},
+                        {"dt", cfg.dt},           {"rtol", cfg.rtol},           {"atol", cfg.atol},
+                        {"max_steps", cfg.max_steps}};
+  meta["run"] = {{"status", to_string(rep.status)},
+                 {"message", rep.message},
+                 {"t_stop", rep.t_stop},
+                 {"t_end", sc.time.t_end},
+                 {"steps", rep.steps},
+                 {"wall_step_s", rep.wall_step_s},
+                 {"wall_total_s", rep.wall_total_s},
+                 {"energy_reference", rep.energy_reference},
+                 {"stats", stats_json(rep.stats)}};
+  meta["snapshot_times"] = sc.record.snapshots;
+  writer.commit(meta);
+  if (!a.quiet) {
+    std::cerr << "[simulate] " << sc.name << ": " << to_string(rep.status) << " at t = " << rep.t_stop << ", "
+              << rep.steps << " steps, " << rep.wall_step_s << " s stepping (" << info->name << ", "
+              << (sizeof(T) == 4 ? "float" : "double") << ") -> " << a.out << "\n";
+    if (!rep.message.empty()) std::cerr << "[simulate] " << rep.message << "\n";
+  }
+  return rep.status == RunStatus::completed ? 0 : 3;
+}
+
+std::vector<std::string> with_cli_overrides(const SimulateArgs& a) {
+  std::vector<std::string> ov = a.set;
+  if (!a.integrator.empty()) ov.push_back("time.integrator=\"" + a.integrator + "\"");
+  auto put = [&](const char* key, double v) {
+    if (std::isnan(v)) return;
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%s=%.17g", key, v);
+    ov.push_back(buf);
+  };
+  put("time.dt", a.dt);
+  put("time.rtol", a.rtol);
+  put("time.atol", a.atol);
+  return ov;
+}
+
+}  // namespace
+
+// Loads and validates a scene; on error prints the message and returns false.
+bool load_checked(const std::string& path, const std::vector<std::string>& ov, Scene& out) {
+  try {
+    out = load_scene(path, ov);
+    const auto* info = find_integrator(out.time.integrator);
+    if (!info)
+      throw SceneError("time.integrator", "unknown integrator '" + out.time.integrator +
+                                              "'; known: " + integrator_names());
+    if (out.precision == Precision::float32 && !info->make_float)
+      throw SceneError("model.precision", "integrator '" + info->name + "' runs in double precision only");
+    return true;
+  } catch (const SceneError& e) {
+    std::cerr << "wavetank: scene error: " << e.what() << "\n";  // as run_guarded, but the caller decides
+    return false;
+  }
+}
+
+int cmd_simulate(const SimulateArgs& a) {
+  Scene sc;
+  if (!load_checked(a.scene, with_cli_overrides(a), sc)) return 2;
+  if (a.out.empty()) {
+    std::cerr << "wavetank: --out DIR is required\n";
+    return 2;
+  }
+  return run_guarded(
+      [&] { return sc.precision == Precision::float32 ? simulate_as<float>(sc, a) : simulate_as<double>(sc, a); });
+}
+
+int run_guarded(const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const SceneError& e) {
+    std::cerr << "wavetank: scene error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "wavetank: error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+int cmd_validate(const std::string& scene, const std::vector<std::string>& set) {
+  Scene sc;
+  if (!load_checked(scene, set, sc)) return 2;
+  std::cout << scene_to_json(sc).dump(2) << "\n";
+  return 0;
+}
+
+int cmd_integrators(bool json) {
+  if (json) {
+    nlohmann::json arr = nlohmann::json::array();
+    for (const auto& i : integrator_registry())
+      arr.push_back({{"name", i.name},         {"order", i.order},     {"implicit", i.implicit},
+                     {"adaptive", i.adaptive}, {"symplectic", i.symplectic}, {"library", i.library},
+                     {"float", static_cast<bool>(i.make_float)}, {"summary", i.summary}});
+    std::cout << arr.dump(2) << "\n";
+    return 0;
+  }
+  std::printf("%-32s %5s %-8s %-8s %-10s %-9s %s\n", "name", "order", "implicit", "adaptive", "symplectic",
+              "library", "summary");
+  for (const auto& i : integrator_registry())
+    std::printf("%-32s %5d %-8s %-8s %-10s %-9s %s\n", i.name.c_str(), i.order, i.implicit ? "yes" : "no",
+                i.adaptive ? "yes" : "no", i.symplectic ? "yes" : "no", i.library.c_str(), i.summary.c_str());
+  return 0;
+}
+
+}  // namespace wavetank
