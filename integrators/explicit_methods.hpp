@@ -21,12 +21,13 @@ class ForwardEuler final : public FixedStepIntegrator<T> {
   std::string name() const override { return "forward_euler"; }
 
  protected:
-  void allocate() override { f_.assign(2 * this->nd_, T(0)); }
+  bool needs_second_order() const override { return false; }
+  void allocate() override { f_.assign(this->n_, T(0)); }
   bool step(double h) override {
     this->model_->rhs(this->t_, this->y_, f_.data());
     ++this->stats_.rhs_evals;
     const T dt = static_cast<T>(h);
-    for (std::size_t d = 0; d < 2 * this->nd_; ++d) this->y_[d] += dt * f_[d];
+    for (std::size_t d = 0; d < this->n_; ++d) this->y_[d] += dt * f_[d];
     return true;
   }
 
@@ -40,12 +41,13 @@ class RungeKutta4 final : public FixedStepIntegrator<T> {
   std::string name() const override { return "rk4"; }
 
  protected:
+  bool needs_second_order() const override { return false; }
   void allocate() override {
-    const std::size_t n = 2 * this->nd_;
+    const std::size_t n = this->n_;
     for (auto* b : {&k1_, &k2_, &k3_, &k4_, &tmp_}) b->assign(n, T(0));
   }
   bool step(double h) override {
-    const std::size_t n = 2 * this->nd_;
+    const std::size_t n = this->n_;
     T* y = this->y_;
     const double t = this->t_;
     const T hh = static_cast<T>(h), h2 = static_cast<T>(0.5 * h);
@@ -79,7 +81,7 @@ class VelocityVerlet final : public FixedStepIntegrator<T> {
     zero_.assign(n, T(0));
     rate_.resize(n);
     decay_.resize(n);
-    for (std::size_t d = 0; d < n; ++d) rate_[d] = this->model_->damping_rate(d);
+    for (std::size_t d = 0; d < n; ++d) rate_[d] = this->so_->damping_rate(d);
     decay_h_ = -1;
     have_a_ = false;
   }
@@ -88,7 +90,7 @@ class VelocityVerlet final : public FixedStepIntegrator<T> {
     const std::size_t n = this->nd_;
     T* x = this->x();
     T* v = this->v();
-    const auto& m = *this->model_;
+    const auto& m = *this->so_;
     if (h != decay_h_) {  // e^{-C h/2}; recomputed only when h changes (the last, shortened step)
       for (std::size_t d = 0; d < n; ++d) decay_[d] = static_cast<T>(std::exp(-0.5 * h * rate_[d]));
       decay_h_ = h;

@@ -1,49 +1,59 @@
-// Base of the own fixed-step methods: steps of dt up to t_out (the last one
-// shortened to land on t_out), constraints re-imposed after every step,
-// non-finite states reported as an Outcome.
+// Base of the own fixed-step methods: the driver hands it runs of k steps of
+// size h from time t; each step is the method's step(h) at time t_, and a
+// non-finite state after any step is reported as an Outcome (the sum of
+// y * 0 is a NaN exactly when some component is not finite).
+// Methods that need the mechanical split y = [x; v] (symplectic Euler,
+// Verlet, the implicit velocity solvers) read so_; general ones (forward
+// Euler, RK4) see only y and the model's rhs.
 #pragma once
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "integrators/integrator.hpp"
 #include "models/aligned.hpp"
+#include "models/second_order_model.hpp"
 
 namespace wavetank {
 
 template <class T>
 class FixedStepIntegrator : public Integrator<T> {
  public:
+  bool adaptive() const final { return false; }
   void init(const Model<T>& model, T* y, double t0, const IntegratorConfig& cfg) override {
     model_ = &model;
+    so_ = model.second_order();
+    if (needs_second_order() && !so_)
+      throw std::invalid_argument(this->name() + " needs a second-order (x, v) model; '" + model.name() +
+                                  "' is first-order");
     y_ = y;
     t_ = t0;
     cfg_ = cfg;
-    nd_ = model.ndof();
+    n_ = model.state_size();
+    nd_ = so_ ? so_->ndof() : n_;
     this->stats_ = {};
     allocate();
   }
-  Outcome advance_to(double t_out) override {
-    // tolerance for landing on t_out: steps closer than this are merged
-    const double eps = 1e-9 * cfg_.dt;
-    while (t_out - t_ > eps) {
-      if (this->stats_.steps >= cfg_.max_steps)
-        return {OutcomeStatus::step_limit, "step limit of " + std::to_string(cfg_.max_steps) + " reached at t = " +
-                                               std::to_string(t_)};
-      double h = cfg_.dt;
-      if (t_ + h > t_out - eps) h = t_out - t_;
-      if (!step(h)) return fail_;
+  Outcome steps(double t, double h, long k) override {
+    t_ = t;
+    for (long q = 0; q < k; ++q) {
+      if (!step(h)) return fail_;  // time() stays at the start of the failed step
       t_ += h;
       ++this->stats_.steps;
-      model_->project(t_, y_, y_ + nd_);
       if (!finite()) return {OutcomeStatus::non_finite, "state became non-finite at t = " + std::to_string(t_)};
     }
-    t_ = t_out;
     return {};
   }
-  void reset() override { invalidate(); }
   double time() const override { return t_; }
+  void reset(double t) override {
+    t_ = t;
+    ++this->stats_.restarts;
+    invalidate();
+  }
 
  protected:
+  // true for methods built on the split y = [x; v]
+  virtual bool needs_second_order() const { return true; }
   virtual void allocate() {}
   // The caller changed y: drop anything cached from the previous step (FSAL).
   virtual void invalidate() {}
@@ -51,19 +61,20 @@ class FixedStepIntegrator : public Integrator<T> {
   // the step could not be taken (e.g. Newton did not converge).
   virtual bool step(double h) = 0;
   bool finite() const {
-    // cheap: a NaN/Inf anywhere propagates into the sum
     T s = T(0);
-    for (std::size_t d = 0; d < 2 * nd_; ++d) s += y_[d] * T(0);
+    for (std::size_t d = 0; d < n_; ++d) s += y_[d] * T(0);
     return s == T(0);
   }
   T* x() { return y_; }
   T* v() { return y_ + nd_; }
 
   const Model<T>* model_ = nullptr;
+  const SecondOrderModel<T>* so_ = nullptr;  // null for a first-order model
   T* y_ = nullptr;
   double t_ = 0;
   IntegratorConfig cfg_;
-  std::size_t nd_ = 0;
+  std::size_t n_ = 0;   // state size
+  std::size_t nd_ = 0;  // second-order: length of x (and v); first-order: n_
   Outcome fail_;
 };
 

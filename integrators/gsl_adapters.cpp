@@ -1,8 +1,9 @@
 // GSL odeiv2 adapters: the caller's y is GSL's state array (no copy). The
-// Jacobian of y' = [v; a] is [[0, I], [d a/d x, -C]], C = diag(gamma / m),
-// filled densely from the model's sparse accel_jacobian; d f/d t = 0 because
-// external forces are piecewise constant and switch only on event times,
-// where the driver restarts the integrator.
+// Jacobian of y' = F(t, y) (for a second-order model [[0, I], [d a/d x, -C]],
+// C = diag(gamma / m)) is filled densely from the model's triplets; d F/d t = 0
+// because external forces are piecewise constant and switch only on event
+// times, where the driver restarts the integrator. gsl_rk4 is driver-stepped:
+// one gsl_odeiv2_step_apply per step of the size the driver gives.
 #include "integrators/gsl_adapters.hpp"
 
 #include <gsl/gsl_errno.h>
@@ -37,6 +38,7 @@ class GslIntegrator final : public Integrator<double> {
  public:
   explicit GslIntegrator(GslSpec spec) : spec_(std::move(spec)) {}
   std::string name() const override { return spec_.name; }
+  bool adaptive() const override { return !spec_.fixed; }
 
   void init(const Model<double>& model, double* y, double t0, const IntegratorConfig& cfg) override {
     gsl_set_error_handler_off();  // GSL returns codes instead of aborting
@@ -44,22 +46,19 @@ class GslIntegrator final : public Integrator<double> {
     y_ = y;
     t_ = t0;
     cfg_ = cfg;
-    nd_ = model.ndof();
-    dim_ = 2 * nd_;
+    dim_ = model.state_size();
     stats_ = {};
     base_steps_ = base_rejected_ = 0;
     setup_error_.clear();
     driver_.reset();
     step_.reset();
-    rate_.resize(nd_);
-    for (std::size_t d = 0; d < nd_; ++d) rate_[d] = model.damping_rate(d);
     if (spec_.needs_jacobian && dim_ > kGslDenseMaxDim) {
       setup_error_ = spec_.name + " needs a dense " + std::to_string(dim_) + "^2 Jacobian (" +
                      std::to_string(dim_ * dim_ * 8 / (1 << 20)) + " MiB): small grids only (<= " +
                      std::to_string(kGslDenseMaxDim) + " unknowns)";
       return;
     }
-    if (spec_.needs_jacobian) model.accel_jacobian_triplets(y, jx_);  // sizes the buffer here, not while stepping
+    if (spec_.needs_jacobian) model.rhs_jacobian_triplets(t0, y, jx_);  // sizes the buffer here, not while stepping
     sys_ = {func, spec_.needs_jacobian ? jac : nullptr, dim_, this};
     if (spec_.fixed) {
       step_.reset(gsl_odeiv2_step_alloc(step_type(spec_.stepper), dim_));
@@ -72,26 +71,29 @@ class GslIntegrator final : public Integrator<double> {
     if (!driver_ && !step_) setup_error_ = "GSL could not allocate the " + spec_.name + " stepper";
   }
 
+  // gsl_rk4: one library step per driver step.
+  Outcome steps(double t, double h, long k) override {
+    if (!setup_error_.empty()) return {OutcomeStatus::library_error, setup_error_};
+    if (!step_) return {OutcomeStatus::library_error, spec_.name + " is adaptive: the driver calls advance_to"};
+    for (long q = 0; q < k; ++q) {
+      t_ = t;
+      const int status = gsl_odeiv2_step_apply(step_.get(), t, h, y_, yerr_.data(), nullptr, nullptr, &sys_);
+      if (status != GSL_SUCCESS) return to_outcome(status);
+      t += h;
+      t_ = t;
+      ++stats_.steps;
+      for (std::size_t d = 0; d < dim_; ++d)
+        if (!std::isfinite(y_[d])) return {OutcomeStatus::non_finite, "state became non-finite at t = " + std::to_string(t)};
+    }
+    return {};
+  }
+
   Outcome advance_to(double t_out) override {
     if (!setup_error_.empty()) return {OutcomeStatus::library_error, setup_error_};
     const long left = cfg_.max_steps - stats_.steps;
     if (left <= 0) return {OutcomeStatus::step_limit, "step limit of " + std::to_string(cfg_.max_steps) + " reached"};
     int status = GSL_SUCCESS;
-    if (step_) {
-      const double eps = 1e-9 * cfg_.dt;
-      while (t_out - t_ > eps) {
-        if (stats_.steps >= cfg_.max_steps) {
-          status = GSL_EMAXITER;
-          break;
-        }
-        const double h = t_ + cfg_.dt > t_out - eps ? t_out - t_ : cfg_.dt;
-        status = gsl_odeiv2_step_apply(step_.get(), t_, h, y_, yerr_.data(), nullptr, nullptr, &sys_);
-        if (status != GSL_SUCCESS) break;
-        t_ += h;
-        ++stats_.steps;
-      }
-      if (status == GSL_SUCCESS) t_ = t_out;
-    } else {
+    {
       // the driver's own objects, stepped here so that the step limit is
       // exact over the whole run (the driver's nmax counts differently)
       gsl_odeiv2_evolve* e = driver_->e;
@@ -117,7 +119,9 @@ class GslIntegrator final : public Integrator<double> {
   }
 
   // y changed: multistep history and FSAL values are stale
-  void reset() override {
+  void reset(double t) override {
+    t_ = t;
+    ++stats_.restarts;
     if (driver_) {
       base_steps_ = stats_.steps;
       base_rejected_ = stats_.rejected;
@@ -134,18 +138,14 @@ class GslIntegrator final : public Integrator<double> {
     ++self->stats_.rhs_evals;
     return GSL_SUCCESS;
   }
-  static int jac(double, const double y[], double* dfdy, double dfdt[], void* p) {
+  static int jac(double t, const double y[], double* dfdy, double dfdt[], void* p) {
     auto* self = static_cast<GslIntegrator*>(p);
-    const std::size_t nd = self->nd_, N = self->dim_;
+    const std::size_t N = self->dim_;
     std::fill(dfdy, dfdy + N * N, 0.0);
     std::fill(dfdt, dfdt + N, 0.0);
-    self->model_->accel_jacobian_triplets(y, self->jx_);  // capacity kept: no allocation
-    for (std::size_t d = 0; d < nd; ++d) {
-      dfdy[d * N + nd + d] = 1.0;                      // d x' / d v
-      dfdy[(nd + d) * N + nd + d] = -self->rate_[d];   // d a / d v
-    }
+    self->model_->rhs_jacobian_triplets(t, y, self->jx_);  // capacity kept: no allocation
     for (const auto& e : self->jx_)
-      dfdy[(nd + static_cast<std::size_t>(e.row())) * N + static_cast<std::size_t>(e.col())] += e.value();
+      dfdy[static_cast<std::size_t>(e.row()) * N + static_cast<std::size_t>(e.col())] += e.value();
     ++self->stats_.jac_evals;
     return GSL_SUCCESS;
   }
@@ -167,9 +167,9 @@ class GslIntegrator final : public Integrator<double> {
   double* y_ = nullptr;
   double t_ = 0;
   IntegratorConfig cfg_;
-  std::size_t nd_ = 0, dim_ = 0;
-  std::vector<double> rate_, yerr_;
-  std::vector<Eigen::Triplet<double>> jx_;  // d a / d x triplets, reused
+  std::size_t dim_ = 0;
+  std::vector<double> yerr_;
+  std::vector<Eigen::Triplet<double>> jx_;  // Jacobian triplets, reused
   gsl_odeiv2_system sys_{};
   std::unique_ptr<gsl_odeiv2_driver, DriverDel> driver_;
   std::unique_ptr<gsl_odeiv2_step, StepDel> step_;

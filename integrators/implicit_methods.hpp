@@ -26,7 +26,7 @@ namespace wavetank {
 template <class T>
 class NewtonVelocity {
  public:
-  void allocate(const Model<T>& m) {
+  void allocate(const SecondOrderModel<T>& m) {
     model_ = &m;
     const std::size_t nd = m.ndof();
     nd_ = nd;
@@ -142,7 +142,7 @@ class NewtonVelocity {
     return factored_;
   }
 
-  const Model<T>* model_ = nullptr;
+  const SecondOrderModel<T>* model_ = nullptr;
   std::size_t nd_ = 0;
   AlignedVector<T> xs_, u_, v0_, a_;
   Eigen::VectorXd rhs_, du_;
@@ -162,7 +162,7 @@ class BackwardEuler final : public FixedStepIntegrator<T> {
   std::string name() const override { return "backward_euler"; }
 
  protected:
-  void allocate() override { newton_.allocate(*this->model_); }
+  void allocate() override { newton_.allocate(*this->so_); }
   bool step(double h) override {
     if (!newton_.solve(this->t_ + h, h, this->x(), this->v(), this->stats_, this->fail_)) return false;
     T* x = this->x();
@@ -186,7 +186,7 @@ class ImplicitMidpoint final : public FixedStepIntegrator<T> {
   std::string name() const override { return "implicit_midpoint"; }
 
  protected:
-  void allocate() override { newton_.allocate(*this->model_); }
+  void allocate() override { newton_.allocate(*this->so_); }
   bool step(double h) override {
     if (!newton_.solve(this->t_ + 0.5 * h, 0.5 * h, this->x(), this->v(), this->stats_, this->fail_)) return false;
     T* x = this->x();

@@ -1,7 +1,16 @@
 // The integrator seam. Every method, own or foreign (SUNDIALS, GSL), steps a
-// Model<T> through its state buffer y = [x; v] without copying, allocates in
-// init() and never while stepping, and reports statistics. A failure is a
-// returned Outcome, not an abort.
+// Model<T> through its state buffer y without copying, allocates in init()
+// and never while stepping, and reports statistics. A failure is a returned
+// Outcome, not an abort.
+//
+// The driver (run/driver.hpp) owns time, events, recording and failure
+// handling; a method implements only its part:
+//   fixed-step methods (adaptive() false): steps(t, h, k), k steps of size h
+//     from time t, at the times the driver computes (t += h each step);
+//   adaptive methods: advance_to(t_out), their own steps up to the driver's
+//     next stop, landing on it exactly.
+// After the driver changes y (a disturbance, a constraint projection) it
+// calls reset(t): cached derivatives and multistep history are stale.
 #pragma once
 #include <memory>
 #include <string>
@@ -11,10 +20,10 @@
 namespace wavetank {
 
 struct IntegratorConfig {
-  double dt = 0.4;          // fixed step, or initial/maximum step hint for adaptive methods
-  double rtol = 1e-6;       // adaptive methods
-  double atol = 1e-9;
-  long max_steps = 10'000'000;  // over the whole run
+  double dt = 0;          // fixed step, or initial step hint for adaptive methods
+  double rtol = 0;        // adaptive methods
+  double atol = 0;
+  long max_steps = 0;     // over the whole run
 };
 
 struct IntegratorStats {
@@ -26,6 +35,7 @@ struct IntegratorStats {
   long nonlin_iters = 0;
   long rejected = 0;        // rejected (error-test) steps
   long failures = 0;        // convergence failures
+  long restarts = 0;        // reset() calls by the driver (impulses, constraint times)
 };
 
 enum class OutcomeStatus { ok, step_limit, convergence_failure, non_finite, library_error };
@@ -42,14 +52,18 @@ class Integrator {
  public:
   virtual ~Integrator() = default;
   virtual std::string name() const = 0;
+  virtual bool adaptive() const = 0;
   // Binds the model and the state buffer (length model.state_size(), owned by
   // the caller and kept alive) at time t0. Allocates everything it will need.
   virtual void init(const Model<T>& model, T* y, double t0, const IntegratorConfig& cfg) = 0;
-  // Advances the bound state to t_out exactly (fixed-step methods take the
-  // last step shorter if t_out is not on the step grid).
-  virtual Outcome advance_to(double t_out) = 0;
-  // The caller changed y (disturbance, projection) at the current time.
-  virtual void reset() = 0;
+  // Fixed-step methods: k steps of size h from time t; stats().steps counts
+  // the steps taken, also when one fails.
+  virtual Outcome steps(double t, double h, long k);
+  // Adaptive methods: from the current time to t_out exactly.
+  virtual Outcome advance_to(double t_out);
+  // The caller changed y at time t.
+  virtual void reset(double t) = 0;
+  // The time of the bound state (where a failed step or advance stopped).
   virtual double time() const = 0;
   const IntegratorStats& stats() const { return stats_; }
 

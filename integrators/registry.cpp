@@ -21,11 +21,22 @@ const char* to_string(OutcomeStatus s) {
   return "?";
 }
 
+template <class T>
+Outcome Integrator<T>::steps(double, double, long) {
+  return {OutcomeStatus::library_error, name() + " is adaptive: it advances to the driver's stops (advance_to)"};
+}
+template <class T>
+Outcome Integrator<T>::advance_to(double) {
+  return {OutcomeStatus::library_error, name() + " is a fixed-step method: the driver gives it its steps"};
+}
+template class Integrator<float>;
+template class Integrator<double>;
+
 namespace {
 template <template <class> class M>
-IntegratorInfo own(std::string name, int order, bool implicit, bool symplectic, std::string summary,
+IntegratorInfo own(std::string name, int order, bool implicit, bool symplectic, bool second_order, std::string summary,
                    bool with_float = true) {
-  IntegratorInfo info{std::move(name), order, implicit, false, symplectic, "wavetank", std::move(summary),
+  IntegratorInfo info{std::move(name), order, implicit, false, symplectic, second_order, "wavetank", std::move(summary),
                       [] { return std::unique_ptr<Integrator<double>>(new M<double>()); }, {}};
   if (with_float) info.make_float = [] { return std::unique_ptr<Integrator<float>>(new M<float>()); };
   return info;
@@ -33,7 +44,7 @@ IntegratorInfo own(std::string name, int order, bool implicit, bool symplectic, 
 IntegratorInfo sundials(std::string name, int order, bool implicit, bool adaptive, std::string summary,
                         SundialsSpec spec) {
   spec.name = name;
-  return {std::move(name), order, implicit, adaptive, false, "sundials", std::move(summary),
+  return {std::move(name), order, implicit, adaptive, false, false, "sundials", std::move(summary),
           [spec] { return make_sundials(spec); }, {}};
 }
 
@@ -49,18 +60,18 @@ void add_erk(std::vector<IntegratorInfo>& t, const std::string& name, int order,
 
 std::vector<IntegratorInfo> build_table() {
   std::vector<IntegratorInfo> t = {
-      own<ForwardEuler>("forward_euler", 1, false, false, "explicit Euler on y = [x; v]: y += dt f(y)"),
-      own<SymplecticEuler>("symplectic_euler", 1, false, true,
+      own<ForwardEuler>("forward_euler", 1, false, false, false, "explicit Euler on y = [x; v]: y += dt f(y)"),
+      own<SymplecticEuler>("symplectic_euler", 1, false, true, true,
                            "the paper's step: v += a dt, then x += v dt (kick-drift)"),
-      own<FusedSymplecticEulerIntegrator>("symplectic_euler_fused", 1, false, true,
+      own<FusedSymplecticEulerIntegrator>("symplectic_euler_fused", 1, false, true, true,
                                           "symplectic_euler by the fused one-pass kernel (same values); "
                                           "refuses objects and force disturbances"),
-      own<VelocityVerlet>("velocity_verlet", 2, false, true,
+      own<VelocityVerlet>("velocity_verlet", 2, false, true, true,
                           "kick-drift-kick; damping split off exactly (Strang), so 2nd order with gamma > 0"),
-      own<RungeKutta4>("rk4", 4, false, false, "classic 4-stage Runge-Kutta on y = [x; v]"),
-      own<BackwardEuler>("backward_euler", 1, true, false,
+      own<RungeKutta4>("rk4", 4, false, false, false, "classic 4-stage Runge-Kutta on y = [x; v]"),
+      own<BackwardEuler>("backward_euler", 1, true, false, true,
                          "Newton on v1 with sparse LDLT of M + dt gamma - dt^2 K (Eigen, pattern analysed once)"),
-      own<ImplicitMidpoint>("implicit_midpoint", 2, true, true,
+      own<ImplicitMidpoint>("implicit_midpoint", 2, true, true, true,
                             "Newton on the midpoint velocity, sparse LDLT of M + dt/2 gamma - dt^2/4 K (Eigen)"),
       sundials("cvode_adams", 12, true, true,
                "CVODE Adams-Moulton, variable order 1-12 (order = max); Newton + matrix-free SPGMR, exact J v",
@@ -84,7 +95,7 @@ std::vector<IntegratorInfo> build_table() {
   auto gsl = [&](const std::string& n, GslStepper st, int order, bool implicit, bool jac, bool fixed,
                  const std::string& summary) {
     const GslSpec spec{"gsl_" + n, st, fixed, jac};
-    t.push_back({"gsl_" + n, order, implicit, !fixed, false, "gsl",
+    t.push_back({"gsl_" + n, order, implicit, !fixed, false, false, "gsl",
                  summary + (jac ? "; dense Jacobian: small grids only (<= 2400 unknowns)" : ""),
                  [spec] { return make_gsl(spec); }, {}});
   };

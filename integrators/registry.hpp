@@ -16,6 +16,7 @@ struct IntegratorInfo {
   bool implicit;
   bool adaptive;         // error-controlled step size (uses rtol/atol)
   bool symplectic;
+  bool second_order;     // needs the split y = [x; v] (refused for first-order models)
   std::string library;   // "wavetank", "sundials", "gsl"
   std::string summary;
   std::function<std::unique_ptr<Integrator<double>>()> make_double;

@@ -1,11 +1,12 @@
 // SUNDIALS adapters. The state is the caller's buffer wrapped by
-// N_VMake_Serial (no copy); y' = [v; a] and the Jacobian of that first-order
-// form is
-//   d(y')/dy = [[0, I], [d a/d x, -C]],  C = diag(gamma / m) on free dofs,
-// given to SPGMR as an exact product (accel_jac_vec) and to the dense solver
-// assembled from the model's sparse accel_jacobian (small grids only: 8 N^2
-// bytes). Every SUNDIALS object has one RAII owner; every return flag goes
-// through check(); library messages are captured by an error handler.
+// N_VMake_Serial (no copy); y' = F(t, y) is the model's rhs and its Jacobian
+// (for a second-order model [[0, I], [d a/d x, -C]], C = diag(gamma / m) on
+// free dofs) goes to SPGMR as the model's exact product rhs_jac_vec and to the
+// dense solver assembled from its triplets (small grids only: 8 N^2 bytes).
+// The fixed-step ERK variants are driver-stepped: one ARK_ONE_STEP call per
+// step of the size the driver gives. Every SUNDIALS object has one RAII
+// owner; every return flag goes through check(); library messages are
+// captured by an error handler.
 #include "integrators/sundials_adapters.hpp"
 
 #include <arkode/arkode_arkstep.h>
@@ -41,6 +42,7 @@ class SundialsIntegrator final : public Integrator<double> {
   explicit SundialsIntegrator(SundialsSpec spec) : spec_(std::move(spec)) {}
   ~SundialsIntegrator() override { free_mem(); }
   std::string name() const override { return spec_.name; }
+  bool adaptive() const override { return !spec_.fixed; }
 
   void init(const Model<double>& model, double* y, double t0, const IntegratorConfig& cfg) override {
     free_mem();
@@ -48,24 +50,45 @@ class SundialsIntegrator final : public Integrator<double> {
     y_ = y;
     t_ = t0;
     cfg_ = cfg;
-    nd_ = model.ndof();
+    n_ = model.state_size();
     stats_ = {};
     base_ = {};
     setup_error_.clear();
-    rate_.resize(nd_);
-    for (std::size_t d = 0; d < nd_; ++d) rate_[d] = model.damping_rate(d);
+    h_fixed_ = cfg.dt;
     SUNContext c = nullptr;
     if (SUNContext_Create(nullptr, &c) != 0) throw std::runtime_error("SUNContext_Create failed");
     ctx_.reset(c);
-    yv_.reset(N_VMake_Serial(static_cast<sunindextype>(2 * nd_), y, ctx_.get()));
-    if (spec_.linsol == SundialsLinSol::dense && 2 * nd_ > kDenseMaxDim) {
-      setup_error_ = spec_.name + " needs a dense " + std::to_string(2 * nd_) + "^2 matrix (" +
-                     std::to_string(4 * nd_ * nd_ * 8 / (1 << 20)) + " MiB): small grids only (<= " +
+    yv_.reset(N_VMake_Serial(static_cast<sunindextype>(n_), y, ctx_.get()));
+    if (spec_.linsol == SundialsLinSol::dense && n_ > kDenseMaxDim) {
+      setup_error_ = spec_.name + " needs a dense " + std::to_string(n_) + "^2 matrix (" +
+                     std::to_string(n_ * n_ * 8 / (1 << 20)) + " MiB): small grids only (<= " +
                      std::to_string(kDenseMaxDim) + " unknowns)";
       return;
     }
-    if (spec_.linsol == SundialsLinSol::dense) model.accel_jacobian_triplets(y, jx_);  // sized here, not while stepping
+    if (spec_.linsol == SundialsLinSol::dense) model.rhs_jacobian_triplets(t0, y, jx_);  // sized here, not while stepping
     create();
+  }
+
+  // Fixed-step ERK: one library step per driver step.
+  Outcome steps(double t, double h, long k) override {
+    if (!setup_error_.empty()) return {OutcomeStatus::library_error, setup_error_};
+    if (!spec_.fixed) return {OutcomeStatus::library_error, spec_.name + " is adaptive: the driver calls advance_to"};
+    for (long q = 0; q < k; ++q) {
+      if (h != h_fixed_) {
+        check(ERKStepSetFixedStep(mem_, h), "ERKStepSetFixedStep");
+        h_fixed_ = h;
+      }
+      last_msg_.clear();
+      double tret = t;
+      const int flag = ERKStepEvolve(mem_, t + h, yv_.get(), &tret, ARK_ONE_STEP);
+      collect();
+      if (flag < 0) return to_outcome(flag);
+      t += h;
+      t_ = t;
+      for (std::size_t d = 0; d < n_; ++d)
+        if (!std::isfinite(y_[d])) return {OutcomeStatus::non_finite, "state became non-finite at t = " + std::to_string(t)};
+    }
+    return {};
   }
 
   Outcome advance_to(double t_out) override {
@@ -98,17 +121,19 @@ class SundialsIntegrator final : public Integrator<double> {
     t_ = tret;
     collect();
     if (flag < 0) return to_outcome(flag);
-    for (std::size_t d = 0; d < 2 * nd_; ++d)
+    for (std::size_t d = 0; d < n_; ++d)
       if (!std::isfinite(y_[d])) return {OutcomeStatus::non_finite, "state became non-finite"};
     t_ = t_out;
     return {};
   }
 
-  // The caller changed y at t_: restart the method from it (history and
+  // The caller changed y at t: restart the method from it (history and
   // counters are reset by ReInit; the counters are accumulated first).
-  void reset() override {
+  void reset(double t) override {
     if (!mem_) return;
+    t_ = t;
     collect();
+    ++stats_.restarts;
     base_ = stats_;
     int flag = 0;
     switch (spec_.kind) {
@@ -118,7 +143,7 @@ class SundialsIntegrator final : public Integrator<double> {
       case SundialsKind::arkode_dirk: flag = ARKStepReInit(mem_, nullptr, rhs, t_, yv_.get()); break;
     }
     if (flag < 0) setup_error_ = "ReInit failed (flag " + std::to_string(flag) + "): " + last_msg_;
-    if (spec_.fixed) set_fixed();
+    if (spec_.fixed) check(ERKStepSetFixedStep(mem_, h_fixed_), "ERKStepSetFixedStep");
   }
   double time() const override { return t_; }
 
@@ -128,29 +153,16 @@ class SundialsIntegrator final : public Integrator<double> {
     self->model_->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
     return 0;
   }
-  // Jv = [w_v; (d a/d x) w_x - C w_v]
-  static int jtimes(N_Vector w, N_Vector Jw, double, N_Vector y, N_Vector, void* ud, N_Vector) {
+  static int jtimes(N_Vector w, N_Vector Jw, double t, N_Vector y, N_Vector, void* ud, N_Vector) {
     auto* self = static_cast<SundialsIntegrator*>(ud);
-    const std::size_t nd = self->nd_;
-    const double* wp = N_VGetArrayPointer(w);
-    double* out = N_VGetArrayPointer(Jw);
-    self->model_->accel_jac_vec(N_VGetArrayPointer(y), wp, out + nd);
-    for (std::size_t d = 0; d < nd; ++d) {
-      out[d] = wp[nd + d];
-      out[nd + d] -= self->rate_[d] * wp[nd + d];
-    }
+    self->model_->rhs_jac_vec(t, N_VGetArrayPointer(y), N_VGetArrayPointer(w), N_VGetArrayPointer(Jw));
     return 0;
   }
-  static int dense_jac(double, N_Vector y, N_Vector, SUNMatrix J, void* ud, N_Vector, N_Vector, N_Vector) {
+  static int dense_jac(double t, N_Vector y, N_Vector, SUNMatrix J, void* ud, N_Vector, N_Vector, N_Vector) {
     auto* self = static_cast<SundialsIntegrator*>(ud);
-    const auto nd = static_cast<sunindextype>(self->nd_);
     SUNMatZero(J);
-    self->model_->accel_jacobian_triplets(N_VGetArrayPointer(y), self->jx_);  // capacity kept: no allocation
-    for (sunindextype d = 0; d < nd; ++d) {
-      SM_ELEMENT_D(J, d, nd + d) = 1.0;
-      SM_ELEMENT_D(J, nd + d, nd + d) = -self->rate_[d];
-    }
-    for (const auto& e : self->jx_) SM_ELEMENT_D(J, nd + e.row(), e.col()) += e.value();
+    self->model_->rhs_jacobian_triplets(t, N_VGetArrayPointer(y), self->jx_);  // capacity kept: no allocation
+    for (const auto& e : self->jx_) SM_ELEMENT_D(J, e.row(), e.col()) += e.value();
     return 0;
   }
   static void on_error(int code, const char* module, const char* function, char* msg, void* ud) {
@@ -165,7 +177,7 @@ class SundialsIntegrator final : public Integrator<double> {
   }
 
   void create() {
-    const auto N = static_cast<sunindextype>(2 * nd_);
+    const auto N = static_cast<sunindextype>(n_);
     switch (spec_.kind) {
       case SundialsKind::cvode_adams:
       case SundialsKind::cvode_bdf: {
@@ -305,9 +317,9 @@ class SundialsIntegrator final : public Integrator<double> {
   double* y_ = nullptr;
   double t_ = 0;
   IntegratorConfig cfg_;
-  std::size_t nd_ = 0;
-  std::vector<double> rate_;
-  std::vector<Eigen::Triplet<double>> jx_;  // d a / d x triplets, reused
+  std::size_t n_ = 0;
+  double h_fixed_ = 0;                      // the fixed step ERKStep holds
+  std::vector<Eigen::Triplet<double>> jx_;  // Jacobian triplets, reused
   IntegratorStats base_;
   std::string last_msg_, setup_error_;
   // declaration order = reverse destruction order: the context outlives the rest

@@ -16,7 +16,7 @@ class SymplecticEuler final : public FixedStepIntegrator<T> {
   bool step(double h) override {
     T* x = this->x();
     T* v = this->v();
-    this->model_->accel(this->t_, x, v, a_.data());
+    this->so_->accel(this->t_, x, v, a_.data());
     ++this->stats_.rhs_evals;
     const T dt = static_cast<T>(h);
     for (std::size_t d = 0; d < this->nd_; ++d) {

@@ -1,7 +1,7 @@
 # wavetank::io: scene reading (one key table), the result format (series,
 # snapshots, .npy, meta.json with provenance) and its writer. Depends on
 # the models only for the scene and state types.
-add_library(wavetank_io scene_io.cpp result.cpp result_writer.cpp npy.cpp provenance.cpp
+add_library(wavetank_io scene_io.cpp scene_keys.cpp result.cpp result_writer.cpp npy.cpp provenance.cpp
   ${WAVETANK_BUILD_INFO_CPP})
 add_dependencies(wavetank_io wavetank_build_info)
 set_source_files_properties(${WAVETANK_BUILD_INFO_CPP} PROPERTIES GENERATED TRUE)

@@ -1,250 +1,24 @@
-// Shared parts of every model: the equation of motion around the spring
-// forces, constraints, rigid objects, disturbances, energy and momentum.
+// The parts every model shares: the grid, its held nodes and objects, the
+// disturbance tables; vertex normals from positions(); the factories, which
+// go through the model registry.
 #include "models/model.hpp"
 
 #include <cmath>
 
-#include "models/grid.hpp"
+#include "models/registry.hpp"
+#include "models/second_order_model.hpp"
 
 namespace wavetank {
 
 template <class T>
 Model<T>::Model(const Scene& scene)
-    : params_(scene.params), constraints_(scene.params, scene), forcing_(scene.params, scene) {
-  if (has_half_cell(params_)) {
-    mass_factor_.resize(nodes());
-    for (int j = 0; j < params_.ny; ++j)
-      for (int i = 0; i < params_.nx; ++i) mass_factor_[node_index(params_, i, j)] = wavetank::mass_factor(params_, i, j);
-  }
-}
+    : params_(scene.params), constraints_(scene.params, scene), forcing_(scene.params, scene) {}
 
 template <class T>
-bool Model<T>::comp_free(int comp, int k) const {
-  const NodeKind kd = constraints_.kind(k);
-  if (kd == NodeKind::fixed) return false;
-  if (kd == NodeKind::vertical) return components() == 1 || comp == 2;
-  return true;
-}
-
-template <class T>
-bool Model<T>::is_free(std::size_t d) const {
-  const int comp = static_cast<int>(d / nodes());
-  const int k = static_cast<int>(d % nodes());
-  return comp_free(components() == 1 ? 2 : comp, k);
-}
-
-template <class T>
-double Model<T>::damping_rate(std::size_t d) const {
-  if (!is_free(d)) return 0.0;
-  return params_.gamma / params_.m;  // half-cell nodes carry half mass AND half damping
-}
-
-template <class T>
-void Model<T>::add_external_forces(double t, T* f) const {
-  const int nc = components();
-  const std::size_t n = nodes();
-  for (const auto& it : forcing_.forces) {
-    if (!(t >= it.spec.t && t < it.spec.t + it.spec.duration)) continue;
-    const auto& dir = it.spec.direction;
-    for (std::size_t q = 0; q < it.table.nodes.size(); ++q) {
-      const int k = it.table.nodes[q];
-      const double w = it.table.weights[q];
-      if (nc == 3) {
-        f[k] += static_cast<T>(w * dir[0]);
-        f[n + k] += static_cast<T>(w * dir[1]);
-        f[2 * n + k] += static_cast<T>(w * dir[2]);
-      } else {
-        f[k] += static_cast<T>(w * dir[2]);
-      }
-    }
-  }
-}
-
-template <class T>
-void Model<T>::accel(double t, const T* x, const T* v, T* a) const {
-  spring_forces(x, a);
-  add_external_forces(t, a);
-  const std::size_t n = nodes();
-  const int nc = components();
-  const T gamma = static_cast<T>(params_.gamma);
-  if (mass_factor_.empty()) {
-    const T inv_m = static_cast<T>(1.0 / params_.m);
-    const std::size_t nd = ndof();  // hoisted: ndof() is virtual, in the condition it blocks SIMD
-    for (std::size_t d = 0; d < nd; ++d) a[d] = (a[d] - gamma * v[d]) * inv_m;
-  } else {
-    for (int c = 0; c < nc; ++c)
-      for (std::size_t k = 0; k < n; ++k) {
-        const std::size_t d = c * n + k;
-        // a half-cell edge node is half a node of the mirrored lattice: half
-        // its mass and half its damping, so the rate gamma/m stays uniform
-        const int kk = static_cast<int>(k);
-        a[d] = (a[d] - static_cast<T>(params_.gamma * mass_factor(kk)) * v[d]) / static_cast<T>(node_mass(kk));
-      }
-  }
-  for (int k : constraints_.fixed_nodes())
-    for (int c = 0; c < nc; ++c) a[c * n + k] = T(0);
-  if (nc == 3)
-    for (int k : constraints_.vertical_nodes()) a[k] = a[n + k] = T(0);
-}
-
-template <class T>
-void Model<T>::rhs(double t, const T* y, T* ydot) const {
-  const std::size_t nd = ndof();
-  for (std::size_t d = 0; d < nd; ++d) ydot[d] = y[nd + d];
-  accel(t, y, y + nd, ydot + nd);
-}
-
-template <class T>
-void Model<T>::accel_jac_vec(const T* x, const T* w, T* out) const {
-  spring_jac_vec(x, w, out);
-  for (std::size_t d = 0; d < ndof(); ++d)
-    out[d] = is_free(d) ? static_cast<T>(out[d] / node_mass(static_cast<int>(d % nodes()))) : T(0);
-}
-
-template <class T>
-void Model<T>::accel_jacobian_triplets(const T* x, std::vector<Eigen::Triplet<double>>& trip) const {
-  trip.clear();
-  spring_jacobian(x, trip);
-  std::size_t kept = 0;  // in place: held rows dropped, free rows divided by the node mass
-  for (std::size_t q = 0; q < trip.size(); ++q) {
-    const auto& e = trip[q];
-    const std::size_t r = static_cast<std::size_t>(e.row());
-    if (!is_free(r)) continue;
-    trip[kept++] = Eigen::Triplet<double>(e.row(), e.col(), e.value() / node_mass(static_cast<int>(r % nodes())));
-  }
-  trip.resize(kept);
-}
-
-template <class T>
-void Model<T>::accel_jacobian(const T* x, Eigen::SparseMatrix<double>& J) const {
-  std::vector<Eigen::Triplet<double>> trip;
-  accel_jacobian_triplets(x, trip);
-  J.resize(static_cast<Eigen::Index>(ndof()), static_cast<Eigen::Index>(ndof()));
-  J.setFromTriplets(trip.begin(), trip.end());
-}
-
-template <class T>
-void Model<T>::project(double t, T* x, T* v) const {
-  const std::size_t n = nodes();
-  const int nc = components();
-  for (int k : constraints_.fixed_nodes())
-    for (int c = 0; c < nc; ++c) x[c * n + k] = v[c * n + k] = T(0);
-  if (nc == 3)
-    for (int k : constraints_.vertical_nodes()) x[k] = x[n + k] = v[k] = v[n + k] = T(0);
-  if (constraints_.objects().empty()) return;
-  const std::size_t zoff = nc == 3 ? 2 * n : 0;
-  const double h = params_.h;
-  for (const auto& obj : constraints_.objects()) {
-    const double vz = obj.velocity(t)[2];
-    for (int j = 0; j < params_.ny; ++j)
-      for (int i = 0; i < params_.nx; ++i) {
-        const int k = node_index(params_, i, j);
-        if (constraints_.kind(k) == NodeKind::fixed) continue;
-        double px = i * h, py = j * h;
-        if (nc == 3) {
-          px += static_cast<double>(x[k]);
-          py += static_cast<double>(x[n + k]);
-        }
-        double zlo, zhi;
-        if (!obj.lower_surface(t, px, py, zlo, zhi)) continue;
-        const double z = static_cast<double>(x[zoff + k]);
-        if (z > zlo && z < zhi) {  // inside the object: onto its lower surface
-          x[zoff + k] = static_cast<T>(zlo);
-          v[zoff + k] = static_cast<T>(vz);
-        }
-      }
-  }
-}
-
-template <class T>
-void Model<T>::apply_impulse(std::size_t idx, T* x, T* v) const {
-  const auto& it = forcing_.impulses.at(idx);
-  T* target = it.spec.kind == DisturbanceKind::position ? x : v;
-  const std::size_t n = nodes();
-  const auto& dir = it.spec.direction;
-  for (std::size_t q = 0; q < it.table.nodes.size(); ++q) {
-    const int k = it.table.nodes[q];
-    const double w = it.table.weights[q];
-    if (components() == 3) {
-      target[k] += static_cast<T>(w * dir[0]);
-      target[n + k] += static_cast<T>(w * dir[1]);
-      target[2 * n + k] += static_cast<T>(w * dir[2]);
-    } else {
-      target[k] += static_cast<T>(w * dir[2]);
-    }
-  }
-}
-
-template <class T>
-Energy Model<T>::energy(const T* x, const T* v) const {
-  Energy e;
-  const std::size_t n = nodes();
-  for (int c = 0; c < components(); ++c)
-    for (std::size_t k = 0; k < n; ++k) {
-      const double vk = static_cast<double>(v[c * n + k]);
-      e.kinetic += 0.5 * node_mass(static_cast<int>(k)) * vk * vk;
-    }
-  e.potential = potential_energy(x);
-  return e;
-}
-
-template <class T>
-Momentum Model<T>::momentum(const T* x, const T* v) const {
-  Momentum mo;
-  const std::size_t n = nodes();
-  const int nc = components();
-  for (int j = 0; j < params_.ny; ++j)
-    for (int i = 0; i < params_.nx; ++i) {
-      const int k = node_index(params_, i, j);
-      const double mk = node_mass(k);
-      double p[3] = {i * params_.h, j * params_.h, 0.0}, vel[3] = {0, 0, 0};
-      if (nc == 3) {
-        for (int c = 0; c < 3; ++c) {
-          p[c] += static_cast<double>(x[c * n + k]);
-          vel[c] = static_cast<double>(v[c * n + k]);
-        }
-      } else {
-        p[2] = static_cast<double>(x[k]);
-        vel[2] = static_cast<double>(v[k]);
-      }
-      for (int c = 0; c < 3; ++c) mo.linear[c] += mk * vel[c];
-      mo.angular[0] += mk * (p[1] * vel[2] - p[2] * vel[1]);
-      mo.angular[1] += mk * (p[2] * vel[0] - p[0] * vel[2]);
-      mo.angular[2] += mk * (p[0] * vel[1] - p[1] * vel[0]);
-    }
-  return mo;
-}
-
-template <class T>
-void Model<T>::heights(const T* x, double* z) const {
-  const std::size_t n = nodes();
-  const std::size_t off = components() == 3 ? 2 * n : 0;
-  for (std::size_t k = 0; k < n; ++k) z[k] = static_cast<double>(x[off + k]);
-}
-
-template <class T>
-void Model<T>::positions(const T* x, double* p3) const {
-  const std::size_t n = nodes();
-  for (int j = 0; j < params_.ny; ++j)
-    for (int i = 0; i < params_.nx; ++i) {
-      const std::size_t k = static_cast<std::size_t>(node_index(params_, i, j));
-      double* p = p3 + 3 * k;
-      p[0] = i * params_.h;
-      p[1] = j * params_.h;
-      p[2] = 0.0;
-      if (components() == 3) {
-        for (int c = 0; c < 3; ++c) p[c] += static_cast<double>(x[c * n + k]);
-      } else {
-        p[2] = static_cast<double>(x[k]);
-      }
-    }
-}
-
-template <class T>
-void Model<T>::normals(const T* x, double* n3) const {
+void Model<T>::normals(const T* y, double* n3) const {
   const int nx = params_.nx, ny = params_.ny;
   std::vector<double> p(3 * nodes());
-  positions(x, p.data());
+  positions(y, p.data());
   const double Lx = nx * params_.h, Ly = ny * params_.h;
   auto at = [&](int i, int j, int c) { return p[3 * static_cast<std::size_t>(j * nx + i) + c]; };
   for (int j = 0; j < ny; ++j)
@@ -279,7 +53,31 @@ void Model<T>::normals(const T* x, double* n3) const {
     }
 }
 
+template <>
+std::unique_ptr<Model<double>> make_model<double>(const Scene& scene) {
+  return require_model(scene).make_double(scene);
+}
+
+template <>
+std::unique_ptr<Model<float>> make_model<float>(const Scene& scene) {
+  const ModelInfo& info = require_model(scene);
+  if (!info.make_float) throw SceneError("model.precision", "model '" + info.name + "' runs in double precision only");
+  return info.make_float(scene);
+}
+
+template <class T>
+std::unique_ptr<SecondOrderModel<T>> make_second_order_model(const Scene& scene) {
+  auto m = make_model<T>(scene);
+  auto* so = const_cast<SecondOrderModel<T>*>(m->second_order());
+  if (!so)
+    throw SceneError("model.kind", "model '" + m->name() + "' is first-order; this needs a second-order (x, v) model");
+  m.release();  // owned by the returned pointer (the same object)
+  return std::unique_ptr<SecondOrderModel<T>>(so);
+}
+
 template class Model<float>;
 template class Model<double>;
+template std::unique_ptr<SecondOrderModel<float>> make_second_order_model<float>(const Scene&);
+template std::unique_ptr<SecondOrderModel<double>> make_second_order_model<double>(const Scene&);
 
 }  // namespace wavetank

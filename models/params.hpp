@@ -18,18 +18,20 @@ enum class EdgeKind { fixed, vertical, periodic, half_cell };
 enum class Side { west = 0, east = 1, south = 2, north = 3 };  // i=0, i=nx-1, j=0, j=ny-1
 
 struct ModelParams {
-  int nx = 50;
-  int ny = 50;
-  double h = 1.0;
-  double m = 4.0;
-  double c = 7.0;
-  double gamma = 0.05;
-  double s = 1.0;
-  bool diagonals = true;
+  // Neutral zeros: the defaults (the paper's Table 1) are declared once, in
+  // the scene key table; a ModelParams meant to run comes from a scene.
+  int nx = 0;
+  int ny = 0;
+  double h = 0;
+  double m = 0;
+  double c = 0;
+  double gamma = 0;
+  double s = 0;
+  bool diagonals = false;
   std::array<EdgeKind, 4> edges{EdgeKind::fixed, EdgeKind::fixed, EdgeKind::fixed, EdgeKind::fixed};
   InvSqrtKind inv_sqrt = InvSqrtKind::exact;
-  int newton_iterations = 1;
-  // false: stretch l - L formed without cancellation (physics.md s.5);
+  int newton_iterations = 0;
+  // false: stretch l - L formed without cancellation (docs/theory.md);
   // true: the paper's rewrite f = c (1 - L/l)(x_j - x_i), cancellation and all.
   bool paper_stretch = false;
 

@@ -1,6 +1,8 @@
 // A scene: everything a run needs besides the integrator's code. Read from
-// TOML (io/scene_io.cpp, keys documented in experiments/scenes/README.md),
-// defaults from the paper's Table 1 and its Fig. 4 setting.
+// TOML by io/scene_io.cpp. Every key's default, range and doc is declared
+// once, in the key table (io/scene_keys.cpp, and each model's registry row);
+// the members here are value-initialised to neutral zeros only, so a Scene
+// meant to run comes from load_scene / parse_scene / default_scene.
 #pragma once
 #include <array>
 #include <stdexcept>
@@ -31,8 +33,8 @@ enum class ObjectShape { sphere, box };
 // covers are pushed onto its lower surface while in contact.
 struct ObjectSpec {
   ObjectShape shape = ObjectShape::sphere;
-  double radius = 1;                      // sphere
-  std::array<double, 3> half_size{1, 1, 1};  // box
+  double radius = 0;                         // sphere
+  std::array<double, 3> half_size{0, 0, 0};  // box
   std::vector<std::array<double, 4>> path;   // (t, x, y, z) keyframes, t increasing
 };
 
@@ -45,32 +47,32 @@ struct DisturbanceSpec {
   DisturbanceKind kind = DisturbanceKind::velocity;
   double t = 0;
   std::array<double, 2> center{0, 0};
-  double radius = 2;
-  double amplitude = 1;
-  std::array<double, 3> direction{0, 0, 1};
+  double radius = 0;
+  double amplitude = 0;
+  std::array<double, 3> direction{0, 0, 0};
   double duration = 0;  // force only
-  double cutoff = 3;    // table extends to cutoff * radius
+  double cutoff = 0;    // table extends to cutoff * radius
 };
 
 struct TimeSpec {
-  double dt = 0.4;
-  double t_end = 40.0;
-  std::string integrator = "symplectic_euler";
-  double rtol = 1e-6;
-  double atol = 1e-9;
-  long max_steps = 10'000'000;
-  double energy_bound = 0;  // 0 = none; else unstable when E_total > bound
+  double dt = 0;
+  double t_end = 0;
+  std::string integrator;
+  double rtol = 0;
+  double atol = 0;
+  long max_steps = 0;
+  double energy_bound = 0;   // 0 = none; else unstable when E_total > bound
+  double constraint_dt = 0;  // moving constraints (objects) are imposed every constraint_dt
 };
 
 struct RecordSpec {
   double series_dt = 0;                  // 0 = every dt
   std::vector<double> snapshots;         // times
   std::vector<std::array<double, 2>> probes;
-  bool positions = true;                 // also write full 3-D positions
+  bool positions = false;                // also write full 3-D positions
   bool normals = false;                  // write vertex normals (paper Fig. 7)
 };
 
-enum class ModelKind { spring_mass, height };
 enum class Precision { float32, float64 };
 
 // A scene that cannot run: names the offending key and what it allows.
@@ -89,7 +91,7 @@ struct Scene {
   std::string description;
   std::string source;  // file it was read from
   ModelParams params;
-  ModelKind model = ModelKind::spring_mass;
+  std::string model;  // a name from the model registry (models/registry.hpp)
   Precision precision = Precision::float64;
   std::vector<ConstraintSpec> constraints;
   std::vector<ObjectSpec> objects;

@@ -12,7 +12,7 @@
 
 #include "models/grid.hpp"
 #include "models/kernels/fast_forces.hpp"
-#include "models/model.hpp"
+#include "models/spring_mass.hpp"
 
 namespace wavetank {
 
@@ -68,7 +68,7 @@ inline double bond_energy(const ModelParams& p, const Spring& sp, double dx, dou
 
 // ---------------------------------------------------------------- full model
 template <class T>
-SpringMassModel<T>::SpringMassModel(const Scene& scene) : Model<T>(scene) {}
+SpringMassModel<T>::SpringMassModel(const Scene& scene) : SecondOrderModel<T>(scene) {}
 
 template <class T>
 void SpringMassModel<T>::spring_forces(const T* x, T* f) const {
@@ -140,12 +140,19 @@ double SpringMassModel<T>::potential_energy(const T* x) const {
 }
 
 // -------------------------------------------------------------- height model
+namespace {
+// The height model is exact only when no node moves in the plane.
+void require_all_in_plane_held(const Constraints& cons) {
+  if (!cons.all_in_plane_held())
+    throw SceneError("model.kind", "'height' needs every node vertical-only or fixed (add [[constraint]] kind = "
+                                   "\"vertical\", shape = \"all\"); " +
+                                       std::to_string(cons.free_count()) + " nodes are free");
+}
+}  // namespace
+
 template <class T>
-HeightModel<T>::HeightModel(const Scene& scene) : Model<T>(scene) {
-  if (!this->constraints_.all_in_plane_held())
-    throw SceneError("model.kind", "'height' needs every node vertical-only or fixed (e.g. a [[constraint]] "
-                                   "kind = \"vertical\", shape = \"all\"); " +
-                                       std::to_string(this->constraints_.free_count()) + " nodes are free");
+HeightModel<T>::HeightModel(const Scene& scene) : SecondOrderModel<T>(scene) {
+  require_all_in_plane_held(this->constraints_);
 }
 
 template <class T>
@@ -199,17 +206,68 @@ double HeightModel<T>::potential_energy(const T* x) const {
   return e;
 }
 
-template <class T>
-std::unique_ptr<Model<T>> make_model(const Scene& scene) {
-  if (scene.model == ModelKind::height) return std::make_unique<HeightModel<T>>(scene);
-  return std::make_unique<SpringMassModel<T>>(scene);
-}
-
 template class SpringMassModel<float>;
 template class SpringMassModel<double>;
 template class HeightModel<float>;
 template class HeightModel<double>;
-template std::unique_ptr<Model<float>> make_model<float>(const Scene&);
-template std::unique_ptr<Model<double>> make_model<double>(const Scene&);
+
+// ------------------------------------------------------------ registry rows
+namespace {
+
+// The [model] keys of the spring-mass family (the paper's Table 1 defaults).
+std::vector<Key<Scene>> spring_mass_keys() {
+  using S = Scene;
+  return {
+      number_key<S>("m", [](S& s) -> double& { return s.params.m; }, 4.0, positive(),
+                    "node mass m (paper Table 1)"),
+      number_key<S>("c", [](S& s) -> double& { return s.params.c; }, 7.0, non_negative(),
+                    "spring stiffness c (paper Table 1)"),
+      number_key<S>("gamma", [](S& s) -> double& { return s.params.gamma; }, 0.05, non_negative(),
+                    "damping gamma of the medium (paper Table 1)"),
+      number_key<S>("s", [](S& s) -> double& { return s.params.s; }, 1.0, positive(),
+                    "rest-length scale: rest length = s x grid geometry (1 = the paper; < 1 pre-tension)"),
+      choice_key<S, InvSqrtKind>("inv_sqrt", [](S& s) -> InvSqrtKind& { return s.params.inv_sqrt; },
+                                 {{"exact", InvSqrtKind::exact}, {"fast", InvSqrtKind::fast}}, "exact",
+                                 "1/l: exact, or the paper's fast inverse square root (bit-trick seed + Newton)"),
+      integer_key<S>("newton_iterations", [](S& s) -> int& { return s.params.newton_iterations; }, 1, closed(0, 4),
+                     "Newton steps of the fast 1/l"),
+      choice_key<S, bool>("stretch", [](S& s) -> bool& { return s.params.paper_stretch; },
+                          {{"stable", false}, {"paper", true}}, "stable",
+                          "stretch form: stable (no cancellation) or the paper's c (1 - L/l)"),
+  };
+}
+
+ModelFeatures spring_mass_features() {
+  ModelFeatures f;
+  f.edges = {EdgeKind::fixed, EdgeKind::vertical, EdgeKind::periodic, EdgeKind::half_cell};
+  f.disturbances = {DisturbanceKind::velocity, DisturbanceKind::position, DisturbanceKind::force};
+  return f;
+}
+
+}  // namespace
+
+ModelInfo spring_mass_model_info() {
+  ModelInfo m;
+  m.name = "spring_mass";
+  m.summary = "the paper's grid: point masses, Hooke springs on cell sides and diagonals, 3-D motion";
+  m.features = spring_mass_features();
+  m.keys = spring_mass_keys();
+  m.make_double = [](const Scene& s) { return std::unique_ptr<Model<double>>(new SpringMassModel<double>(s)); };
+  m.make_float = [](const Scene& s) { return std::unique_ptr<Model<float>>(new SpringMassModel<float>(s)); };
+  return m;
+}
+
+ModelInfo height_model_info() {
+  ModelInfo m;
+  m.name = "height";
+  m.summary = "the spring-mass grid with every node vertical-only or fixed: heights only, equal to the full model";
+  m.features = spring_mass_features();
+  m.features.in_plane_disturbances = false;
+  m.keys = spring_mass_keys();
+  m.check = [](const Scene& s) { require_all_in_plane_held(Constraints(s.params, s)); };
+  m.make_double = [](const Scene& s) { return std::unique_ptr<Model<double>>(new HeightModel<double>(s)); };
+  m.make_float = [](const Scene& s) { return std::unique_ptr<Model<float>>(new HeightModel<float>(s)); };
+  return m;
+}
 
 }  // namespace wavetank

@@ -7,7 +7,6 @@
 #include "models/forcing.hpp"
 #include "models/grid.hpp"
 #include "reference/mode_propagator.hpp"
-#include "reference/timeline.hpp"
 
 namespace wavetank {
 
@@ -83,7 +82,7 @@ void check_linear_scene(const Scene& sc, ReferenceKind kind) {
     if (d.kind == DisturbanceKind::force)
       throw SceneError(key + ".kind", "force disturbances are not represented by the references (only velocity and "
                                       "position impulses)");
-    if ((d.direction[0] != 0 || d.direction[1] != 0) && sc.model == ModelKind::spring_mass && cons.free_count() > 0)
+    if ((d.direction[0] != 0 || d.direction[1] != 0) && sc.model == "spring_mass" && cons.free_count() > 0)
       throw SceneError(key + ".direction", "in-plane components drive in-plane motion, which the vertical "
                                            "references do not represent");
   }
@@ -234,10 +233,15 @@ void LinearReference::set_initial_state(const double* x0, const double* v0) {
   t_cur_ = -1;
 }
 
+LinearReference::~LinearReference() = default;
+
 void LinearReference::advance_scheme(double t) {
   const std::size_t M = lambda_.size();
   const double tol = 1e-9 * std::max(1.0, scene_.time.t_end);
-  if (t_cur_ < 0 || t < t_cur_ - tol) {  // (re)start at t = 0
+  if (!clock_ || t_cur_ < 0 || t < t_cur_ - tol) {  // (re)start at t = 0 on the driver's clock
+    clock_ = std::make_unique<StepClock>(scene_, Forcing(scene_.params, scene_), false, scene_.time.dt);
+    clock_->start();
+    have_seg_ = false;
     t_cur_ = 0;
     next_group_ = 0;
     cq_.assign(M, 0.0);
@@ -252,28 +256,29 @@ void LinearReference::advance_scheme(double t) {
       ++next_group_;
     }
   };
-  apply_groups();
-  std::vector<double> stops;
-  for (const auto& e : driver_timeline(scene_))
-    if (e.t > t_cur_ + tol && e.t < t - tol) stops.push_back(e.t);
-  if (t > t_cur_ + tol) stops.push_back(t);
-  const double dt = scene_.time.dt;
-  for (double s : stops) {
-    const auto hs = fixed_step_schedule(t_cur_, s, dt);
-    // runs of equal steps -> one matrix power per mode and run
-    for (std::size_t a = 0; a < hs.size();) {
-      std::size_t b = a;
-      while (b < hs.size() && hs[b] == hs[a]) ++b;
-      const long count = static_cast<long>(b - a);
-      for (std::size_t j = 0; j < M; ++j) {
-        const ModeMap m = power(scheme_step_map(lambda_[j], g_, hs[a]), count);
-        const auto q = cq_[j], v = cv_[j];
-        cq_[j] = m.qq * q + m.qv * v;
-        cv_[j] = m.vq * q + m.vv * v;
-      }
-      a = b;
+  auto run = [&](double h, long count) {  // count steps of size h: one matrix power per mode
+    if (count <= 0) return;
+    for (std::size_t j = 0; j < M; ++j) {
+      const ModeMap m = power(scheme_step_map(lambda_[j], g_, h), count);
+      const auto q = cq_[j], v = cv_[j];
+      cq_[j] = m.qq * q + m.qv * v;
+      cv_[j] = m.vq * q + m.vv * v;
     }
-    t_cur_ = s;
+  };
+  apply_groups();
+  const double dt = scene_.time.dt;
+  for (;;) {
+    if (!have_seg_ && !(have_seg_ = clock_->next(seg_))) break;
+    if (seg_.t1 > t + tol) break;
+    // the segment's steps: `full` of dt and a last one, merged into one run when it is dt too
+    if (seg_.h_last == dt) {
+      run(dt, seg_.full + 1);
+    } else {
+      run(dt, seg_.full);
+      run(seg_.h_last, 1);
+    }
+    t_cur_ = seg_.t1;
+    have_seg_ = false;
     apply_groups();
   }
 }

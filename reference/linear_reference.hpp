@@ -3,7 +3,7 @@
 //   lattice   exact solution of the linearised pre-tensioned lattice
 //             (s < 1), per mode c'' + g c' + lambda c = 0 in closed form;
 //   scheme    the exact per-mode solution of the paper's symplectic Euler on
-//             that lattice, taking the driver's very steps (timeline.hpp);
+//             that lattice, taking the driver's very steps (run/schedule.hpp);
 //   membrane  the continuum linear wave equation u_tt + g u_t = c0^2 lap u,
 //             omega = c0 |k| with the continuum wavenumbers of the same
 //             transform (c0 = h sqrt(3 c (1-s)/m) with diagonals);
@@ -24,6 +24,7 @@
 #include "models/scene.hpp"
 #include "reference/dispersion.hpp"
 #include "reference/modal_basis.hpp"
+#include "run/schedule.hpp"
 
 namespace wavetank {
 
@@ -55,6 +56,7 @@ class LinearReference {
  public:
   // force_eigen: use the eigen route even where a transform applies (tests).
   LinearReference(const Scene& scene, ReferenceKind kind, const WaterMapping& water = {}, bool force_eigen = false);
+  ~LinearReference();
   // Replaces the scene's disturbances by this state (all nodes) at t = 0.
   void set_initial_state(const double* x0, const double* v0);
   // heights z and vertical velocities vz (per scene time unit) on all nodes
@@ -83,7 +85,10 @@ class LinearReference {
   double g_ = 0;
   std::vector<Group> groups_;
   nlohmann::json info_;
-  // scheme cursor
+  // scheme cursor: the driver's clock and the segment it has not applied yet
+  std::unique_ptr<StepClock> clock_;
+  Segment seg_;
+  bool have_seg_ = false;
   double t_cur_ = -1;
   std::size_t next_group_ = 0;
   std::vector<std::complex<double>> cq_, cv_;

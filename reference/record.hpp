@@ -1,9 +1,10 @@
-// Feeds a reference through the result seam exactly like run_scene feeds a
-// simulation: the same timeline (series rows every series_dt or dt, t_end,
-// snapshots at record.snapshots), the same columns. Energies, momenta and
-// positions are the scene model's (models/model.hpp) evaluated on the
-// reference state (heights z, vertical velocities vz; in-plane displacement 0),
-// so the two kinds of result compare column by column.
+// Feeds a reference through the result seam exactly like the driver feeds a
+// simulation: the same clock (run/schedule.hpp: series rows every series_dt
+// or dt, snapshots, t_end, at the step ends a fixed-step run of the scene at
+// time.dt records), the same columns. Energies, momenta and positions are the
+// scene model's evaluated on the reference state (heights z, vertical
+// velocities vz; in-plane displacement 0), so the two kinds of result
+// compare column by column.
 #pragma once
 #include <functional>
 

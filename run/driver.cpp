@@ -1,8 +1,8 @@
 #include "run/driver.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 namespace wavetank {
@@ -27,41 +27,10 @@ IntegratorConfig integrator_config(const Scene& scene) {
 
 namespace {
 
-enum Ev : unsigned { kSeries = 1, kSnap = 2, kImpulse = 4, kSync = 8, kEnd = 16 };
-
-struct Event {
-  double t;
-  unsigned what;
-};
-
-// Sorted, merged timeline; times closer than tol are one event.
-std::vector<Event> timeline(const Scene& sc, const Forcing& forcing, bool sync_every_dt) {
-  std::vector<Event> ev;
-  const double T = sc.time.t_end, dt = sc.time.dt;
-  const double sdt = sc.record.series_dt > 0 ? sc.record.series_dt : dt;
-  const long ns = static_cast<long>(std::floor(T / sdt + 1e-9));
-  for (long k = 0; k <= ns; ++k) ev.push_back({k * sdt, kSeries});
-  for (double t : sc.record.snapshots) ev.push_back({t, kSnap});
-  for (const auto& it : forcing.impulses) ev.push_back({it.spec.t, kImpulse});
-  for (const auto& it : forcing.forces) {  // force windows start and end on event times
-    ev.push_back({it.spec.t, kSync});
-    ev.push_back({std::min(T, it.spec.t + it.spec.duration), kSync});
-  }
-  if (sync_every_dt) {
-    const long nd = static_cast<long>(std::floor(T / dt + 1e-9));
-    for (long k = 0; k <= nd; ++k) ev.push_back({k * dt, kSync});
-  }
-  ev.push_back({T, kEnd});
-  std::sort(ev.begin(), ev.end(), [](const Event& a, const Event& b) { return a.t < b.t; });
-  std::vector<Event> merged;
-  const double tol = 1e-9 * std::max(1.0, T);
-  for (const auto& e : ev) {
-    if (e.t > T + tol) continue;
-    if (!merged.empty() && std::abs(merged.back().t - e.t) <= tol) merged.back().what |= e.what;
-    else merged.push_back(e);
-  }
-  return merged;
-}
+// The automatic bound: the energy of MOTION (total minus the rest state's,
+// which is the stored pre-tension energy when s < 1) may not exceed this
+// many times its value right after the disturbances.
+constexpr double kGrowth = 100.0;
 
 template <class T>
 bool all_finite(const T* y, std::size_t n) {
@@ -73,137 +42,232 @@ bool all_finite(const T* y, std::size_t n) {
 }  // namespace
 
 template <class T>
-RunReport run_scene(const Scene& scene, const Model<T>& model, Integrator<T>& integ, const IntegratorConfig& cfg,
-                    ResultSink* sink, AlignedVector<T>* final_state) {
+Driver<T>::Driver(const Scene& scene, const Model<T>& model, Integrator<T>& integ, Observer<T>* obs)
+    : Driver(scene, model, integ, integrator_config(scene), obs) {}
+
+template <class T>
+Driver<T>::Driver(const Scene& scene, const Model<T>& model, Integrator<T>& integ, const IntegratorConfig& cfg,
+                  Observer<T>* obs)
+    : scene_(scene), model_(model), integ_(integ), obs_(obs), cfg_(cfg), y_(model.state_size(), T(0)) {
+  tol_ = 1e-9 * std::max(1.0, scene.time.t_end);
+  applied_.assign(model.forcing().impulses.size(), false);
+  auto_bound_ = model.forcing().forces.empty();
+  {
+    const AlignedVector<T> zero(model.state_size(), T(0));
+    e_rest_ = model.energy(zero.data()).potential;
+  }
+  if (integ.adaptive()) {
+    sched_ = std::make_unique<Schedule>(scene, model.forcing(), model.has_objects());
+    rep_.recording = "the method stops at every output time";
+  } else {
+    clock_ = std::make_unique<StepClock>(scene, model.forcing(), model.has_objects(), cfg.dt);
+    rep_.recording = "at step ends: an output time between two steps is recorded at the end of the step that passes it";
+  }
+}
+
+template <class T>
+void Driver<T>::fail(RunStatus st, const std::string& msg, double t) {
+  rep_.status = st;
+  rep_.message = msg;
+  rep_.t_stop = t;
+  finished_ = true;
+}
+
+template <class T>
+bool Driver<T>::check_outcome(const Outcome& o) {
+  if (o.ok()) return true;
+  std::ostringstream m;
+  if (o.status == OutcomeStatus::non_finite) {
+    m << "unstable at step " << integ_.stats().steps << ", t = " << integ_.time() << " (" << o.message << ")";
+    fail(RunStatus::unstable, m.str(), integ_.time());
+  } else {
+    m << "integrator failed at step " << integ_.stats().steps << ", t = " << integ_.time() << ": "
+      << to_string(o.status) << ": " << o.message;
+    fail(RunStatus::failed, m.str(), integ_.time());
+  }
+  return false;
+}
+
+template <class T>
+void Driver<T>::start() {
+  t_start_ = std::chrono::steady_clock::now();
+  started_ = true;
+  model_.project(0.0, y_.data());
+  integ_.init(model_, y_.data(), 0.0, cfg_);
+  Event e0;
+  if (clock_) {
+    e0 = clock_->start();
+  } else if (sched_->next(e0) && e0.t > tol_) {
+    pending_ev_ = e0;
+    have_pending_ = true;
+    e0 = Event{};
+  }
+  if (e0.what) process_event(e0.t, e0.what, e0.t);
+}
+
+template <class T>
+bool Driver<T>::process_event(double t, unsigned what, double requested) {
+  t_ = t;
+  const std::size_t n = y_.size();
+  T* y = y_.data();
+  bool changed = false;
+  if (what & kImpulse) {
+    for (std::size_t q = 0; q < applied_.size(); ++q) {
+      if (applied_[q] || std::abs(model_.forcing().impulses[q].spec.t - t) > tol_) continue;
+      model_.apply_impulse(q, y);
+      applied_[q] = true;
+      changed = true;
+    }
+  }
+  // the state changed, a moving constraint is due, or the forcing switched:
+  // constraints re-imposed, the method restarted (multistep history and
+  // cached derivatives are stale)
+  if (changed || (what & kForceSwitch) || (model_.has_objects() && (what & kConstraint))) {
+    model_.project(t, y);
+    integ_.reset(t);
+  }
+  const long step = integ_.stats().steps;
+  if (!all_finite(y, n)) {
+    std::ostringstream m;
+    m << "unstable at step " << step << ", t = " << t << " (non-finite state)";
+    fail(RunStatus::unstable, m.str(), t);
+    return false;
+  }
+  const Energy en = model_.energy(y);
+  if (changed) e_ref_ = std::max(e_ref_, en.total() - e_rest_);
+  if (scene_.time.energy_bound > 0 && en.total() > scene_.time.energy_bound) {
+    std::ostringstream m;
+    m << "unstable at step " << step << ", t = " << t << " (energy " << en.total() << " > bound "
+      << scene_.time.energy_bound << ")";
+    fail(RunStatus::unstable, m.str(), t);
+    return false;
+  }
+  if (auto_bound_ && e_ref_ > 0 && en.total() - e_rest_ > kGrowth * e_ref_) {
+    std::ostringstream m;
+    m << "unstable at step " << step << ", t = " << t << " (energy " << en.total() << " > " << kGrowth
+      << " x the motion energy " << e_ref_ << " after the disturbances, above the rest energy " << e_rest_ << ")";
+    fail(RunStatus::unstable, m.str(), t);
+    return false;
+  }
+  rep_.t_stop = t;
+  if (obs_ && (what & (kRecordEvents | kEnd))) {
+    const Sample<T> s{t, requested, step, what, model_, y, en};
+    if (!obs_->observe(s)) {
+      rep_.stopped_early = true;
+      finished_ = true;
+      return false;
+    }
+  }
+  if (what & kEnd) finished_ = true;
+  return true;
+}
+
+template <class T>
+bool Driver<T>::fixed_segment(const Segment& s) {
   using clock = std::chrono::steady_clock;
-  const auto t_start = clock::now();
-  RunReport rep;
-  const std::size_t nd = model.ndof(), n = model.nodes();
-  AlignedVector<T> y(2 * nd, T(0));
-  T* x = y.data();
-  T* v = y.data() + nd;
-  model.project(0.0, x, v);
-  integ.init(model, y.data(), 0.0, cfg);
-
-  // Objects move and forces switch on the dt grid; adaptive methods must stop
-  // there so that the object constraint is re-imposed at least every dt.
-  const bool sync = model.has_objects();
-  const auto events = timeline(scene, model.forcing(), sync);
-  const auto probes = probe_nodes(model.params(), scene.record.probes);
-  std::vector<double> heights(n), pos, nrm;
-  if (scene.record.positions) pos.resize(3 * n);
-  if (scene.record.normals) nrm.resize(3 * n);
-  // Automatic bound: the energy of MOTION (total minus the rest state's, which
-  // is the stored pre-tension energy when s < 1) may not exceed growth x its
-  // value right after the disturbances.
-  const double growth = 100.0;
-  double e_ref = 0;
-  const double e_rest = [&] {
-    AlignedVector<T> zero(nd, T(0));
-    return model.potential_energy(zero.data());
-  }();
-  const bool auto_bound = model.forcing().forces.empty();
-  std::vector<bool> applied(model.forcing().impulses.size(), false);
-  double step_s = 0;
-
-  auto fail = [&](RunStatus st, const std::string& msg, double t) {
-    rep.status = st;
-    rep.message = msg;
-    rep.t_stop = t;
+  auto timed = [&](double t, double h, long k) {
+    const auto a = clock::now();
+    const Outcome o = integ_.steps(t, h, k);
+    step_s_ += std::chrono::duration<double>(clock::now() - a).count();
+    return o;
   };
+  const long left = cfg_.max_steps - integ_.stats().steps;
+  if (s.full + 1 > left) {  // the step limit falls inside this segment
+    if (left > 0 && !check_outcome(timed(s.t0, cfg_.dt, left))) return false;
+    const std::string msg = "step limit of " + std::to_string(cfg_.max_steps) + " reached at t = " +
+                            std::to_string(integ_.time());
+    return check_outcome({OutcomeStatus::step_limit, msg});
+  }
+  double t = s.t0;
+  if (s.full > 0) {
+    if (!check_outcome(timed(t, cfg_.dt, s.full))) return false;
+    t = integ_.time();
+  }
+  if (!check_outcome(timed(t, s.h_last, 1))) return false;
+  if (s.off_grid) ++rep_.off_grid_records;
+  return process_event(s.t1, s.due.what, s.requested);
+}
 
-  for (const auto& e : events) {
-    if (e.t > integ.time()) {
-      const auto a = clock::now();
-      const Outcome o = integ.advance_to(e.t);
-      step_s += std::chrono::duration<double>(clock::now() - a).count();
-      if (!o.ok()) {
-        std::ostringstream m;
-        if (o.status == OutcomeStatus::non_finite) {
-          m << "unstable at step " << integ.stats().steps << ", t = " << integ.time() << " (" << o.message << ")";
-          fail(RunStatus::unstable, m.str(), integ.time());
-        } else {
-          m << "integrator failed at step " << integ.stats().steps << ", t = " << integ.time() << ": "
-            << to_string(o.status) << ": " << o.message;
-          fail(RunStatus::failed, m.str(), integ.time());
-        }
+template <class T>
+bool Driver<T>::adaptive_event(const Event& e) {
+  if (e.t > integ_.time()) {
+    const auto a = std::chrono::steady_clock::now();
+    const Outcome o = integ_.advance_to(e.t);
+    step_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
+    if (!check_outcome(o)) return false;
+  }
+  return process_event(e.t, e.what, e.t);
+}
+
+template <class T>
+bool Driver<T>::advance_until(double t) {
+  if (!started_) start();
+  while (!finished_) {
+    if (!have_pending_) {
+      const bool more = clock_ ? clock_->next(pending_seg_) : sched_->next(pending_ev_);
+      if (!more) {
+        finished_ = true;
         break;
       }
+      have_pending_ = true;
     }
-    const double t = e.t;
-    bool changed = false;
-    if (e.what & kImpulse) {
-      for (std::size_t q = 0; q < applied.size(); ++q) {
-        if (applied[q]) continue;
-        if (std::abs(model.forcing().impulses[q].spec.t - t) <= 1e-9 * std::max(1.0, scene.time.t_end)) {
-          model.apply_impulse(q, x, v);
-          applied[q] = true;
-          changed = true;
-        }
-      }
-    }
-    if (changed || (sync && (e.what & kSync))) {
-      model.project(t, x, v);
-      integ.reset();
-    }
-    if (!all_finite(y.data(), y.size())) {
-      std::ostringstream m;
-      m << "unstable at step " << integ.stats().steps << ", t = " << t << " (non-finite state)";
-      fail(RunStatus::unstable, m.str(), t);
-      break;
-    }
-    const Energy en = model.energy(x, v);
-    if (changed) e_ref = std::max(e_ref, en.total() - e_rest);
-    if (scene.time.energy_bound > 0 && en.total() > scene.time.energy_bound) {
-      std::ostringstream m;
-      m << "unstable at step " << integ.stats().steps << ", t = " << t << " (energy " << en.total()
-        << " > bound " << scene.time.energy_bound << ")";
-      fail(RunStatus::unstable, m.str(), t);
-      break;
-    }
-    if (auto_bound && e_ref > 0 && en.total() - e_rest > growth * e_ref) {
-      std::ostringstream m;
-      m << "unstable at step " << integ.stats().steps << ", t = " << t << " (energy " << en.total() << " > "
-        << growth << " x the motion energy " << e_ref << " after the disturbances, above the rest energy " << e_rest
-        << ")";
-      fail(RunStatus::unstable, m.str(), t);
-      break;
-    }
-    if (sink && (e.what & (kSeries | kSnap | kEnd))) {
-      model.heights(x, heights.data());
-      if (e.what & (kSeries | kEnd)) {
-        SeriesRow row;
-        row.t = t;
-        row.step = integ.stats().steps;
-        row.energy = en;
-        row.momentum = model.momentum(x, v);
-        const auto [mn, mx] = std::minmax_element(heights.begin(), heights.end());
-        row.min_height = *mn;
-        row.max_height = *mx;
-        for (int k : probes) row.probes.push_back(heights[k]);
-        sink->series(row);
-      }
-      if (e.what & kSnap) {
-        if (!pos.empty()) model.positions(x, pos.data());
-        if (!nrm.empty()) model.normals(x, nrm.data());
-        sink->snapshot(t, integ.stats().steps, heights.data(), pos.empty() ? nullptr : pos.data(),
-                       nrm.empty() ? nullptr : nrm.data());
-      }
-    }
-    rep.t_stop = t;
+    const double te = clock_ ? pending_seg_.t1 : pending_ev_.t;
+    if (te > t + tol_) break;
+    have_pending_ = false;
+    if (clock_) fixed_segment(pending_seg_);
+    else adaptive_event(pending_ev_);
   }
-  rep.steps = integ.stats().steps;
-  rep.stats = integ.stats();
-  rep.wall_step_s = step_s;
-  rep.energy_reference = e_ref;
-  rep.wall_total_s = std::chrono::duration<double>(clock::now() - t_start).count();
-  if (final_state) *final_state = std::move(y);
+  return !finished_;
+}
+
+template <class T>
+const RunReport& Driver<T>::run() {
+  advance_until(std::numeric_limits<double>::infinity());
+  return report();
+}
+
+template <class T>
+void Driver<T>::state_changed() {
+  model_.project(t_, y_.data());
+  integ_.reset(t_);
+}
+
+template <class T>
+const RunReport& Driver<T>::report() {
+  rep_.steps = integ_.stats().steps;
+  rep_.stats = integ_.stats();
+  rep_.wall_step_s = step_s_;
+  rep_.energy_reference = e_ref_;
+  rep_.wall_total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start_).count();
+  return rep_;
+}
+
+template <class T>
+RunReport run_observed(const Scene& scene, const Model<T>& model, Integrator<T>& integ, const IntegratorConfig& cfg,
+                       Observer<T>* observer, AlignedVector<T>* final_state) {
+  Driver<T> d(scene, model, integ, cfg, observer);
+  const RunReport rep = d.run();
+  if (final_state) *final_state = std::move(d.state_vector());
   return rep;
 }
 
+template <class T>
+RunReport run_scene(const Scene& scene, const Model<T>& model, Integrator<T>& integ, const IntegratorConfig& cfg,
+                    ResultSink* sink, AlignedVector<T>* final_state) {
+  std::optional<ResultRecorder<T>> rec;
+  if (sink) rec.emplace(scene, model, *sink);
+  return run_observed<T>(scene, model, integ, cfg, rec ? &*rec : nullptr, final_state);
+}
+
+template class Driver<float>;
+template class Driver<double>;
 template RunReport run_scene<float>(const Scene&, const Model<float>&, Integrator<float>&, const IntegratorConfig&,
                                     ResultSink*, AlignedVector<float>*);
 template RunReport run_scene<double>(const Scene&, const Model<double>&, Integrator<double>&,
                                      const IntegratorConfig&, ResultSink*, AlignedVector<double>*);
+template RunReport run_observed<float>(const Scene&, const Model<float>&, Integrator<float>&, const IntegratorConfig&,
+                                       Observer<float>*, AlignedVector<float>*);
+template RunReport run_observed<double>(const Scene&, const Model<double>&, Integrator<double>&,
+                                        const IntegratorConfig&, Observer<double>*, AlignedVector<double>*);
 
 }  // namespace wavetank

@@ -66,7 +66,7 @@ struct HeldRows {
   std::vector<unsigned char> kind;  // 1 vertical-only, 2 fixed
   HeldRows() = default;
   template <class T>
-  explicit HeldRows(const Model<T>& m) : nx(m.params().nx) {
+  explicit HeldRows(const SecondOrderModel<T>& m) : nx(m.params().nx) {
     for (int j = 0; j < m.params().ny; ++j) {
       for (int i = 0; i < nx; ++i) {
         const NodeKind kd = m.constraints().kind(j * nx + i);
@@ -101,7 +101,7 @@ struct FusedImpl final : FusedSymplecticEuler<T>::Impl {
   std::vector<FlatWork<T, NC>> fworks;
   static constexpr bool kFlush = INV == -1;  // the approximate arithmetic flushes subnormals (FlushSubnormals)
 
-  explicit FusedImpl(const Model<T>& m) : sw{Geom(m.params()), Bonds<T>(m.params())} {
+  explicit FusedImpl(const SecondOrderModel<T>& m) : sw{Geom(m.params()), Bonds<T>(m.params())} {
     const ModelParams& p = m.params();
     n = static_cast<std::size_t>(p.nodes());
     fl = FlatSweep<T, NC, INV, PAPER>{sw.g, sw.b, n};
@@ -229,7 +229,7 @@ struct ApproxFlatImpl final : FusedSymplecticEuler<float>::Impl {
   bool top_row_fixed = true;                    // every node of row ny-1 fixed
   static constexpr int kBlockNodes = 4096;  // whole rows; larger blocks measured faster (fewer tails and rolls)
 
-  explicit ApproxFlatImpl(const Model<float>& m) {
+  explicit ApproxFlatImpl(const SecondOrderModel<float>& m) {
     const ModelParams& p = m.params();
     const Bonds<float> b(p);
     nx = p.nx, ny = p.ny;
@@ -328,7 +328,7 @@ struct ApproxFlatImpl final : FusedSymplecticEuler<float>::Impl {
 #endif
 
 template <class T, int NC>
-std::unique_ptr<typename FusedSymplecticEuler<T>::Impl> make_impl(const Model<T>& m, Arithmetic arith) {
+std::unique_ptr<typename FusedSymplecticEuler<T>::Impl> make_impl(const SecondOrderModel<T>& m, Arithmetic arith) {
   const ModelParams& p = m.params();
   const int inv = p.inv_sqrt == InvSqrtKind::exact ? 0 : p.newton_iterations;
   using U = std::unique_ptr<typename FusedSymplecticEuler<T>::Impl>;
@@ -371,7 +371,7 @@ template <class T>
 FusedSymplecticEuler<T>& FusedSymplecticEuler<T>::operator=(FusedSymplecticEuler&&) noexcept = default;
 
 template <class T>
-bool FusedSymplecticEuler<T>::supports(const Model<T>& model, std::string* why) {
+bool FusedSymplecticEuler<T>::supports(const SecondOrderModel<T>& model, std::string* why) {
   auto no = [&](const char* w) {
     if (why) *why = w;
     return false;
@@ -383,7 +383,7 @@ bool FusedSymplecticEuler<T>::supports(const Model<T>& model, std::string* why) 
 }
 
 template <class T>
-void FusedSymplecticEuler<T>::init(const Model<T>& model, int threads, Arithmetic arith) {
+void FusedSymplecticEuler<T>::init(const SecondOrderModel<T>& model, int threads, Arithmetic arith) {
   std::string why;
   if (!supports(model, &why)) throw std::invalid_argument("fused symplectic Euler: " + why);
   impl_ = model.components() == 3 ? make_impl<T, 3>(model, arith) : make_impl<T, 1>(model, arith);

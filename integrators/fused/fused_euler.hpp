@@ -17,7 +17,7 @@
 #include <memory>
 #include <string>
 
-#include "models/model.hpp"
+#include "models/second_order_model.hpp"
 
 namespace wavetank::kernels {
 
@@ -41,11 +41,11 @@ class FusedSymplecticEuler {
   FusedSymplecticEuler(FusedSymplecticEuler&&) noexcept;
   FusedSymplecticEuler& operator=(FusedSymplecticEuler&&) noexcept;
 
-  static bool supports(const Model<T>& model, std::string* why = nullptr);
+  static bool supports(const SecondOrderModel<T>& model, std::string* why = nullptr);
   // Binds the model's parameters and constraints (the model may go away
   // afterwards). threads <= 0: OpenMP's maximum for >= 2^16 nodes, else 1.
   // Throws std::invalid_argument when !supports(model).
-  void init(const Model<T>& model, int threads = 0, Arithmetic arith = Arithmetic::exact);
+  void init(const SecondOrderModel<T>& model, int threads = 0, Arithmetic arith = Arithmetic::exact);
   void set_threads(int threads);
   // Benchmark variant: the per-row sweep (sweep.hpp) even where the
   // flat-block pass (flat_block.hpp) applies. Same results.

@@ -1,0 +1,50 @@
+// One explicit table of every model: name -> what it supports, its [model]
+// keys, its factories. `model.kind` in a scene is a name from this table; a
+// scene asking a model for a feature it lacks is refused before any work,
+// naming the key (check_model_features). Adding a model is its file (which
+// returns its ModelInfo) and one line in registry.cpp.
+#pragma once
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "models/keys.hpp"
+#include "models/model.hpp"
+
+namespace wavetank {
+
+// The scene features a model can run. Anything else in a scene is refused.
+struct ModelFeatures {
+  std::vector<EdgeKind> edges;                // boundary kinds it implements
+  bool fixed_constraints = true;              // [[constraint]] kind = "fixed" (islands)
+  bool vertical_constraints = true;           // [[constraint]] kind = "vertical"
+  bool objects = true;                        // [[object]] (rigid bodies on a path)
+  std::vector<DisturbanceKind> disturbances;  // [[disturbance]] kinds
+  bool in_plane_disturbances = true;          // disturbance directions with x, y parts
+  bool float32 = true, float64 = true;        // model.precision
+};
+
+struct ModelInfo {
+  std::string name;
+  std::string summary;
+  bool second_order = true;  // y = [x; v] (SecondOrderModel); false: first-order y' = F(t, y)
+  ModelFeatures features;
+  // The [model] keys it reads besides kind and precision (read in this order).
+  std::vector<Key<Scene>> keys;
+  // Consistency checks of a whole scene beyond the features (throw SceneError).
+  std::function<void(const Scene&)> check;
+  std::function<std::unique_ptr<Model<double>>(const Scene&)> make_double;
+  std::function<std::unique_ptr<Model<float>>(const Scene&)> make_float;  // empty: double only
+};
+
+const std::vector<ModelInfo>& model_registry();
+const ModelInfo* find_model(const std::string& name);  // nullptr when unknown
+std::string model_names();                             // comma-separated
+// The row of scene.model, or SceneError("model.kind", ...).
+const ModelInfo& require_model(const Scene& scene);
+// Refuses (SceneError naming the key) a scene that asks `info` for a feature
+// it lacks; then runs info.check.
+void check_model_features(const Scene& scene, const ModelInfo& info);
+
+}  // namespace wavetank
