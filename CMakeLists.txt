@@ -63,6 +63,7 @@ add_custom_target(wavetank_build_info
   COMMENT "build provenance")
 
 enable_testing()
+add_subdirectory(io)
 add_subdirectory(models)
 add_subdirectory(integrators)
 add_subdirectory(reference)

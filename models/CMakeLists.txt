@@ -13,6 +13,6 @@ add_dependencies(wavetank_models wavetank_build_info)
 set_source_files_properties(${WAVETANK_BUILD_INFO_CPP} PROPERTIES GENERATED TRUE)
 add_library(wavetank::models ALIAS wavetank_models)
 target_link_libraries(wavetank_models
-  PUBLIC wavetank_flags Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
+  PUBLIC wavetank_flags wavetank::io Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
   PRIVATE tomlplusplus::tomlplusplus)
 add_subdirectory(surface)
