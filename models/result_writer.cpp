@@ -19,23 +19,11 @@ std::string num(double v) {
 }
 }  // namespace
 
-ResultWriter::ResultWriter(std::string dir, const ModelParams& p, std::size_t n_probes)
-    : dir_(std::move(dir)), nx_(p.nx), ny_(p.ny), n_probes_(n_probes) {
-  while (dir_.size() > 1 && dir_.back() == '/') dir_.pop_back();
-  partial_ = dir_ + ".partial";
-  std::error_code ec;
-  fs::remove_all(partial_, ec);
-  fs::create_directories(partial_);
+ResultWriter::ResultWriter(io::OutputDir out, const ModelParams& p, std::size_t n_probes)
+    : out_(std::move(out)), nx_(p.nx), ny_(p.ny), n_probes_(n_probes) {
   csv_ = "t,step,kinetic,potential,energy_total,px,py,pz,lx,ly,lz,max_height,min_height";
   for (std::size_t k = 0; k < n_probes_; ++k) csv_ += ",probe" + std::to_string(k) + "_height";
   csv_ += "\n";
-}
-
-ResultWriter::~ResultWriter() {
-  if (!committed_) {
-    std::error_code ec;
-    fs::remove_all(partial_, ec);
-  }
 }
 
 void ResultWriter::series(const SeriesRow& r) {
@@ -78,10 +66,7 @@ void ResultWriter::commit(const nlohmann::json& meta) {
     f << meta.dump(2) << "\n";
     if (!f) throw std::runtime_error("cannot write " + partial_path("meta.json"));
   }
-  std::error_code ec;
-  fs::remove_all(dir_, ec);
-  fs::rename(partial_, dir_);
-  committed_ = true;
+  out_.commit();
 }
 
 ResultData read_result(const std::string& dir) {

@@ -1,12 +1,14 @@
 // The subcommands of `wavetank`. Each returns the process exit status:
-// 0 success, 2 bad input (nothing written), 3 run unstable or failed (result
-// written with its status), 1 other errors.
+// 0 success, 2 bad input or a refused output path (nothing written), 3 run
+// unstable or failed (result written with its status), 1 other errors.
 #pragma once
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "io/output_dir.hpp"
 #include "models/scene.hpp"
 
 namespace wavetank {
@@ -15,9 +17,14 @@ namespace wavetank {
 // error prints "wavetank: scene error: KEY: problem" and returns false.
 bool load_checked(const std::string& path, const std::vector<std::string>& overrides, Scene& out);
 // Runs a command body and maps what it throws to the exit statuses above:
-// SceneError -> "wavetank: scene error: KEY: ..." and 2; any other exception
-// -> "wavetank: error: ..." and 1.
+// SceneError -> "wavetank: scene error: KEY: ..." and 2; io::OutputRefused ->
+// "wavetank: refused: PATH: rule" and 2; any other exception ->
+// "wavetank: error: ..." and 1.
 int run_guarded(const std::function<int()>& body);
+// Opens a result directory under the output rules (io/output_dir.hpp) before
+// any work; on refusal prints "wavetank: refused: PATH: rule" and returns
+// nothing (the caller exits 2).
+std::optional<io::OutputDir> open_output_dir(const std::string& out, bool force);
 
 struct SimulateArgs {
   std::string scene;
@@ -25,18 +32,20 @@ struct SimulateArgs {
   std::string integrator;        // empty: the scene's
   double dt = NAN, rtol = NAN, atol = NAN;  // NaN: the scene's
   std::string out;
+  bool force = false;  // replace an existing wavetank result at `out`
   bool quiet = false;
 };
 int cmd_simulate(const SimulateArgs& a);
 int cmd_validate(const std::string& scene, const std::vector<std::string>& set);
 int cmd_integrators(bool json);
-int cmd_mesh(const std::string& result, long snapshot, const std::string& out, bool ascii);
+int cmd_mesh(const std::string& result, long snapshot, const std::string& out, bool ascii, bool force);
 
 struct ReferenceArgs {
   std::string scene;
   std::vector<std::string> set;
   std::string kind = "lattice";  // lattice | scheme | membrane | water | ocean
   std::string out;
+  bool force = false;
   bool quiet = false;
   // water / ocean: grid units -> metres and seconds (reference/linear_reference.hpp)
   double metres_per_h = 0.01;

@@ -20,7 +20,9 @@ int main(int argc, char** argv) {
   s->add_option("--dt", sim.dt, "time step (fixed-step methods; step hint for adaptive ones)");
   s->add_option("--rtol", sim.rtol, "relative tolerance (adaptive methods)");
   s->add_option("--atol", sim.atol, "absolute tolerance (adaptive methods)");
-  s->add_option("--out", sim.out, "result directory")->required();
+  s->add_option("--out", sim.out, "result directory (a new path, or a wavetank result to replace with --force)")
+      ->required();
+  s->add_flag("--force", sim.force, "replace an existing wavetank result at --out (never anything else)");
   s->add_flag("--quiet", sim.quiet, "no progress line");
 
   std::string vscene;
@@ -34,7 +36,9 @@ int main(int argc, char** argv) {
   r->add_option("scene", ref.scene, "scene TOML file")->required();
   r->add_option("--set", ref.set, "override a scene key: key=value (repeatable)");
   r->add_option("--kind", ref.kind, "lattice | scheme | membrane | water | ocean");
-  r->add_option("--out", ref.out, "result directory")->required();
+  r->add_option("--out", ref.out, "result directory (a new path, or a wavetank result to replace with --force)")
+      ->required();
+  r->add_flag("--force", ref.force, "replace an existing wavetank result at --out (never anything else)");
   r->add_option("--metres-per-h", ref.metres_per_h, "water/ocean: metres per grid step h");
   r->add_option("--seconds-per-unit", ref.seconds_per_unit,
                 "water/ocean: seconds per scene time unit (water: 0 = match the lattice)");
@@ -55,11 +59,13 @@ int main(int argc, char** argv) {
 
   std::string mresult, mout;
   long msnap = 0;
-  bool mascii = false;
+  bool mascii = false, mforce = false;
   auto* me = app.add_subcommand("mesh", "export a snapshot of a result directory as a PLY triangle mesh");
   me->add_option("result", mresult, "result directory (with positions.npy)")->required();
   me->add_option("--snapshot", msnap, "snapshot index (see snapshots.csv)");
-  me->add_option("--out", mout, "PLY file")->required();
+  me->add_option("--out", mout, "PLY file (a new path, or a PLY written by wavetank to replace with --force)")
+      ->required();
+  me->add_flag("--force", mforce, "replace an existing PLY file written by wavetank (never anything else)");
   me->add_flag("--ascii", mascii, "ASCII PLY (default binary little-endian)");
 
   bool ijson = false;
@@ -90,7 +96,7 @@ int main(int argc, char** argv) {
   if (s->parsed()) return cmd_simulate(sim);
   if (v->parsed()) return cmd_validate(vscene, vset);
   if (il->parsed()) return cmd_integrators(ijson);
-  if (me->parsed()) return cmd_mesh(mresult, msnap, mout, mascii);
+  if (me->parsed()) return cmd_mesh(mresult, msnap, mout, mascii, mforce);
   if (vw->parsed()) {
     view.overlay = !no_overlay;
     return cmd_view(view);

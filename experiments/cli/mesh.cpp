@@ -1,7 +1,10 @@
 // `wavetank mesh RESULT --snapshot K --out FILE.ply`: any snapshot of a
 // result directory as a triangle mesh (the paper's two triangles per cell
 // over the absolute node positions of positions.npy; normals.npy adds vertex
-// normals when the run recorded them) for Blender or ParaView.
+// normals when the run recorded them) for Blender or ParaView. The file is
+// written through io::OutputFile: a temporary file beside it renamed into
+// place, never replacing a file that is not a PLY written by wavetank, and a
+// wavetank PLY only with --force.
 #include <filesystem>
 #include <iostream>
 
@@ -11,8 +14,16 @@
 
 namespace wavetank {
 
-int cmd_mesh(const std::string& result, long snapshot, const std::string& out, bool ascii) {
+int cmd_mesh(const std::string& result, long snapshot, const std::string& out, bool ascii, bool force) {
   namespace fs = std::filesystem;
+  // the output rules and the lock first: a refused --out costs no work
+  std::optional<io::OutputFile> file;
+  try {
+    file.emplace(out, force, io::FileKind{"a PLY file written by wavetank", is_wavetank_ply});
+  } catch (const std::exception& e) {
+    std::cerr << "wavetank: refused: " << e.what() << "\n";
+    return 2;
+  }
   const std::string pos_path = result + "/positions.npy";
   if (!fs::exists(pos_path)) {
     std::cerr << "wavetank: mesh: '" << result << "' has no positions.npy (run with record.positions = true)\n";
@@ -37,7 +48,8 @@ int cmd_mesh(const std::string& result, long snapshot, const std::string& out, b
       if (N.data.size() == P.data.size()) nrm = N.data.data() + frame * static_cast<std::size_t>(snapshot);
     }
     const PlyMesh mesh = make_ply_mesh(full_triangulation(nx, ny), pos, nrm);
-    write_ply(out, mesh, !ascii);
+    write_ply(file->temp_path(), mesh, !ascii);
+    file->commit();
     std::cerr << "[mesh] snapshot " << snapshot << " of " << result << ": " << mesh.vertices() << " vertices, "
               << mesh.faces.size() << " triangles -> " << out << "\n";
     return 0;

@@ -14,6 +14,9 @@
 namespace wavetank {
 
 int cmd_reference(const ReferenceArgs& a) {
+  // the output rules and the lock first: a refused --out costs no work
+  auto out = open_output_dir(a.out, a.force);
+  if (!out) return 2;
   Scene sc;
   if (!load_checked(a.scene, a.set, sc)) return 2;
   ReferenceKind kind;
@@ -53,7 +56,7 @@ int cmd_reference(const ReferenceArgs& a) {
       info = lin->describe();
       fn = [&](double t, double* z, double* vz) { lin->state_at(t, z, vz); };
     }
-    ResultWriter writer(a.out, sc.params, sc.record.probes.size());
+    ResultWriter writer(std::move(*out), sc.params, sc.record.probes.size());
     record_reference(sc, fn, writer);
     nlohmann::json meta;
     meta["kind"] = "reference";

@@ -23,11 +23,11 @@ nlohmann::json stats_json(const IntegratorStats& s) {
 }
 
 template <class T>
-int simulate_as(const Scene& sc, const SimulateArgs& a) {
+int simulate_as(const Scene& sc, const SimulateArgs& a, io::OutputDir out) {
   auto model = make_model<T>(sc);
   auto integ = make_integrator<T>(sc.time.integrator);
   const auto cfg = integrator_config(sc);
-  ResultWriter writer(a.out, sc.params, sc.record.probes.size());
+  ResultWriter writer(std::move(out), sc.params, sc.record.probes.size());
   const RunReport rep = run_scene(sc, *model, *integ, cfg, &writer);
   const auto* info = find_integrator(sc.time.integrator);
   nlohmann::json meta;
@@ -95,14 +95,26 @@ bool load_checked(const std::string& path, const std::vector<std::string>& ov, S
 }
 
 int cmd_simulate(const SimulateArgs& a) {
+  // the output rules and the lock first: a refused --out costs no work
+  auto out = open_output_dir(a.out, a.force);
+  if (!out) return 2;
   Scene sc;
   if (!load_checked(a.scene, with_cli_overrides(a), sc)) return 2;
-  if (a.out.empty()) {
-    std::cerr << "wavetank: --out DIR is required\n";
-    return 2;
+  return run_guarded([&] {
+    return sc.precision == Precision::float32 ? simulate_as<float>(sc, a, std::move(*out))
+                                              : simulate_as<double>(sc, a, std::move(*out));
+  });
+}
+
+std::optional<io::OutputDir> open_output_dir(const std::string& out, bool force) {
+  try {
+    return std::optional<io::OutputDir>(std::in_place, out, force);
+  } catch (const io::OutputRefused& e) {
+    std::cerr << "wavetank: refused: " << e.what() << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "wavetank: refused: '" << out << "': " << e.what() << "\n";
   }
-  return run_guarded(
-      [&] { return sc.precision == Precision::float32 ? simulate_as<float>(sc, a) : simulate_as<double>(sc, a); });
+  return std::nullopt;
 }
 
 int run_guarded(const std::function<int()>& body) {
@@ -110,6 +122,9 @@ int run_guarded(const std::function<int()>& body) {
     return body();
   } catch (const SceneError& e) {
     std::cerr << "wavetank: scene error: " << e.what() << "\n";
+    return 2;
+  } catch (const io::OutputRefused& e) {
+    std::cerr << "wavetank: refused: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "wavetank: error: " << e.what() << "\n";

@@ -14,29 +14,48 @@ namespace fs = std::filesystem;
 
 namespace wavetank::exp {
 
+std::string output_help(const std::string& name) {
+  return "  --out DIR   output directory (default REPO/results/" + name +
+         "): a new path, or an existing wavetank\n"
+         "              result (its meta.json says \"written_by\": \"wavetank\") to replace with --force;\n"
+         "              refused: '.', '..', '/', the home folder, the current directory or one containing\n"
+         "              it, anything wavetank did not write, a result holding files not in its\n"
+         "              manifest, a DIR another run is writing\n"
+         "  --force     replace an existing wavetank result at DIR (swapped in atomically at the end)\n";
+}
+
 Args parse_args(int argc, char** argv, const std::string& name, const std::string& help,
-                const std::vector<std::string>& extra_flags) {
+                const std::vector<std::string>& extra_flags, const std::string& usage) {
   set_command_line(argc, argv);
   Args a;
+  a.name = name;
   const char* src = std::getenv("WAVETANK_SOURCE");
   a.root = src ? src : fs::current_path().string();
   a.out = a.root + "/results/" + name;
+  bool out_given = false;
   for (int i = 1; i < argc; ++i) {
     const std::string s = argv[i];
     if (s == "--help" || s == "-h") {
-      std::cout << name << ": " << help << "\n\nusage: " << name << " [--quick] [--out DIR] [--root REPO]";
+      if (!usage.empty()) {
+        std::cout << usage;
+        std::exit(0);
+      }
+      std::cout << name << ": " << help << "\n\nusage: " << name << " [--quick] [--out DIR] [--force] [--root REPO]";
       for (const auto& f : extra_flags) std::cout << " [" << f << "]";
       std::cout << "\n  --quick     small sizes (the ctest smoke test)\n"
-                   "  --out DIR   output directory (default REPO/results/" << name << ")\n"
-                   "  --root REPO repository root (default $WAVETANK_SOURCE or the current directory)\n";
+                << output_help(name)
+                << "  --root REPO repository root (default $WAVETANK_SOURCE or the current directory)\n";
       std::exit(0);
     } else if (s == "--quick") {
       a.quick = true;
+    } else if (s == "--force") {
+      a.force = true;
     } else if (s == "--out" && i + 1 < argc) {
       a.out = argv[++i];
+      out_given = true;
     } else if (s == "--root" && i + 1 < argc) {
       a.root = argv[++i];
-      if (a.out.empty() || a.out.find("/results/" + name) != std::string::npos) a.out = a.root + "/results/" + name;
+      if (!out_given) a.out = a.root + "/results/" + name;
     } else {
       bool known = false;
       for (const auto& f : extra_flags)
@@ -49,36 +68,27 @@ Args parse_args(int argc, char** argv, const std::string& name, const std::strin
       if (i + 1 < argc && argv[i + 1][0] != '-') a.extra.push_back(argv[++i]);
     }
   }
+  try {  // before any work: a refused --out costs nothing
+    io::check_output_dir(a.out, a.force);
+  } catch (const io::OutputRefused& e) {
+    std::cerr << name << ": refused: " << e.what() << "\n";
+    std::exit(2);
+  }
   return a;
 }
 
-Output::Output(std::string dir) : dir_(std::move(dir)) {
-  while (dir_.size() > 1 && dir_.back() == '/') dir_.pop_back();
-  partial_ = dir_ + ".partial";
-  std::error_code ec;
-  fs::remove_all(partial_, ec);
-  fs::create_directories(partial_);
-}
-
-Output::~Output() {
-  if (!committed_) {
-    std::error_code ec;
-    fs::remove_all(partial_, ec);
+namespace {
+io::OutputDir open_or_exit(const Args& a) {
+  try {
+    return io::OutputDir(a.out, a.force);
+  } catch (const std::exception& e) {
+    std::cerr << a.name << ": refused: " << e.what() << "\n";
+    std::exit(2);
   }
 }
+}  // namespace
 
-std::string Output::path(const std::string& name) const {
-  const fs::path p = fs::path(partial_) / name;
-  fs::create_directories(p.parent_path());
-  return p.string();
-}
-
-void Output::commit() {
-  std::error_code ec;
-  fs::remove_all(dir_, ec);
-  fs::rename(partial_, dir_);
-  committed_ = true;
-}
+Output::Output(const Args& a) : dir_(open_or_exit(a)) {}
 
 Table::Table(std::vector<std::string> columns) : cols_(std::move(columns)) {}
 Table& Table::row() {

@@ -1,40 +1,50 @@
 // What every experiment program shares: its command line (--help, --quick,
-// --out DIR), an output directory written atomically (DIR.partial renamed to
-// DIR at the end, so a failed run leaves nothing that looks finished),
-// progress lines, tidy CSV tables and meta.json with provenance.
+// --out DIR, --force), an output directory written through io::OutputDir
+// (io/output_dir.hpp: the output rules, a lock for the whole run, this run's
+// own DIR.partial-<pid>-<random> renamed or swapped into place at the end, so
+// a failed run leaves nothing that looks finished and never loses what was
+// there), progress lines, tidy CSV tables and meta.json with provenance.
 #pragma once
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "io/output_dir.hpp"
 #include "models/scene.hpp"
 
 namespace wavetank::exp {
 
 struct Args {
+  std::string name;       // the experiment, for messages
   bool quick = false;
+  bool force = false;     // replace an existing wavetank result at `out`
   std::string out;        // results/<name> by default
   std::string root;       // repository root (for scenes): WAVETANK_SOURCE or the cwd
   std::vector<std::string> extra;  // unrecognised --flags for the experiment
 };
 
 // Parses argv; prints `help` and exits 0 on --help, exits 2 on a bad flag.
+// Then checks --out against the output rules (io::check_output_dir) and exits
+// 2 with the rule when it is refused, before the experiment does any work.
+// `usage`, when given, replaces the generated help text (its own flags).
 Args parse_args(int argc, char** argv, const std::string& name, const std::string& help,
-                const std::vector<std::string>& extra_flags = {});
+                const std::vector<std::string>& extra_flags = {}, const std::string& usage = {});
+// The --help lines on --out and --force that every experiment prints.
+std::string output_help(const std::string& name);
 
 class Output {
  public:
-  explicit Output(std::string dir);
-  ~Output();  // removes the partial directory unless committed
-  std::string path(const std::string& name) const;  // inside the partial dir
-  const std::string& final_dir() const { return dir_; }
-  const std::string& partial_dir() const { return partial_; }
-  void commit();  // rename DIR.partial -> DIR
+  // Opens a.out under the rules (lock, stale partials, this run's partial);
+  // a refusal prints "NAME: refused: PATH rule" and exits 2.
+  explicit Output(const Args& a);
+  std::string path(const std::string& name) const { return dir_.path(name); }  // inside the partial dir
+  const std::string& final_dir() const { return dir_.target(); }
+  const std::string& partial_dir() const { return dir_.partial(); }
+  void commit() { dir_.commit(); }  // stamps meta.json, renames or swaps into place
 
  private:
-  std::string dir_, partial_;
-  bool committed_ = false;
+  io::OutputDir dir_;
 };
 
 // A tidy CSV table built in memory, written at once.

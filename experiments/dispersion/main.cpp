@@ -106,7 +106,7 @@ int main(int argc, char** argv) {
   const auto a = exp::parse_args(argc, argv, "dispersion",
                                  "omega(k) of standing lattice modes vs lattice theory, membrane and water; s = 1 "
                                  "amplitude dependence (symplectic Euler, periodic 32 x 32)");
-  exp::Output out(a.out);
+  exp::Output out(a);
   exp::Checks check("dispersion");
   const int n = a.quick ? 16 : 32;
   const double periods = a.quick ? 6 : 20;

@@ -49,7 +49,7 @@ struct Tracker : ResultSink {
 int main(int argc, char** argv) {
   const auto a = exp::parse_args(argc, argv, "paper_scene",
                                  "the paper's Figs. 4-6 with its integrator (symplectic Euler, Table 1)");
-  exp::Output out(a.out);
+  exp::Output out(a);
   struct Case {
     std::string name, file, figure;
   };
@@ -70,7 +70,8 @@ int main(int argc, char** argv) {
     auto model = make_model<double>(sc);
     auto integ = make_integrator<double>(sc.time.integrator);
     const auto cfg = integrator_config(sc);
-    ResultWriter w(out.path(cs.name), sc.params, sc.record.probes.size());
+    // a result directory of its own inside this run's partial directory
+    ResultWriter w(io::OutputDir(out.path(cs.name), false), sc.params, sc.record.probes.size());
     Tracker tr;
     tr.w = &w;
     tr.p = sc.params;

@@ -181,7 +181,7 @@ int main(int argc, char** argv) {
   const auto a = exp::parse_args(argc, argv, kName,
                                  "front speed of circular waves: isotropy, amplitude (s = 1), pre-tension (s < 1) "
                                  "beside linear theory, exact vs fast 1/l; symplectic Euler, dt = 0.4");
-  exp::Output out(a.out);
+  exp::Output out(a);
   Setup S;
   if (a.quick) {
     S.n = 61;

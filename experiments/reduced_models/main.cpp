@@ -90,7 +90,7 @@ int main(int argc, char** argv) {
   const auto a = exp::parse_args(argc, argv, kName,
                                  "reduced models a scene allows (height-only, no normals, coarser grid for long "
                                  "waves) against the full model: speed gained, error paid");
-  exp::Output out(a.out);
+  exp::Output out(a);
   exp::Checks check(kName);
   const int reps = a.quick ? 2 : 5;
   exp::Table tab({"case", "scene", "variant", "model", "nx", "h", "dt", "integrator", "precision", "nodes", "ndof",

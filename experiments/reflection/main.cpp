@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
   const auto a = exp::parse_args(argc, argv, "reflection",
                                  "image-method reflection coefficients of fixed / vertical / half_cell edges, "
                                  "island shadow, moving-object wake (symplectic Euler)");
-  exp::Output out(a.out);
+  exp::Output out(a);
 
   exp::Checks check("reflection");
   const std::vector<std::string> cols = {"geometry", "edge", "s", "amplitude", "radius", "dt", "mirror_plane",

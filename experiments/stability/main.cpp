@@ -77,7 +77,7 @@ using exp::fmt;
 int main(int argc, char** argv) {
   const auto a = exp::parse_args(argc, argv, kName,
                                  "largest stable dt against the analytic bound, hard cases, long-run energy drift");
-  exp::Output out(a.out);
+  exp::Output out(a);
   exp::Checks check(kName);
   const long steps = a.quick ? 800 : 1500;
   const double rel = a.quick ? 0.01 : 0.004;

@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
   const auto a = exp::parse_args(argc, argv, kName,
                                  "linearity residual ||z_AB - z_A - z_B|| / ||z_A + z_B|| of two crossing kicks "
                                  "against time and amplitude: s = 1 full, s = 1 all vertical-only (Fig. 6), s = 0.9");
-  exp::Output out(a.out);
+  exp::Output out(a);
   Setup S;
   std::vector<double> a1 = {0.01, 0.03, 0.1, 0.3, 1.0}, a09 = {1e-3, 3e-3, 0.01, 0.03, 0.1, 0.3, 1.0};
   if (a.quick) {

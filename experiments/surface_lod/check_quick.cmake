@@ -1,7 +1,8 @@
 # ctest: surface_lod --quick writes every output, and its own invariant
 # checks (no cracks, bound held at every dropped node, full detail at bound
 # 0, triangle count non-increasing in the bound) pass (exit 0, meta flags).
-execute_process(COMMAND ${EXE} --quick --out ${WORK}/surface_lod --scene ${SRC}/experiments/scenes/paper_fig4.toml
+# --force: the test rewrites its own result of the last run.
+execute_process(COMMAND ${EXE} --quick --force --out ${WORK}/surface_lod --scene ${SRC}/experiments/scenes/paper_fig4.toml
                 RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "surface_lod --quick failed: ${rc}")
@@ -12,8 +13,9 @@ foreach(f lod.csv render_cost.csv meta.json fig8_full_wireframe.png fig8_simplif
     message(FATAL_ERROR "missing ${f}")
   endif()
 endforeach()
-if(EXISTS ${WORK}/surface_lod.partial)
-  message(FATAL_ERROR "half-written surface_lod.partial left behind")
+file(GLOB left ${WORK}/surface_lod.partial* ${WORK}/surface_lod.wavetank-lock)
+if(left)
+  message(FATAL_ERROR "partial directory or lock left behind: ${left}")
 endif()
 file(READ ${WORK}/surface_lod/meta.json meta)
 string(JSON ok GET "${meta}" invariants_ok)

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "experiments/common/experiment.hpp"
 #include "experiments/render/offscreen.hpp"
 #include "integrators/registry.hpp"
 #include "integrators/run.hpp"
@@ -56,40 +57,38 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-void usage() {
-  std::cout << "surface_lod [--quick] [--out DIR] [--root REPO] [--scene FILE] [--t-snap T]\n"
-               "  Triangle count and screen-space error of the adaptive triangulation against camera\n"
-               "  distance and error bound, rendering cost with and without it, Figs. 8/9 images.\n"
-               "  --quick   small sweep, few timing repetitions (the ctest run)\n"
-               "  --out     result directory (default results/surface_lod), written via DIR.partial\n"
-               "  --root    repository root: scene and results paths below it\n"
-               "  --scene   scene TOML (default experiments/scenes/paper_fig4.toml)\n"
-               "  --t-snap  time of the snapshot shown (default 24)\n";
+std::string usage() {
+  return "surface_lod [--quick] [--out DIR] [--force] [--root REPO] [--scene FILE] [--t-snap T]\n"
+         "  Triangle count and screen-space error of the adaptive triangulation against camera\n"
+         "  distance and error bound, rendering cost with and without it, Figs. 8/9 images.\n"
+         "  --quick     small sweep, few timing repetitions (the ctest run)\n" +
+         exp::output_help("surface_lod") +
+         "  --root REPO repository root: scene and results paths below it (default $WAVETANK_SOURCE or the\n"
+         "              current directory)\n"
+         "  --scene     scene TOML (default REPO/experiments/scenes/paper_fig4.toml)\n"
+         "  --t-snap    time of the snapshot shown (default 24)\n";
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  set_command_line(argc, argv);
-  bool quick = false;
-  std::string out = "results/surface_lod", scene_path = "experiments/scenes/paper_fig4.toml";
+  // the shared command line (--quick, --out, --force, --root; the output
+  // rules checked before any work) plus this experiment's --scene, --t-snap
+  const exp::Args args = exp::parse_args(argc, argv, "surface_lod", "", {"--scene", "--t-snap"}, usage());
+  const bool quick = args.quick;
+  const std::string& out = args.out;
+  const std::string& root = args.root;
+  std::string scene_path = root + "/experiments/scenes/paper_fig4.toml";
   double t_snap = 24.0;
-  std::string root = ".";
-  bool out_given = false;
-  for (int a = 1; a < argc; ++a) {
-    const std::string s = argv[a];
-    if (s == "--help" || s == "-h") return usage(), 0;
-    if (s == "--quick") quick = true;
-    else if (s == "--out" && a + 1 < argc) out = argv[++a], out_given = true;
-    else if (s == "--scene" && a + 1 < argc) scene_path = argv[++a];
-    else if (s == "--root" && a + 1 < argc) {  // as every experiment: scenes and results under the repo root
-      root = argv[++a];
-      scene_path = root + "/experiments/scenes/paper_fig4.toml";
-      if (!out_given) out = root + "/results/surface_lod";
-    }
-    else if (s == "--t-snap" && a + 1 < argc) t_snap = std::stod(argv[++a]);
-    else return usage(), 2;
+  for (std::size_t k = 0; k + 1 < args.extra.size(); k += 2) {
+    if (args.extra[k] == "--scene") scene_path = args.extra[k + 1];
+    else if (args.extra[k] == "--t-snap") t_snap = std::stod(args.extra[k + 1]);
   }
+  if (args.extra.size() % 2 != 0) {
+    std::cerr << "surface_lod: " << args.extra.back() << " needs a value (see --help)\n";
+    return 2;
+  }
+  exp::Output output(args);  // the lock is held from here to the commit
   try {
     Scene sc = load_scene(scene_path, {});
     sc.record.snapshots = {t_snap};
@@ -107,9 +106,7 @@ int main(int argc, char** argv) {
     const std::size_t n = model->nodes();
     const auto rgb = diffuse_colours(cap.nrm.data(), n);
 
-    const fs::path final_dir(out), tmp = fs::path(out + ".partial");
-    fs::remove_all(tmp);
-    fs::create_directories(tmp);
+    const fs::path tmp(output.partial_dir());
 
     // ---- sweep: distance x bound -> triangles, error, triangulation time
     const std::vector<double> dists = quick ? std::vector<double>{0.5, 1, 3} : std::vector<double>{0.4, 0.5, 0.7, 1, 1.5, 2, 3, 4, 6};
@@ -220,9 +217,7 @@ int main(int argc, char** argv) {
       if (std::system(cmd.c_str()) != 0) throw std::runtime_error("plot script failed: " + cmd);
     }
 
-    fs::remove_all(final_dir);
-    if (final_dir.has_parent_path()) fs::create_directories(final_dir.parent_path());
-    fs::rename(tmp, final_dir);
+    output.commit();
     std::cerr << "[surface_lod] t = " << cap.t << ": full " << full.triangles() << " -> " << simp.triangles()
               << " triangles at " << fig_tau << " px (max err " << fe.max_px << " px) -> " << out << "\n";
     return all_ok && monotone ? 0 : 1;

@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
   const auto a = exp::parse_args(argc, argv, kName,
                                  "per-step cost against grid size for each model and integrator (Google Benchmark), "
                                  "the cost of each part of a step, beside the paper's 4.8 ms per 50x50 step");
-  exp::Output out(a.out);
+  exp::Output out(a);
   exp::Checks check(kName);
   const std::string sizes = a.quick ? "16,50" : "25,50,100,256,512";
   const std::string tb_json = out.path("timing_bench.json"), kb_json = out.path("kernel_bench.json");

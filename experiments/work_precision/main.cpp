@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
   // (a), and are recorded as skipped elsewhere; --with-dense runs them all.
   const bool with_dense = std::find(a.extra.begin(), a.extra.end(), "--with-dense") != a.extra.end();
   auto is_dense = [](const IntegratorInfo& i) { return i.summary.find("dense") != std::string::npos; };
-  exp::Output out(a.out);
+  exp::Output out(a);
   exp::Checks check(kName, /*print_passes=*/true);
 
   wp::Sizes sz;

@@ -35,6 +35,8 @@ PlyMesh make_ply_mesh(const TriMesh& m, const double* pos, const double* nrm, co
 
 namespace {
 
+constexpr const char* kWrittenByComment = "written by wavetank";
+
 std::uint8_t to_byte(float c) { return static_cast<std::uint8_t>(std::lround(std::fmin(1.f, std::fmax(0.f, c)) * 255)); }
 
 template <class V>
@@ -45,12 +47,12 @@ void put(std::ofstream& f, V v) {  // little-endian hosts only (x86-64, aarch64)
 }  // namespace
 
 void write_ply(const std::string& path, const PlyMesh& m, bool binary) {
-  const std::string tmp = path + ".partial";
   {
-    std::ofstream f(tmp, std::ios::binary);
-    if (!f) throw std::runtime_error("cannot write " + tmp);
+    std::ofstream f(path, std::ios::binary | std::ios::trunc);
+    if (!f) throw std::runtime_error("cannot write " + path);
     const bool hn = !m.normals.empty(), hc = !m.colours.empty();
     f << "ply\nformat " << (binary ? "binary_little_endian" : "ascii") << " 1.0\n"
+      << "comment " << kWrittenByComment << "\n"
       << "comment wavetank spring-mass surface\n"
       << "element vertex " << m.vertices() << "\nproperty float x\nproperty float y\nproperty float z\n";
     if (hn) f << "property float nx\nproperty float ny\nproperty float nz\n";
@@ -84,9 +86,19 @@ void write_ply(const std::string& path, const PlyMesh& m, bool binary) {
         f << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
       }
     }
-    if (!f) throw std::runtime_error("write failed: " + tmp);
+    if (!f) throw std::runtime_error("write failed: " + path);
   }
-  std::filesystem::rename(tmp, path);
+}
+
+bool is_wavetank_ply(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::string line;
+  if (!std::getline(f, line) || line != "ply") return false;
+  for (int n = 0; n < 256 && std::getline(f, line); ++n) {  // the header only
+    if (line == std::string("comment ") + kWrittenByComment) return true;
+    if (line == "end_header") return false;
+  }
+  return false;
 }
 
 namespace {

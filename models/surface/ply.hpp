@@ -22,8 +22,12 @@ struct PlyMesh {
 // Compacts (positions, normals, colours per grid node) to the mesh's vertices.
 PlyMesh make_ply_mesh(const TriMesh& m, const double* pos3, const double* normals3 = nullptr,
                       const float* rgb = nullptr);
-// Writes via PATH.partial + rename; throws std::runtime_error on I/O failure.
+// Writes PATH (directly: callers that need an atomic or checked write give a
+// path from io::OutputDir or io::OutputFile); the header carries the line
+// "comment written by wavetank". Throws std::runtime_error on I/O failure.
 void write_ply(const std::string& path, const PlyMesh& mesh, bool binary = true);
+// Is PATH a PLY file whose header carries "comment written by wavetank"?
+bool is_wavetank_ply(const std::string& path);
 // Parses a PLY file written by write_ply (or any PLY with float/double x y z,
 // optional nx ny nz / red green blue, and uchar/int triangle lists).
 PlyMesh read_ply(const std::string& path);
