@@ -494,6 +494,7 @@ std::vector<std::string> foreign_entries(const std::string& dir, const std::vect
       out.push_back(rel);
     }
   }
+  std::sort(out.begin(), out.end());
   if (ec) out.push_back("(unreadable: " + ec.message() + ")");
   return out;
 }

@@ -6,6 +6,9 @@ function(wavetank_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "WAVETANK_SOURCE=${PROJECT_SOURCE_DIR}")
 endfunction()
 
+# Output paths, the lock, partial directories and the commit (io/output_dir.hpp).
+wavetank_test(io_test io/output_dir_test.cpp)
+
 wavetank_test(models_test
   models/spring_mass_test.cpp
   models/scene_test.cpp
@@ -18,6 +21,13 @@ add_test(NAME cli.bad_input COMMAND ${CMAKE_COMMAND}
 add_test(NAME cli.simulate_paper COMMAND ${CMAKE_COMMAND}
   -DCLI=$<TARGET_FILE:wavetank-cli> -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_sim
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/simulate.cmake)
+# The output rules (io/output_dir.hpp) end to end: refused paths exit 2 and
+# leave everything intact; --force, the lock, killed runs, mesh, REPORT.md.
+if(Python3_Interpreter_FOUND)
+  add_test(NAME cli.output_rules COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/output_rules.py
+    $<TARGET_FILE:wavetank-cli> $<TARGET_FILE:paper_scene> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/output_rules)
+  set_tests_properties(cli.output_rules PROPERTIES TIMEOUT 600)
+endif()
 
 wavetank_test(surface_test surface/surface_test.cpp)
 target_link_libraries(surface_test PRIVATE wavetank::surface)
