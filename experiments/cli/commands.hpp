@@ -58,7 +58,9 @@ struct ReferenceArgs {
   unsigned long seed = 1;
 };
 int cmd_reference(const ReferenceArgs& a);
-// Prints (and with out non-empty writes CSV) per-snapshot errors of a vs b.
-int cmd_compare(const std::string& a, const std::string& b, const std::string& out);
+// Prints (and with out non-empty writes CSV through io::OutputFile: a new
+// file, or with force one whose first line is compare's header) per-snapshot
+// errors of a vs b.
+int cmd_compare(const std::string& a, const std::string& b, const std::string& out, bool force);
 
 }  // namespace wavetank

@@ -4,13 +4,33 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "experiments/cli/commands.hpp"
 #include "reference/compare.hpp"
 
 namespace wavetank {
 
-int cmd_compare(const std::string& a, const std::string& b, const std::string& out) {
+namespace {
+// A table written by compare: its first line is compare_csv's header.
+bool is_compare_table(const std::string& path) {
+  std::ifstream f(path);
+  std::string line;
+  return std::getline(f, line) && line + "\n" == compare_csv({});
+}
+}  // namespace
+
+int cmd_compare(const std::string& a, const std::string& b, const std::string& out, bool force) {
+  // the output rules and the lock first: a refused --out costs no work
+  std::optional<io::OutputFile> file;
+  if (!out.empty()) {
+    try {
+      file.emplace(out, force, io::FileKind{"a table written by wavetank compare", is_compare_table});
+    } catch (const std::exception& e) {
+      std::cerr << "wavetank: refused: " << e.what() << "\n";
+      return 2;
+    }
+  }
   ResultData ra, rb;
   try {
     ra = read_result(a);
@@ -30,13 +50,19 @@ int cmd_compare(const std::string& a, const std::string& b, const std::string& o
   for (const auto& r : rows)
     std::printf("%5zu %12.6g %13.6e %13.6e %13.6e %14.6e\n", r.index, r.t, r.err_max, r.err_l2, r.rel_l2,
                 r.radial_shift);
-  if (!out.empty()) {
-    std::ofstream f(out);
-    f << compare_csv(rows);
-    if (!f) {
-      std::cerr << "wavetank: compare: cannot write " << out << "\n";
-      return 1;
+  if (file) {
+    {
+      std::ofstream f(file->temp_path(), std::ios::trunc);
+      f << compare_csv(rows);
+      if (!f) {
+        std::cerr << "wavetank: compare: cannot write " << file->temp_path() << "\n";
+        return 1;
+      }
     }
+    return run_guarded([&] {
+      file->commit();
+      return 0;
+    });
   }
   return 0;
 }

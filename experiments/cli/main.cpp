@@ -52,10 +52,13 @@ int main(int argc, char** argv) {
   r->add_flag("--quiet", ref.quiet, "no progress line");
 
   std::string ca, cb, cout_csv;
+  bool cforce = false;
   auto* c = app.add_subcommand("compare", "per-snapshot error norms of RESULT_A against RESULT_B");
   c->add_option("result_a", ca, "result directory A")->required();
   c->add_option("result_b", cb, "result directory B (the reference)")->required();
-  c->add_option("--out", cout_csv, "also write the table as CSV");
+  c->add_option("--out", cout_csv, "also write the table as CSV (a new file, or a table written by compare to "
+                                   "replace with --force)");
+  c->add_flag("--force", cforce, "replace an existing --out table written by compare (never anything else)");
 
   std::string mresult, mout;
   long msnap = 0;
@@ -84,7 +87,9 @@ int main(int argc, char** argv) {
   vw->add_option("--frames", view.frames, "scripted: one step per frame, quit after N frames");
   vw->add_option("--click", view.click, "scripted: click at pixel X,Y")->delimiter(',')->expected(2);
   vw->add_option("--click-frame", view.click_frame, "scripted: frame of the click");
-  vw->add_option("--screenshot", view.screenshot, "scripted: PNG of the last frame");
+  vw->add_option("--screenshot", view.screenshot, "scripted: PNG of the last frame (a new file, or one written by "
+                                                   "wavetank to replace with --force)");
+  vw->add_flag("--force", view.force, "replace an existing --screenshot PNG written by wavetank (never anything else)");
   vw->footer("keys: space pause, S step, R reset, A adaptive, W wireframe, B boundary kind, +/- bound, Esc quit");
 
   try {
@@ -102,6 +107,6 @@ int main(int argc, char** argv) {
     return cmd_view(view);
   }
   if (r->parsed()) return cmd_reference(ref);
-  if (c->parsed()) return cmd_compare(ca, cb, cout_csv);
+  if (c->parsed()) return cmd_compare(ca, cb, cout_csv, cforce);
   return 2;
 }

@@ -14,8 +14,12 @@ struct Image {
   const std::uint8_t* at(int x, int y) const { return &rgb[3 * (static_cast<std::size_t>(y) * width + x)]; }
 };
 
-// Writes via PATH.partial + rename; throws std::runtime_error on failure.
+// Writes PATH (directly: callers that need an atomic or checked write give a
+// path from io::OutputDir or io::OutputFile), with a tEXt chunk "Comment" =
+// "written by wavetank"; throws std::runtime_error on failure.
 void write_png(const std::string& path, const Image& img);
 Image read_png(const std::string& path);
+// Is PATH a PNG carrying the tEXt chunk that write_png writes?
+bool is_wavetank_png(const std::string& path);
 
 }  // namespace wavetank

@@ -3,7 +3,6 @@
 
 #include <array>
 #include <cstdlib>
-#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
@@ -15,6 +14,8 @@ namespace wavetank {
 namespace {
 
 const std::array<std::uint8_t, 8> kSignature{137, 80, 78, 71, 13, 10, 26, 10};
+// tEXt chunk data: keyword, NUL, text (how is_wavetank_png knows its own files)
+const std::string kWrittenBy("Comment\0written by wavetank", 27);
 
 void put_u32(std::vector<std::uint8_t>& out, std::uint32_t v) {
   for (int s = 24; s >= 0; s -= 8) out.push_back(static_cast<std::uint8_t>(v >> s));
@@ -58,15 +59,29 @@ void write_png(const std::string& path, const Image& img) {
   put_u32(ihdr, static_cast<std::uint32_t>(img.height));
   ihdr.insert(ihdr.end(), {8, 2, 0, 0, 0});  // 8 bit, truecolour, deflate, adaptive filters, no interlace
   chunk(out, "IHDR", ihdr);
+  chunk(out, "tEXt", std::vector<std::uint8_t>(kWrittenBy.begin(), kWrittenBy.end()));
   chunk(out, "IDAT", z);
   chunk(out, "IEND", {});
-  const std::string tmp = path + ".partial";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f.write(reinterpret_cast<const char*>(out.data()), static_cast<std::streamsize>(out.size()));
-    if (!f) throw std::runtime_error("png: cannot write " + tmp);
+  std::ofstream f(path, std::ios::binary | std::ios::trunc);
+  f.write(reinterpret_cast<const char*>(out.data()), static_cast<std::streamsize>(out.size()));
+  if (!f) throw std::runtime_error("png: cannot write " + path);
+}
+
+bool is_wavetank_png(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::array<std::uint8_t, 8> sig{};
+  if (!f.read(reinterpret_cast<char*>(sig.data()), 8) || sig != kSignature) return false;
+  for (int n = 0; n < 64; ++n) {  // the chunks before the image data
+    std::uint8_t head[8];
+    if (!f.read(reinterpret_cast<char*>(head), 8)) return false;
+    const std::uint32_t len = get_u32(head);
+    const std::string type(head + 4, head + 8);
+    if (type == "IDAT" || type == "IEND" || len > (1u << 20)) return false;
+    std::string data(len, '\0');
+    if (!f.read(data.data(), len) || !f.ignore(4)) return false;  // data, CRC
+    if (type == "tEXt" && data == kWrittenBy) return true;
   }
-  std::filesystem::rename(tmp, path);
+  return false;
 }
 
 Image read_png(const std::string& path) {

@@ -20,8 +20,11 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "experiments/render/gl_draw.hpp"
+#include "experiments/render/image.hpp"
+#include "io/output_dir.hpp"
 #include "integrators/registry.hpp"
 #include "integrators/run.hpp"
 #include "models/scene_io.hpp"
@@ -163,6 +166,16 @@ void on_mouse(GLFWwindow* w, int button, int action, int) {
 }  // namespace
 
 int cmd_view(const ViewArgs& a) {
+  // the output rules and the lock first: a refused --screenshot costs no work
+  std::optional<io::OutputFile> shot;
+  if (!a.screenshot.empty()) {
+    try {
+      shot.emplace(a.screenshot, a.force, io::FileKind{"a PNG file written by wavetank", is_wavetank_png});
+    } catch (const std::exception& e) {
+      std::cerr << "wavetank: refused: " << e.what() << "\n";
+      return 2;
+    }
+  }
   Live L;
   try {
     L.scene = load_scene(a.scene, a.set);
@@ -283,7 +296,8 @@ int cmd_view(const ViewArgs& a) {
     if (scripted && frame >= a.frames) {
       if (!a.screenshot.empty()) {
         try {
-          write_png(a.screenshot, gl_read_image(fw, fh));
+          write_png(shot->temp_path(), gl_read_image(fw, fh));
+          shot->commit();
         } catch (const std::exception& e) {
           std::cerr << "wavetank view: " << e.what() << "\n";
           rc = 1;

@@ -17,7 +17,8 @@ struct ViewArgs {
   int frames = 0;
   std::vector<double> click;     // {x, y} pixels, empty = none
   int click_frame = 1;
-  std::string screenshot;
+  std::string screenshot;        // written through io::OutputFile (output rules)
+  bool force = false;            // replace an existing screenshot written by wavetank
 };
 // 0 ok, 2 bad input, 4 no window / GL context (headless without a display).
 int cmd_view(const ViewArgs& a);

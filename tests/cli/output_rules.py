@@ -336,6 +336,31 @@ def mesh_file():
     valid_result(d, "the result a mesh was written beside")
 
 
+@case
+def compare_and_screenshot_files():
+    d = fresh_result("r_cmp")
+    mine = os.path.join(OUT, "table.csv")
+    open(mine, "w").write("my,own,table\n")
+    before = tree(mine)
+    rc, err = run([CLI, "compare", d, d, "--out", mine, "--force"])
+    expect_refused(rc, err, mine, "not a table written by wavetank compare", "compare --out a user's CSV")
+    check(tree(mine) == before, "the user's CSV changed")
+    table = os.path.join(OUT, "cmp.csv")
+    rc, err = run([CLI, "compare", d, d, "--out", table])
+    check(rc == 0, "compare --out a new file: exit %d: %s" % (rc, err))
+    rc, err = run([CLI, "compare", d, d, "--out", table])
+    expect_refused(rc, err, table, "pass --force", "compare --out its own table without --force")
+    rc, err = run([CLI, "compare", d, d, "--out", table, "--force"])
+    check(rc == 0, "compare --out its own table with --force: exit %d: %s" % (rc, err))
+    # view's screenshot: refused before any window opens (no display needed)
+    shot = os.path.join(OUT, "picture.png")
+    open(shot, "wb").write(b"\x89PNG\r\n\x1a\nnot ours")
+    before = tree(shot)
+    rc, err = run([CLI, "view", SCENE, "--frames", "1", "--screenshot", shot, "--force"])
+    expect_refused(rc, err, shot, "not a PNG file written by wavetank", "view --screenshot a user's PNG")
+    check(tree(shot) == before, "the user's PNG changed")
+
+
 # ---- experiments and the report ---------------------------------------------------
 
 @case

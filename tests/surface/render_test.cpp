@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 #include "experiments/render/offscreen.hpp"
 #include "models/surface/shading.hpp"
@@ -85,6 +86,9 @@ TEST(Render, DeterministicAndPngRoundTrip) {
   EXPECT_EQ(c.width, a.width);
   EXPECT_EQ(c.height, a.height);
   EXPECT_EQ(c.rgb, a.rgb);
+  EXPECT_TRUE(is_wavetank_png(path.string()));  // the marker the output rules recognise
+  { std::ofstream(path, std::ios::binary | std::ios::trunc) << "\x89PNG\r\n\x1a\n"; }
+  EXPECT_FALSE(is_wavetank_png(path.string()));
   std::filesystem::remove(path);
 }
 

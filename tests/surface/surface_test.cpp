@@ -152,6 +152,7 @@ TEST(Ply, RoundTripBinaryAndAscii) {
   for (bool binary : {true, false}) {
     const std::string path = (dir / (binary ? "b.ply" : "a.ply")).string();
     write_ply(path, pm, binary);
+    EXPECT_TRUE(is_wavetank_ply(path));  // the header marker the output rules recognise
     const PlyMesh back = read_ply(path);
     EXPECT_EQ(back.vertices(), pm.vertices());
     EXPECT_EQ(back.faces, pm.faces);

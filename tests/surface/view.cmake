@@ -1,12 +1,14 @@
 # `wavetank view` headless under Xvfb: it opens a window, renders frames,
 # takes a scripted click and writes a screenshot showing a lit surface with a
 # ripple. Skipped (VIEW_TEST_SKIPPED, ctest SKIP_REGULAR_EXPRESSION) when
-# xvfb-run is missing or no GL context can be made.
+# xvfb-run is missing or no GL context can be made. Fresh WORK each run: the
+# screenshots are new files (the output rules never replace a foreign one).
 find_program(XVFB xvfb-run)
 if(NOT XVFB)
   message("VIEW_TEST_SKIPPED: no xvfb-run")
   return()
 endif()
+file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 set(args view ${SRC}/tests/surface/flat_view.toml --width 640 --height 480 --frames 25)
 execute_process(COMMAND ${XVFB} -a -s "-screen 0 1024x768x24" ${CLI} ${args} --no-overlay --screenshot ${WORK}/still.png
