@@ -19,6 +19,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <set>
@@ -244,6 +245,17 @@ void make_parent(const std::string& shown, const std::string& canon) {
 // empty; anything else stays and is reported.
 void remove_owned_tree(const fs::path& dir, const std::vector<std::string>& manifest) {
   for (const auto& rel : manifest) {
+    // every folder on the way must be a real folder inside `dir`: never
+    // follow a symlink out of the tree
+    bool inside = true;
+    fs::path at = dir;
+    const fs::path r(rel);
+    for (auto part = r.begin(); part != r.end() && std::next(part) != r.end(); ++part) {
+      at /= *part;
+      std::error_code ec;
+      if (!fs::is_directory(fs::symlink_status(at, ec))) inside = false;
+    }
+    if (!inside) continue;
     const fs::path p = dir / rel;
     std::error_code ec;
     const auto st = fs::symlink_status(p, ec);

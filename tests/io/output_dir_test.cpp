@@ -163,6 +163,15 @@ TEST_F(IoTest, UserFileInAResultIsRefusedEvenWithForce) {
             std::vector<std::string>{"notes.txt"});
 }
 
+TEST_F(IoTest, AFolderReplacedByASymlinkIsNeverFollowed) {
+  make_result("res", {"sub/f.csv"});
+  put("elsewhere/f.csv", "not wavetank's");
+  fs::remove_all("res/sub");
+  fs::create_directory_symlink(fs::absolute("elsewhere"), "res/sub");
+  EXPECT_THROW(OutputDir("res", true), OutputRefused);
+  EXPECT_EQ(slurp("elsewhere/f.csv"), "not wavetank's");
+}
+
 TEST_F(IoTest, FileAddedDuringTheRunIsNotLost) {
   make_result("res", {"a.csv"});
   OutputDir out("res", true);
