@@ -20,7 +20,9 @@ int main(int argc, char** argv) {
   s->add_option("--dt", sim.dt, "time step (fixed-step methods; step hint for adaptive ones)");
   s->add_option("--rtol", sim.rtol, "relative tolerance (adaptive methods)");
   s->add_option("--atol", sim.atol, "absolute tolerance (adaptive methods)");
-  s->add_option("--out", sim.out, "result directory")->required();
+  s->add_option("--out", sim.out, "result directory (a new path, or a wavetank result to replace with --force)")
+      ->required();
+  s->add_flag("--force", sim.force, "replace an existing wavetank result at --out (never anything else)");
   s->add_flag("--quiet", sim.quiet, "no progress line");
 
   std::string vscene;
@@ -34,7 +36,9 @@ int main(int argc, char** argv) {
   r->add_option("scene", ref.scene, "scene TOML file")->required();
   r->add_option("--set", ref.set, "override a scene key: key=value (repeatable)");
   r->add_option("--kind", ref.kind, "lattice | scheme | membrane | water | ocean");
-  r->add_option("--out", ref.out, "result directory")->required();
+  r->add_option("--out", ref.out, "result directory (a new path, or a wavetank result to replace with --force)")
+      ->required();
+  r->add_flag("--force", ref.force, "replace an existing wavetank result at --out (never anything else)");
   r->add_option("--metres-per-h", ref.metres_per_h, "water/ocean: metres per grid step h");
   r->add_option("--seconds-per-unit", ref.seconds_per_unit,
                 "water/ocean: seconds per scene time unit (water: 0 = match the lattice)");
@@ -48,18 +52,23 @@ int main(int argc, char** argv) {
   r->add_flag("--quiet", ref.quiet, "no progress line");
 
   std::string ca, cb, cout_csv;
+  bool cforce = false;
   auto* c = app.add_subcommand("compare", "per-snapshot error norms of RESULT_A against RESULT_B");
   c->add_option("result_a", ca, "result directory A")->required();
   c->add_option("result_b", cb, "result directory B (the reference)")->required();
-  c->add_option("--out", cout_csv, "also write the table as CSV");
+  c->add_option("--out", cout_csv, "also write the table as CSV (a new file, or a table written by compare to "
+                                   "replace with --force)");
+  c->add_flag("--force", cforce, "replace an existing --out table written by compare (never anything else)");
 
   std::string mresult, mout;
   long msnap = 0;
-  bool mascii = false;
+  bool mascii = false, mforce = false;
   auto* me = app.add_subcommand("mesh", "export a snapshot of a result directory as a PLY triangle mesh");
   me->add_option("result", mresult, "result directory (with positions.npy)")->required();
   me->add_option("--snapshot", msnap, "snapshot index (see snapshots.csv)");
-  me->add_option("--out", mout, "PLY file")->required();
+  me->add_option("--out", mout, "PLY file (a new path, or a PLY written by wavetank to replace with --force)")
+      ->required();
+  me->add_flag("--force", mforce, "replace an existing PLY file written by wavetank (never anything else)");
   me->add_flag("--ascii", mascii, "ASCII PLY (default binary little-endian)");
 
   bool ijson = false;
@@ -78,7 +87,9 @@ int main(int argc, char** argv) {
   vw->add_option("--frames", view.frames, "scripted: one step per frame, quit after N frames");
   vw->add_option("--click", view.click, "scripted: click at pixel X,Y")->delimiter(',')->expected(2);
   vw->add_option("--click-frame", view.click_frame, "scripted: frame of the click");
-  vw->add_option("--screenshot", view.screenshot, "scripted: PNG of the last frame");
+  vw->add_option("--screenshot", view.screenshot, "scripted: PNG of the last frame (a new file, or one written by "
+                                                   "wavetank to replace with --force)");
+  vw->add_flag("--force", view.force, "replace an existing --screenshot PNG written by wavetank (never anything else)");
   vw->footer("keys: space pause, S step, R reset, A adaptive, W wireframe, B boundary kind, +/- bound, Esc quit");
 
   try {
@@ -90,12 +101,12 @@ int main(int argc, char** argv) {
   if (s->parsed()) return cmd_simulate(sim);
   if (v->parsed()) return cmd_validate(vscene, vset);
   if (il->parsed()) return cmd_integrators(ijson);
-  if (me->parsed()) return cmd_mesh(mresult, msnap, mout, mascii);
+  if (me->parsed()) return cmd_mesh(mresult, msnap, mout, mascii, mforce);
   if (vw->parsed()) {
     view.overlay = !no_overlay;
     return cmd_view(view);
   }
   if (r->parsed()) return cmd_reference(ref);
-  if (c->parsed()) return cmd_compare(ca, cb, cout_csv);
+  if (c->parsed()) return cmd_compare(ca, cb, cout_csv, cforce);
   return 2;
 }
