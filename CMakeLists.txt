@@ -63,7 +63,6 @@ add_custom_target(wavetank_build_info
   COMMENT "build provenance")
 
 enable_testing()
-add_subdirectory(io)
 add_subdirectory(models)
 add_subdirectory(io)
 add_subdirectory(integrators)

@@ -12,10 +12,11 @@
 // After the driver changes y (a disturbance, a constraint projection) it
 // calls reset(t): cached derivatives and multistep history are stale.
 #pragma once
+#include <limits>
 #include <memory>
 #include <string>
 
-#include "models/model.hpp"
+#include "models/second_order_model.hpp"
 
 namespace wavetank {
 
@@ -23,7 +24,7 @@ struct IntegratorConfig {
   double dt = 0;          // fixed step, or initial step hint for adaptive methods
   double rtol = 0;        // adaptive methods
   double atol = 0;
-  long max_steps = 0;     // over the whole run
+  long max_steps = std::numeric_limits<long>::max();  // over the whole run (scenes set their own)
 };
 
 struct IntegratorStats {

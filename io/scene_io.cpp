@@ -411,6 +411,13 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
 
 Scene default_scene() { return parse_scene("", "defaults"); }
 
+DisturbanceSpec default_disturbance(const Scene& scene) {
+  DisturbanceSpec d{};
+  std::set<std::string> used;
+  read_keys(toml::table{}, "disturbance", disturbance_table().keys, d, scene, used);
+  return d;
+}
+
 namespace {
 
 nlohmann::json to_json(const KeyValue& v) {

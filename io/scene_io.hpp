@@ -25,6 +25,9 @@ Scene parse_scene_with(const std::string& toml_text, const std::string& source_n
                        const std::vector<std::string>& overrides = {});
 // Every key at its default (the paper's Table 1 and Fig. 4 setting).
 Scene default_scene();
+// A [[disturbance]] with every key at its default for this scene (a kick at
+// the grid centre; callers set the centre they want).
+DisturbanceSpec default_disturbance(const Scene& scene);
 // Range and consistency checks that need the whole scene (also run by load):
 // every value against its declaration, then the cross-key rules and what the
 // scene's model supports.

@@ -23,7 +23,11 @@ std::vector<std::pair<std::string, EdgeKind>> edge_kinds() {
 Key<S> edge_key(const char* side, int q, const char* doc) {
   auto k = choice_key<S, EdgeKind>(side, [q](S& s) -> EdgeKind& { return s.params.edges[static_cast<std::size_t>(q)]; },
                                    edge_kinds(), "fixed", doc);
-  return derived(std::move(k), [](const S& s, const S&) -> KeyValue { return std::string(to_string(s.params.edges[0])); },
+  // absent: the value boundary.kind set for all four edges
+  return derived(std::move(k),
+                 [q](const S& s, const S&) -> KeyValue {
+                   return std::string(to_string(s.params.edges[static_cast<std::size_t>(q)]));
+                 },
                  "boundary.kind");
 }
 

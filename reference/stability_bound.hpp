@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "models/aligned.hpp"
-#include "models/model.hpp"
+#include "models/second_order_model.hpp"
 
 namespace wavetank::exp {
 
@@ -18,7 +18,7 @@ namespace wavetank::exp {
 // restricted to the free components (where it is symmetric for uniform
 // mass), by a dense symmetric eigen-solve: exact to round-off, small grids only.
 template <class T>
-double omega_max_squared(const Model<T>& m) {
+double omega_max_squared(const SecondOrderModel<T>& m) {
   AlignedVector<T> x(m.ndof(), T(0));
   Eigen::SparseMatrix<double> J;
   m.accel_jacobian(x.data(), J);

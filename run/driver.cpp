@@ -211,7 +211,9 @@ bool Driver<T>::advance_until(double t) {
       }
       have_pending_ = true;
     }
-    const double te = clock_ ? pending_seg_.t1 : pending_ev_.t;
+    // a fixed-step segment is taken when its first requested time is due: the
+    // state then sits at the end of the step that reaches (or passes) it
+    const double te = clock_ ? pending_seg_.requested : pending_ev_.t;
     if (te > t + tol_) break;
     have_pending_ = false;
     if (clock_) fixed_segment(pending_seg_);

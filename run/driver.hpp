@@ -61,9 +61,11 @@ class Driver {
   // start() if needed, then on to t_end (or until an observer stops it or the
   // run fails); the report says which.
   const RunReport& run();
-  // Interactive use: handles every event up to time t; fixed-step methods
-  // stop at their last step end <= t, adaptive ones at t. False once the run
-  // has ended (t_end, failure, instability, an observer).
+  // Handles every event requested at or before time t: adaptive methods stop
+  // at the last such event, fixed-step ones at the end of the step that
+  // reaches (or, off their grid, passes) it. False once the run has ended
+  // (t_end, failure, instability, an observer). For interactive use and for
+  // experiments that sample the state at event times.
   bool advance_until(double t);
   // The caller changed the state at the current time (a kick from the
   // viewer): constraints are re-imposed and the method restarts.

@@ -1,8 +1,9 @@
-// `wavetank view SCENE`: runs a scene live in a GLFW window with the paper's
-// symplectic Euler (integrators/registry.hpp "symplectic_euler"), at real
-// time (model time advances with wall time, whole steps of dt, at most 8
-// steps per frame), drawing the shaded surface (four-neighbour normals,
-// simplified diffuse lighting) through the adaptive triangulation.
+// `wavetank view SCENE`: runs a scene live in a GLFW window with the scene's
+// model and integrator through the one driver, at real time (simulated time
+// advances with wall time, at most 8 steps of dt behind per frame; scripted
+// runs take one dt per frame), drawing the shaded surface (four-neighbour
+// normals, simplified diffuse lighting) through the adaptive triangulation.
+// A run that goes unstable stops and says so in the title and the overlay.
 // Mouse: left click drops a Gaussian velocity disturbance where the ray
 // through the pixel first hits the surface (ray-triangle test on the full
 // grid, hit mapped back to the parameter (u, v) of the grid).
@@ -34,66 +35,74 @@ namespace wavetank {
 
 namespace {
 
+// The live run: the scene's model and integrator through the one driver
+// (run/driver.hpp), stepped in simulated time: each frame asks for the time
+// it should show, and the driver takes the steps that time needs (whole
+// steps of dt for a fixed-step method), so what is shown at a simulated time
+// does not depend on the frame rate. The viewer's copy of the scene runs
+// until stopped (t_end far away) and records nothing.
 struct Live {
-  Scene scene;
+  Scene scene;  // as loaded (boundary cycling edits it)
+  Scene run_scene;
   std::unique_ptr<Model<double>> model;
   std::unique_ptr<Integrator<double>> integ;
-  std::vector<double> y, pos, nrm;
-  double t = 0;
+  std::unique_ptr<Driver<double>> driver;
+  std::vector<double> pos, nrm;
   long steps = 0;
   double step_ms = 0;
-  std::size_t next_impulse = 0;
+  std::string status;  // empty while the run is fine, else what stopped it
 
   void restart() {
-    model = make_model<double>(scene);
-    integ = make_integrator<double>("symplectic_euler");
-    y.assign(model->state_size(), 0.0);
-    t = 0;
+    run_scene = scene;
+    run_scene.time.t_end = std::max(scene.time.t_end, 1e5);
+    run_scene.record.series_dt = 0;  // an event at every dt: the frames' stops
+    run_scene.record.snapshots.clear();
+    run_scene.record.probes.clear();
+    validate_scene(run_scene);
+    model = make_model<double>(run_scene);
+    integ = make_integrator<double>(run_scene.time.integrator);
+    driver = std::make_unique<Driver<double>>(run_scene, *model, *integ);
+    driver->start();
     steps = 0;
-    next_impulse = 0;
-    apply_due_impulses();
-    integ->init(*model, y.data(), 0.0, integrator_config(scene));
+    status.clear();
     refresh();
   }
-  double* x() { return y.data(); }
-  double* v() { return y.data() + model->ndof(); }
-  void apply_due_impulses() {
-    const auto& imp = model->forcing().impulses;
-    bool any = false;
-    for (; next_impulse < imp.size() && imp[next_impulse].spec.t <= t + 1e-12; ++next_impulse) {
-      model->apply_impulse(next_impulse, x(), v());
-      any = true;
-    }
-    if (any) model->project(t, x(), v());
-  }
-  void step() {
+  double t() const { return driver->time(); }
+  // On to simulated time t_show (at least one step when `one` is set).
+  void advance(double t_show) {
+    if (!status.empty()) return;
     const auto t0 = std::chrono::steady_clock::now();
-    integ->advance_to(t + scene.time.dt);
-    t = integ->time();
-    ++steps;
-    const std::size_t before = next_impulse;
-    apply_due_impulses();
-    if (next_impulse != before) integ->reset();
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    step_ms = steps == 1 ? ms : 0.9 * step_ms + 0.1 * ms;
+    const long before = integ->stats().steps;
+    driver->advance_until(t_show);
+    const RunReport& r = driver->report();
+    if (r.status != RunStatus::completed || driver->finished())
+      status = r.message.empty() ? std::string("finished at t = ") + std::to_string(t()) : r.message;
+    const long taken = integ->stats().steps - before;
+    if (taken > 0) {
+      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / taken;
+      step_ms = steps == 0 ? ms : 0.9 * step_ms + 0.1 * ms;
+      steps += taken;
+    }
   }
+  void step() { advance(t() + scene.time.dt); }
   void refresh() {
     pos.resize(3 * model->nodes());
     nrm.resize(3 * model->nodes());
-    model->positions(x(), pos.data());
-    model->normals(x(), nrm.data());
+    model->positions(driver->state(), pos.data());
+    model->normals(driver->state(), nrm.data());
   }
-  // Gaussian velocity kick (paper, "Disturbances") at (X, Y) in length units.
+  // Gaussian velocity kick (paper, "Disturbances") at (X, Y) in length units,
+  // on the z velocity of the state.
   void kick(double X, double Y) {
-    DisturbanceSpec d;
+    const SecondOrderModel<double>* so = model->second_order();
+    if (!so) return;  // a first-order model has no velocity to kick
+    DisturbanceSpec d = default_disturbance(run_scene);
     d.center = {X, Y};
-    d.radius = 2;
-    d.amplitude = 1;
     const GaussianTable g = sample_gaussian(model->params(), d);
-    const std::size_t off = model->components() == 3 ? 2 * model->nodes() : 0;  // z velocity
-    for (std::size_t q = 0; q < g.nodes.size(); ++q) v()[off + g.nodes[q]] += g.weights[q];
-    model->project(t, x(), v());
-    integ->reset();
+    double* v = driver->state() + so->ndof();
+    const std::size_t off = so->components() == 3 ? 2 * model->nodes() : 0;  // z velocity
+    for (std::size_t q = 0; q < g.nodes.size(); ++q) v[off + g.nodes[q]] += g.weights[q];
+    driver->state_changed();
   }
 };
 
@@ -266,11 +275,11 @@ int cmd_view(const ViewArgs& a) {
       L.step();
       ui.single = false;
     } else if (!ui.paused) {
-      owed = std::min(owed + wall, 8 * L.scene.time.dt);  // real time, at most 8 steps behind
-      while (owed >= L.scene.time.dt) {
-        L.step();
-        owed -= L.scene.time.dt;
-      }
+      // simulated time follows wall time, at most 8 steps behind
+      owed = std::min(owed + wall, 8 * L.scene.time.dt);
+      const double t_show = L.t() + owed;
+      L.advance(t_show);
+      owed = std::max(0.0, t_show - L.t());
     }
     L.refresh();
     const auto rgb = diffuse_colours(L.nrm.data(), L.model->nodes());
@@ -281,17 +290,20 @@ int cmd_view(const ViewArgs& a) {
     gl_draw_surface(mesh, L.pos.data(), rgb.data(), cam, opt);
     char title[256];
     std::snprintf(title, sizeof title,
-                  "wavetank view %s | t %.1f | %.3f ms/step | frame %.1f ms | %zu triangles (%s, tau %.2g px) | %s%s",
-                  L.scene.name.c_str(), L.t, L.step_ms, frame_ms, mesh.triangles(), ui.adaptive ? "adaptive" : "full",
-                  ui.tau, to_string(L.scene.params.edges[0]), ui.paused ? " | paused" : "");
+                  "wavetank view %s | %s | t %.1f | %.3f ms/step | frame %.1f ms | %zu triangles (%s, tau %.2g px) | %s%s%s",
+                  L.scene.name.c_str(), L.integ->name().c_str(), L.t(), L.step_ms, frame_ms, mesh.triangles(),
+                  ui.adaptive ? "adaptive" : "full", ui.tau, to_string(L.scene.params.edges[0]),
+                  ui.paused ? " | paused" : "", L.status.empty() ? "" : (" | STOPPED: " + L.status).c_str());
     glfwSetWindowTitle(win, title);
     if (a.overlay) {
       char l1[128], l2[128], l3[128];
-      std::snprintf(l1, sizeof l1, "T %.1f  STEP %.3f MS  FRAME %.1f MS", L.t, L.step_ms, frame_ms);
+      std::snprintf(l1, sizeof l1, "T %.1f  STEP %.3f MS  FRAME %.1f MS", L.t(), L.step_ms, frame_ms);
       std::snprintf(l2, sizeof l2, "%zu TRIANGLES  %s  TAU %.2g PX", mesh.triangles(),
                     ui.adaptive ? "ADAPTIVE" : "FULL", ui.tau);
       std::snprintf(l3, sizeof l3, "BOUNDARY %s%s", to_string(L.scene.params.edges[0]), ui.paused ? "  PAUSED" : "");
-      draw_overlay({l1, l2, l3}, fw, fh);
+      std::vector<std::string> lines{l1, l2, l3};
+      if (!L.status.empty()) lines.push_back(L.status.substr(0, 60));
+      draw_overlay(lines, fw, fh);
     }
     if (scripted && frame >= a.frames) {
       if (!a.screenshot.empty()) {

@@ -35,7 +35,7 @@
 #include "models/kernels/fast_forces.hpp"
 #include "integrators/fused/fused_euler.hpp"
 #include "surface/kernels/fast_shade.hpp"
-#include "models/model.hpp"
+#include "models/spring_mass.hpp"
 #include "io/scene_io.hpp"
 
 namespace {

@@ -52,7 +52,10 @@ ModeResult measure_mode(const ModeCase& c, double omega_guess) {
   ModeResult r;
   const double t_end = std::min(c.t_max, c.periods * 2 * kPi / omega_guess);
   r.t_run = t_end;
-  exp::DirectRun run(mode_scene(c, t_end));
+  const long steps = static_cast<long>(std::ceil(t_end / c.dt - 1e-9));
+  std::vector<double> times;
+  for (long st = 1; st <= steps; ++st) times.push_back(st * c.dt);
+  exp::DirectRun run(mode_scene(c, t_end), times);
   const int n = c.n;
   const double kx = 2 * kPi * c.p / n, ky = 2 * kPi * c.q / n;
   std::vector<double> w(run.nodes());
@@ -73,7 +76,6 @@ ModeResult measure_mode(const ModeCase& c, double omega_guess) {
     return s / ww;
   };
   exp::ZeroCrossings zc(project(), c.dt);
-  const long steps = static_cast<long>(std::ceil(t_end / c.dt - 1e-9));
   for (long st = 1; st <= steps; ++st) {
     const double t = st * c.dt;
     if (!run.advance_to(t)) {
@@ -94,7 +96,7 @@ ModeResult measure_mode(const ModeCase& c, double omega_guess) {
 }
 
 ModelParams lattice(const ModeCase& c) {
-  ModelParams L;
+  ModelParams L = default_scene().params;
   L.s = c.s;
   L.diagonals = c.diagonals;
   return L;
@@ -116,7 +118,7 @@ int main(int argc, char** argv) {
   const double metres_per_h = 0.05, match_wavelength_h = 8.0;
   const WaterConstants water;
   const double depth_m = 0.1;
-  ModelParams ref;
+  ModelParams ref = default_scene().params;
   ref.s = 0.8;
   const double k_match = 2 * kPi / match_wavelength_h;  // rad per h
   const double seconds_per_time_unit =

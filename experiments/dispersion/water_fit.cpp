@@ -1,3 +1,4 @@
+#include "io/scene_io.hpp"
 #include "experiments/dispersion/water_fit.hpp"
 
 #include <gsl/gsl_blas.h>
@@ -12,7 +13,7 @@ namespace wavetank::exp {
 double fitted_lattice_omega(double kappa, double L, double k_m, bool diagonals) {
   const double kh = k_m * L;
   if (kh > M_PI * (1 + 1e-12)) return NAN;
-  ModelParams p;  // omega^2 = 2 (c (1-s)/m) f(kh): c = kappa, s = 0, m = 1
+  ModelParams p = default_scene().params;  // omega^2 = 2 (c (1-s)/m) f(kh): c = kappa, s = 0, m = 1
   p.m = 1;
   p.c = kappa;
   p.s = 0;

@@ -116,7 +116,7 @@ int main(int argc, char** argv) {
       }
     const bool same_len = hf.size() == hr.size() && !hf.empty();
     const double wf = time_run(full, reps), wr = time_run(red, reps);
-    const auto mf = make_model<double>(full), mr = make_model<double>(red);
+    const auto mf = make_second_order_model<double>(full), mr = make_second_order_model<double>(red);
     tab.row().add("all_vertical").add("paper_fig6_crossing").add("full").add("spring_mass").add(50).add(1.0)
         .add(full.time.dt).add("symplectic_euler").add("double").add(long(mf->nodes())).add(long(mf->ndof()))
         .add(wf).add(reps).add(1.0).add(0.0).add(0.0).add("itself").add(s1);
@@ -150,7 +150,7 @@ int main(int argc, char** argv) {
     for (int nm = 0; nm < 2; ++nm) {
       const Scene sc = scene(nm == 1);
       w[nm] = best_wall(reps, [&] {
-        auto model = make_model<double>(sc);
+        auto model = make_second_order_model<double>(sc);
         auto integ = make_integrator<double>(sc.time.integrator);
         NullSink sink;
         const auto rep = run_scene(sc, *model, *integ, integrator_config(sc), &sink, &y[nm]);
@@ -160,7 +160,7 @@ int main(int argc, char** argv) {
     double dmax = 0;
     for (std::size_t d = 0; d < y[0].size(); ++d) dmax = std::max(dmax, std::abs(y[0][d] - y[1][d]));
     const Scene s0 = scene(false);
-    const auto m0 = make_model<double>(s0);
+    const auto m0 = make_second_order_model<double>(s0);
     for (int nm = 1; nm >= 0; --nm)
       tab.row().add("display_every_step").add("paper_fig4").add(nm ? "normals_on" : "normals_off").add("spring_mass")
           .add(50).add(1.0).add(0.4).add("symplectic_euler").add("double").add(long(m0->nodes()))
@@ -226,7 +226,7 @@ int main(int argc, char** argv) {
   lw.write(out.path("long_waves_error.csv"));
   prof.write(out.path("long_waves_profile.csv"));
   const double wf = time_run(fine, reps), wc = time_run(coarse, reps);
-  const auto mf = make_model<double>(fine), mc = make_model<double>(coarse);
+  const auto mf = make_second_order_model<double>(fine), mc = make_second_order_model<double>(coarse);
   tab.row().add("long_waves").add("pretensioned_periodic_R6").add("fine").add("spring_mass").add(nf).add(1.0).add(0.2)
       .add("symplectic_euler").add("double").add(long(mf->nodes())).add(long(mf->ndof())).add(wf).add(reps).add(1.0)
       .add(0.0).add(e_mem_f).add("membrane reference (rel l2 at common nodes, t_end)").add(sf);

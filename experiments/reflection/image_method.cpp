@@ -24,7 +24,10 @@ Scene strip_scene(const Setup& s, int nx, const std::string& west, const std::st
 // recording columns [i0, i0 + window).
 Samples run_strip(const Setup& s, const Scene& sc, double xc, int i0) {
   Samples out;
-  exp::DirectRun run(sc);
+  const long ns = static_cast<long>(std::floor(s.t_end / s.sample_dt + 1e-9));
+  std::vector<double> times;
+  for (long k = 1; k <= ns; ++k) times.push_back(k * s.sample_dt);
+  exp::DirectRun run(sc, times);
   const int nx = sc.params.nx, ny = s.ny;
   const double yc = 0.5 * ny;
   for (int j = 0; j < ny; ++j)
@@ -37,7 +40,6 @@ Samples run_strip(const Setup& s, const Scene& sc, double xc, int i0) {
     }
   run.start();
   std::vector<double> z;
-  const long ns = static_cast<long>(std::floor(s.t_end / s.sample_dt + 1e-9));
   for (long k = 0; k <= ns; ++k) {
     if (k > 0 && !run.advance_to(k * s.sample_dt)) {
       out.status = "unstable";

@@ -31,10 +31,11 @@ IslandRun run_island(const IslandSetup& s, bool with_island) {
   if (with_island)
     toml += "[[constraint]]\nkind = \"fixed\"\nshape = \"disc\"\ncenter = [" + std::to_string(s.island_x) + ", " +
             std::to_string(0.5 * s.ny) + "]\nradius = " + std::to_string(s.island_r) + "\n";
-  exp::DirectRun run(parse_scene(toml, "island", time_overrides(s.s, s.dt, s.t_end)));
-  ModelParams L;
-  L.s = s.s;
-  const double c0 = membrane_speed(L);
+  const long steps = static_cast<long>(std::ceil(s.t_end / s.dt - 1e-9));
+  std::vector<double> times;
+  for (long st = 1; st <= steps; ++st) times.push_back(std::min(s.t_end, st * s.dt));
+  exp::DirectRun run(parse_scene(toml, "island", time_overrides(s.s, s.dt, s.t_end)), times);
+  const double c0 = membrane_speed(run.params());
   for (int j = 0; j < s.ny; ++j)
     for (int i = 0; i < s.nx; ++i) {
       const std::size_t k = static_cast<std::size_t>(j) * s.nx + i;
@@ -46,7 +47,6 @@ IslandRun run_island(const IslandSetup& s, bool with_island) {
   std::vector<double> z;
   run.heights(z);
   out.max_height = z;
-  const long steps = static_cast<long>(std::ceil(s.t_end / s.dt - 1e-9));
   const long snap_every = std::max(1L, steps / 4);
   for (long st = 1; st <= steps; ++st) {
     if (!run.advance_to(std::min(s.t_end, st * s.dt))) {
@@ -73,7 +73,7 @@ WakeRun run_wake(const WakeSetup& s, const std::vector<double>& times) {
           std::to_string(s.x_start) + ", " + std::to_string(yc) + ", " + std::to_string(zc) + "], [" +
           std::to_string(s.t_end) + ", " + std::to_string(x_end) + ", " + std::to_string(yc) + ", " +
           std::to_string(zc) + "]]\n";
-  exp::DirectRun run(parse_scene(toml, "wake", time_overrides(s.s, s.dt, s.t_end)));
+  exp::DirectRun run(parse_scene(toml, "wake", time_overrides(s.s, s.dt, s.t_end)), times);
   run.start();
   std::vector<double> z;
   for (double t : times) {

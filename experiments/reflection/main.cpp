@@ -7,6 +7,7 @@
 // gamma 0, symplectic Euler, double.
 #include <cmath>
 
+#include "io/scene_io.hpp"
 #include "reference/dispersion.hpp"
 #include "experiments/common/experiment.hpp"
 #include "experiments/reflection/image_method.hpp"
@@ -171,7 +172,7 @@ int main(int argc, char** argv) {
 
   // ---- 4. moving sphere wake, super- and subsonic
   exp::Table wake({"speed", "speed_over_c0", "t", "object_x", "half_angle_deg", "mach_angle_deg", "status", "message"});
-  ModelParams L;
+  ModelParams L = default_scene().params;
   L.s = 0.8;
   const double c0 = membrane_speed(L);
   double super_angle = NAN, mach = NAN;

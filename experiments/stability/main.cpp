@@ -44,7 +44,7 @@ RunReport run_steps(Scene sc, const std::string& integ, double dt, long steps, A
   sc.time.t_end = dt * static_cast<double>(steps);
   sc.record.series_dt = sc.time.t_end / 10;  // energy checked ten times; non-finite every step
   sc.record.snapshots.clear();
-  auto model = make_model<T>(sc);
+  auto model = make_second_order_model<T>(sc);
   auto in = make_integrator<T>(integ);
   return run_scene(sc, *model, *in, integrator_config(sc), nullptr, y);
 }
@@ -101,7 +101,7 @@ int main(int argc, char** argv) {
   for (const auto& p : sweep) {
     const Scene sc = parse_scene(kProbe, "stability_probe",
                                  {"model.c=" + fmt(p.c), "model.m=" + fmt(p.m), "model.gamma=" + fmt(p.gamma)});
-    auto model = make_model<double>(sc);
+    auto model = make_second_order_model<double>(sc);
     const double w2 = exp::omega_max_squared(*model);
     const double bound = exp::symplectic_euler_dt_bound(w2, p.gamma / p.m);
     int trials = 0;
@@ -124,7 +124,7 @@ int main(int argc, char** argv) {
                  "dt_max_measured", "search_limit", "status", "dt_bound_symplectic_euler"});
   {
     const Scene sc = parse_scene(kProbe, "stability_probe");
-    auto model = make_model<double>(sc);
+    auto model = make_second_order_model<double>(sc);
     const double bound = exp::symplectic_euler_dt_bound(exp::omega_max_squared(*model), 0.05 / 4.0);
     const double limit = 20.0;
     for (const auto& info : integrator_registry()) {
@@ -240,44 +240,50 @@ center = [9.5, 9.5]
 amplitude = 0.2
 )",
                            "long_run");
-    sc.time.t_end = 1e300;
-    auto model = make_model<double>(sc);
+    sc.time.t_end = long_steps * sc.time.dt;
+    sc.record.series_dt = sc.time.dt;  // the observer sees every step
+    auto model = make_second_order_model<double>(sc);
     auto in = make_integrator<double>(integ);
-    AlignedVector<double> y(model->state_size(), 0.0), f(model->ndof());
     const std::size_t nd = model->ndof();
-    model->apply_impulse(0, y.data(), y.data() + nd);
-    auto cfg = integrator_config(sc);
-    cfg.max_steps = long_steps + 10;
-    in->init(*model, y.data(), 0.0, cfg);
-    auto energies = [&](double& e, double& em) {
-      const Energy en = model->energy(y.data(), y.data() + nd);
-      model->spring_forces(y.data(), f.data());
+    AlignedVector<double> f(nd);
+    auto energies = [&](const double* y, double& e, double& em) {
+      const Energy en = model->energy(y, y + nd);
+      model->spring_forces(y, f.data());
       double vf = 0;
       for (std::size_t d = 0; d < nd; ++d) vf += y[nd + d] * f[d];
       e = en.total();
       em = e + 0.5 * sc.time.dt * vf;
     };
-    double e0, em0;
-    energies(e0, em0);
+    double e0 = NAN, em0 = NAN;
     const long every = long_steps / 200;
     std::string status = "completed";
-    for (long k = 1; k <= long_steps; ++k) {
-      const Outcome o = in->advance_to(k * sc.time.dt);
-      double e = NAN, em = NAN;
-      if (o.ok()) energies(e, em);
-      const bool blown = !o.ok() || e > 100 * e0;
-      if (k % every == 0 || blown) {
-        t4.row().add(integ).add(k).add(k * sc.time.dt).add(e).add(em).add(std::abs(e / e0 - 1))
-            .add(std::abs(em / em0 - 1)).add(blown ? "unstable" : "ok");
-        if (integ == "symplectic_euler") {
-          se_plain_dev = std::max(se_plain_dev, std::abs(e / e0 - 1));
-          se_mod_dev = std::max(se_mod_dev, std::abs(em / em0 - 1));
-        }
+    auto row = [&](long k, double e, double em, bool blown) {
+      t4.row().add(integ).add(k).add(k * sc.time.dt).add(e).add(em).add(std::abs(e / e0 - 1))
+          .add(std::abs(em / em0 - 1)).add(blown ? "unstable" : "ok");
+      if (integ == "symplectic_euler") {
+        se_plain_dev = std::max(se_plain_dev, std::abs(e / e0 - 1));
+        se_mod_dev = std::max(se_mod_dev, std::abs(em / em0 - 1));
       }
-      if (blown) {
-        status = "unstable at step " + std::to_string(k);
-        break;
+    };
+    CallbackObserver<double> obs([&](const Sample<double>& smp) {
+      const long k = smp.step;
+      double e, em;
+      energies(smp.y, e, em);
+      if (k == 0) {
+        e0 = e;
+        em0 = em;
+        return true;
       }
+      const bool blown = e > 100 * e0;
+      if (k % every == 0 || blown) row(k, e, em, blown);
+      if (blown) status = "unstable at step " + std::to_string(k);
+      return !blown;
+    });
+    const RunReport rep = run_observed<double>(sc, *model, *in, integrator_config(sc), &obs);
+    if (rep.status != RunStatus::completed) {  // the driver stopped it first (non-finite or its energy bound)
+      const long k = rep.steps;
+      row(k, NAN, NAN, true);
+      status = "unstable at step " + std::to_string(k);
     }
     if (integ == "forward_euler") fe_status = status;
     exp::progress(kName, "  " + integ + ": " + status);
@@ -297,7 +303,7 @@ amplitude = 0.2
     const Scene sc = exp::load_shipped_scene(
         a, "paper_fig5_explosion.toml",
         {"time.dt=" + fmt(dt), "time.t_end=16.0", "record.snapshots=[2.0, 4.0, 6.0, 8.0, 10.0, 12.0, 14.0, 16.0]"});
-    auto model = make_model<double>(sc);
+    auto model = make_second_order_model<double>(sc);
     auto in = make_integrator<double>("symplectic_euler");
     struct FoldSink : ResultSink {
       ModelParams p;

@@ -1,8 +1,9 @@
 // timing_bench: per-step cost of each model and integrator against grid size
 // N x N, and the cost of each part of a step, for the timing experiment.
 //   BM_Step/<model>/<integrator>/<precision>/<N>: one iteration advances the
-//     state by `dt_adv` of simulated time through the registry integrator
-//     (Integrator::advance_to); counters give the internal steps, RHS
+//     state by `dt_adv` of simulated time through the one driver
+//     (run/driver.hpp: the run stops every dt_adv, where it checks the state
+//     and its energy, as every run does); counters give the internal steps, RHS
 //     evaluations and simulated time per iteration, so the experiment derives
 //     both cost per step and cost per unit of simulated time.
 //   BM_Part/<model>/<part>/<precision>/<N>: one call of the part
@@ -24,8 +25,9 @@
 #include <vector>
 
 #include "integrators/registry.hpp"
+#include "run/driver.hpp"
 #include "models/aligned.hpp"
-#include "models/model.hpp"
+#include "models/second_order_model.hpp"
 #include "io/scene_io.hpp"
 
 namespace {
@@ -73,27 +75,25 @@ constexpr double kRestartTime = 100.0, kWarmTime = 4.0;
 
 template <class T>
 void bm_step(benchmark::State& st, const std::string& model_kind, const Method& me, int N) {
-  const Scene sc = grid_scene(model_kind, N);
+  Scene sc = grid_scene(model_kind, N);
+  sc.time.t_end = kRestartTime;
+  sc.record.series_dt = me.dt_adv;  // the driver's stops: one per iteration
   auto model = make_model<T>(sc);
-  const std::size_t nd = model->ndof();
-  AlignedVector<T> y0(2 * nd, T(0));
-  model->apply_impulse(0, y0.data(), y0.data() + nd);
-  model->project(0.0, y0.data(), y0.data() + nd);
-  AlignedVector<T> y = y0;
   IntegratorConfig cfg;
   cfg.dt = me.dt;
   cfg.rtol = kRtol;
   cfg.atol = kAtol;
   cfg.max_steps = 1L << 60;
   auto integ = make_integrator<T>(me.name);
+  std::unique_ptr<Driver<T>> run;
   long steps = 0, rhs = 0, restarts = 0, iters = 0;
   IntegratorStats base;
-  auto start = [&] {  // untimed: copy the kicked state, init, run the transient
-    y = y0;
-    integ->init(*model, y.data(), 0.0, cfg);
-    const Outcome o = integ->advance_to(kWarmTime);
+  auto start = [&] {  // untimed: a fresh run from the kick, through the start-up transient
+    run = std::make_unique<Driver<T>>(sc, *model, *integ, cfg);
+    run->start();
+    run->advance_until(kWarmTime);
     base = integ->stats();
-    return o;
+    return run->report().status == RunStatus::completed;
   };
   auto restart = [&] {
     steps += integ->stats().steps - base.steps;
@@ -101,30 +101,31 @@ void bm_step(benchmark::State& st, const std::string& model_kind, const Method& 
     ++restarts;
     return start();
   };
-  if (const Outcome o = start(); !o.ok()) {
-    st.SkipWithError(("integrator failed in the warm-up: " + o.message).c_str());
+  if (!start()) {
+    st.SkipWithError(("integrator failed in the warm-up: " + run->report().message).c_str());
     return;
   }
   for (auto _ : st) {
-    const Outcome o = integ->advance_to(integ->time() + me.dt_adv);
+    run->advance_until(run->time() + me.dt_adv);
     ++iters;
-    if (!o.ok() || integ->time() >= kRestartTime) {
+    if (run->finished()) {  // t_end reached, or the run stopped (forward Euler blows up)
       st.PauseTiming();
-      if (!o.ok() && o.status != OutcomeStatus::non_finite) {
-        st.SkipWithError(("integrator failed: " + o.message).c_str());
+      const RunReport& r = run->report();
+      if (r.status == RunStatus::failed) {
+        st.SkipWithError(("integrator failed: " + r.message).c_str());
         break;
       }
-      const Outcome o2 = restart();
+      const bool ok = restart();
       st.ResumeTiming();
-      if (!o2.ok()) {
-        st.SkipWithError(("integrator failed in the warm-up: " + o2.message).c_str());
+      if (!ok) {
+        st.SkipWithError(("integrator failed in the warm-up: " + run->report().message).c_str());
         break;
       }
     }
   }
   steps += integ->stats().steps - base.steps;
   rhs += integ->stats().rhs_evals - base.rhs_evals;
-  benchmark::DoNotOptimize(y.data());
+  benchmark::DoNotOptimize(run->state());
   using C = benchmark::Counter;
   st.counters["steps_per_iter"] = C(double(steps) / double(std::max(1L, iters)));
   st.counters["rhs_per_iter"] = C(double(rhs) / double(std::max(1L, iters)));
@@ -132,13 +133,13 @@ void bm_step(benchmark::State& st, const std::string& model_kind, const Method& 
   st.counters["dt"] = me.dt;
   st.counters["restarts"] = double(restarts);
   st.counters["nodes"] = double(model->nodes());
-  st.counters["ndof"] = double(nd);
+  st.counters["ndof"] = double(model->state_size() / 2);
 }
 
 template <class T>
 void bm_part(benchmark::State& st, const std::string& model_kind, const std::string& part, int N) {
   const Scene sc = grid_scene(model_kind, N);
-  auto model = make_model<T>(sc);
+  auto model = make_second_order_model<T>(sc);
   const std::size_t nd = model->ndof(), n = model->nodes();
   AlignedVector<T> y(2 * nd, T(0)), a(nd, T(0));
   T* x = y.data();
@@ -198,7 +199,7 @@ void bm_part(benchmark::State& st, const std::string& model_kind, const std::str
     }
   }
   st.counters["nodes"] = double(n);
-  st.counters["ndof"] = double(nd);
+  st.counters["ndof"] = double(model->state_size() / 2);
 }
 
 bool adaptive(const std::string& name) {

@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "io/scene_io.hpp"
 #include "experiments/dispersion/water_fit.hpp"
 
 using namespace wavetank;
@@ -28,7 +29,7 @@ TEST(WaterFit, RecoversALatticeFromItsOwnFrequencies) {
 }
 
 TEST(WaterFit, LatticeOmegaIsTheReferenceLatticeAlongTheAxis) {
-  ModelParams p;
+  ModelParams p = default_scene().params;
   p.s = 0.8;
   const double kappa = p.c * (1 - p.s) / p.m;
   for (double kh : {0.1, 1.0, 2.0, 3.0})

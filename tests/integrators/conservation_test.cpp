@@ -44,13 +44,13 @@ series_dt = 1.0
 // Energy of the flat rest state: the pre-tensioned springs store potential
 // energy at rest, which is subtracted so that ratios measure the motion.
 double rest_energy(const Scene& sc) {
-  auto m = make_model<double>(sc);
+  auto m = make_second_order_model<double>(sc);
   AlignedVector<double> z(m->state_size(), 0.0);
   return m->energy(z.data(), z.data() + m->ndof()).total();
 }
 
 RunReport run(const Scene& sc, Rows& rows) {
-  auto m = make_model<double>(sc);
+  auto m = make_second_order_model<double>(sc);
   auto integ = make_integrator<double>(sc.time.integrator);
   return run_scene(sc, *m, *integ, integrator_config(sc), &rows);
 }

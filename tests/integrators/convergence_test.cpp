@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "integrators/registry.hpp"
+#include "run/driver.hpp"
 #include "tests/integrators/linear_mode.hpp"
 
 namespace wavetank {
@@ -15,14 +16,17 @@ using test::LinearModeProblem;
 
 // error at t = 10 of method `name` with step dt (or tolerance rtol)
 double run_error(const std::string& name, IntegratorConfig cfg, double t_end = 10.0) {
-  const Scene sc = LinearModeProblem::scene();
-  auto model = make_model<double>(sc);
+  // one stop, at t_end: the driver's only events are t = 0 and t_end
+  Scene sc = LinearModeProblem::scene();
+  sc.time.t_end = t_end;
+  sc.record.series_dt = t_end;
+  auto model = make_second_order_model<double>(sc);
   auto integ = make_integrator<double>(name);
-  AlignedVector<double> y(model->state_size(), 0.0);
-  LinearModeProblem::initial(y.data());
-  integ->init(*model, y.data(), 0.0, cfg);
-  const Outcome o = integ->advance_to(t_end);
-  EXPECT_TRUE(o.ok()) << name << ": " << o.message;
+  Driver<double> d(sc, *model, *integ, cfg);
+  LinearModeProblem::initial(d.state());
+  const RunReport& rep = d.run();
+  EXPECT_EQ(rep.status, RunStatus::completed) << name << ": " << rep.message;
+  const auto& y = d.state_vector();
   return LinearModeProblem::error(y.data(), t_end);
 }
 
@@ -30,7 +34,7 @@ TEST(LinearMode, ModelAccelerationIsMinusOmegaSquaredTimesTheMode) {
   // Checks the exact solution's premise: each plane wave is an eigenvector
   // of the model's (linearised) operator with the physics.md s.2 omega^2.
   const Scene sc = LinearModeProblem::scene(0.0);
-  auto model = make_model<double>(sc);
+  auto model = make_second_order_model<double>(sc);
   const int N = LinearModeProblem::n * LinearModeProblem::n;
   for (const auto& md : LinearModeProblem::modes) {
     AlignedVector<double> x(N), v(N, 0.0), a(N);

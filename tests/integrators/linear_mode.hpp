@@ -11,7 +11,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "models/model.hpp"
+#include "models/second_order_model.hpp"
 #include "tests/models/test_util.hpp"
 
 namespace wavetank::test {

@@ -24,7 +24,7 @@
 #include "models/kernels/approx_simd.hpp"
 #include "integrators/fused/fused_euler.hpp"
 #include "models/kernels/sweep.hpp"
-#include "models/model.hpp"
+#include "models/spring_mass.hpp"
 #include "tests/models/test_util.hpp"
 
 namespace wavetank {

@@ -13,11 +13,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/scene_io.hpp"
 #include "integrators/registry.hpp"
 #include "models/grid.hpp"
 #include "models/kernels/fast_forces.hpp"
 #include "integrators/fused/fused_euler.hpp"
-#include "models/model.hpp"
+#include "models/spring_mass.hpp"
 #include "tests/models/test_util.hpp"
 
 namespace wavetank {
@@ -124,7 +125,7 @@ TEST(FastForces, HeightModelEqualsReference) {
 }
 
 TEST(FastForces, SmallGridsAndUncoveredOptionsUseTheReference) {
-  ModelParams tiny;
+  ModelParams tiny = default_scene().params;
   tiny.nx = 2;  // below the sweep's 3 x 3 (scenes reject it anyway)
   EXPECT_FALSE(kernels::fast_supported(tiny));
   const Scene n3 = scene_from(kGrid, {"model.inv_sqrt=\"fast\"", "model.newton_iterations=3"});
@@ -243,7 +244,7 @@ TEST(FusedEuler, EqualsRegistrySymplecticEuler) {
   IntegratorConfig cfg;
   cfg.dt = 0.5;
   integ->init(m, y.data(), 0.0, cfg);
-  ASSERT_TRUE(integ->advance_to(100.0).ok());
+  ASSERT_TRUE(integ->steps(0.0, 0.5, 200).ok());
   kernels::FusedSymplecticEuler<float> fused;
   fused.init(m, 1);
   fused.step(yf.data(), yf.data() + nd, 0.5, 200);

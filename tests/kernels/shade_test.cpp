@@ -16,7 +16,7 @@
 #include <stdexcept>
 
 #include "surface/kernels/fast_shade.hpp"
-#include "models/model.hpp"
+#include "models/spring_mass.hpp"
 #include "surface/shading.hpp"
 #include "tests/models/test_util.hpp"
 
@@ -29,7 +29,7 @@ constexpr double kU = 1.0 / 16777216.0;
 double worst_ratio(const std::string& toml, const std::vector<std::string>& ov, bool height_model, double amp,
                    int* checked) {
   const Scene sc = test::scene_from(toml, ov);
-  std::unique_ptr<Model<float>> m;
+  std::unique_ptr<SecondOrderModel<float>> m;
   if (height_model) m = std::make_unique<HeightModel<float>>(sc);
   else m = std::make_unique<SpringMassModel<float>>(sc);
   const std::size_t n = m->nodes(), nd = m->ndof();

@@ -26,7 +26,7 @@ struct Capture : ResultSink {
 
 template <class T = double>
 RunReport run(const Scene& sc, Capture* cap = nullptr, AlignedVector<T>* y = nullptr) {
-  auto m = make_model<T>(sc);
+  auto m = make_second_order_model<T>(sc);
   auto integ = make_integrator<T>(sc.time.integrator);
   if (cap) cap->n = m->nodes();
   return run_scene(sc, *m, *integ, integrator_config(sc), cap, y);
@@ -121,25 +121,28 @@ radius = 2.0
 amplitude = 3.0
 direction = [0.5, 0.5, 1.0]
 )");
-  auto m = make_model<double>(sc);
+  sc.time.t_end = 60 * sc.time.dt;  // 60 steps, each observed
+  auto m = make_second_order_model<double>(sc);
   auto integ = make_integrator<double>("symplectic_euler");
-  AlignedVector<double> y(m->state_size(), 0.0);
-  integ->init(*m, y.data(), 0.0, integrator_config(sc));
-  m->apply_impulse(0, y.data(), y.data() + m->ndof());
-  m->project(0.0, y.data(), y.data() + m->ndof());
   const std::size_t n = m->nodes();
   const auto& c = m->constraints();
-  int moving = 0;
-  for (int step = 1; step <= 60; ++step) {
-    ASSERT_TRUE(integ->advance_to(step * 0.4).ok());
+  int moving = 0, checked = 0;
+  // every series event (every dt): held components exactly zero
+  CallbackObserver<double> obs([&](const Sample<double>& s) {
+    const double* y = s.y;
     for (int k : c.fixed_nodes())
-      for (int comp = 0; comp < 3; ++comp) ASSERT_EQ(y[comp * n + k], 0.0);
+      for (int comp = 0; comp < 3; ++comp) EXPECT_EQ(y[comp * n + k], 0.0);
     for (int k : c.vertical_nodes()) {
-      ASSERT_EQ(y[k], 0.0);
-      ASSERT_EQ(y[n + k], 0.0);
+      EXPECT_EQ(y[k], 0.0);
+      EXPECT_EQ(y[n + k], 0.0);
       if (y[2 * n + k] != 0.0) ++moving;
     }
-  }
+    ++checked;
+    return true;
+  });
+  Driver<double> d(sc, *m, *integ, &obs);
+  ASSERT_EQ(d.run().status, RunStatus::completed);
+  EXPECT_EQ(checked, 61);
   EXPECT_GT(moving, 0);  // vertical-only nodes do move vertically
   // the island and the south edge are fixed, the other edges vertical-only
   EXPECT_EQ(c.kind(node_index(m->params(), 15, 12)), NodeKind::fixed);

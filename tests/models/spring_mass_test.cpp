@@ -5,8 +5,9 @@
 
 #include <cmath>
 
+#include "io/scene_io.hpp"
 #include "models/grid.hpp"
-#include "models/model.hpp"
+#include "models/spring_mass.hpp"
 #include "tests/models/test_util.hpp"
 
 namespace wavetank {
@@ -246,7 +247,7 @@ TEST(SpringMass, NormalsOfFlatAndTiltedSurfaces) {
 
 TEST(Grid, SpringCountsMatchThePaper) {
   // 50 x 50 with diagonals: 2*49*50 sides + 2*49*49 diagonals
-  ModelParams p;
+  ModelParams p = default_scene().params;  // the paper's 50 x 50
   long count = 0;
   for_each_spring(p, [&](const Spring&) { ++count; });
   EXPECT_EQ(count, 2L * 49 * 50 + 2L * 49 * 49);

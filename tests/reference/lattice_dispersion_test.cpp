@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "models/model.hpp"
+#include "models/spring_mass.hpp"
 #include "io/scene_io.hpp"
 #include "reference/dispersion.hpp"
 
@@ -44,7 +44,7 @@ TEST(LatticeTheory, DispersionMatchesModelJacobianWithDiagonals) { check_dispers
 TEST(LatticeTheory, DispersionMatchesModelJacobianWithoutDiagonals) { check_dispersion(false); }
 
 TEST(LatticeTheory, GroupVelocityNeverExceedsC0) {
-  ModelParams p;
+  ModelParams p = default_scene().params;
   p.s = 0.9;
   const auto L = lattice_dispersion(p);
   EXPECT_NEAR(L.c0(), std::sqrt(3 * 7.0 * 0.1 / 4.0), 1e-14);
@@ -58,7 +58,7 @@ TEST(LatticeTheory, GroupVelocityNeverExceedsC0) {
 }
 
 TEST(LatticeTheory, FastInvSqrtErrsLowGivingHiddenPretension) {
-  ModelParams p;
+  ModelParams p = default_scene().params;
   EXPECT_DOUBLE_EQ(effective_s<double>(p, 1.0), 1.0);
   p.inv_sqrt = InvSqrtKind::fast;
   const double side = effective_s<double>(p, 1.0), diag = effective_s<double>(p, std::sqrt(2.0));

@@ -6,6 +6,7 @@
 
 #include <Eigen/Dense>
 
+#include "models/spring_mass.hpp"
 #include "reference/dispersion.hpp"
 #include "reference/linear_reference.hpp"
 #include "tests/reference/ref_util.hpp"

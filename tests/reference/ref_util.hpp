@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "models/model.hpp"
+#include "models/second_order_model.hpp"
 #include "tests/models/test_util.hpp"
 
 namespace wavetank::test {
@@ -25,7 +25,7 @@ inline std::string lattice_toml(const std::string& boundary, double gamma, doubl
          std::to_string(2 * amp) + "\n[record]\nsnapshots = [0.0, 2.0, 4.0, 8.0]\n";
 }
 
-inline Eigen::SparseMatrix<double> linear_operator(const Model<double>& model) {
+inline Eigen::SparseMatrix<double> linear_operator(const SecondOrderModel<double>& model) {
   std::vector<double> x0(model.ndof(), 0.0);
   Eigen::SparseMatrix<double> J;
   model.accel_jacobian(x0.data(), J);
@@ -33,7 +33,7 @@ inline Eigen::SparseMatrix<double> linear_operator(const Model<double>& model) {
 }
 
 // Initial (x, v) of the t = 0 disturbances, constraints imposed (driver order).
-inline void initial_state(const Model<double>& model, std::vector<double>& x, std::vector<double>& v) {
+inline void initial_state(const SecondOrderModel<double>& model, std::vector<double>& x, std::vector<double>& v) {
   x.assign(model.ndof(), 0.0);
   v.assign(model.ndof(), 0.0);
   for (std::size_t q = 0; q < model.forcing().impulses.size(); ++q) model.apply_impulse(q, x.data(), v.data());
