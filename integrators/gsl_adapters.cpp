@@ -52,10 +52,10 @@ class GslIntegrator final : public Integrator<double> {
     setup_error_.clear();
     driver_.reset();
     step_.reset();
-    if (spec_.needs_jacobian && dim_ > kGslDenseMaxDim) {
+    if (spec_.needs_jacobian && dim_ > kDenseMaxUnknowns) {
       setup_error_ = spec_.name + " needs a dense " + std::to_string(dim_) + "^2 Jacobian (" +
                      std::to_string(dim_ * dim_ * 8 / (1 << 20)) + " MiB): small grids only (<= " +
-                     std::to_string(kGslDenseMaxDim) + " unknowns)";
+                     std::to_string(kDenseMaxUnknowns) + " unknowns)";
       return;
     }
     if (spec_.needs_jacobian) model.rhs_jacobian_triplets(t0, y, jx_);  // sizes the buffer here, not while stepping

@@ -23,7 +23,4 @@ struct GslSpec {
 
 std::unique_ptr<Integrator<double>> make_gsl(const GslSpec& spec);
 
-// the largest first-order system a dense-Jacobian GSL stepper accepts
-constexpr std::size_t kGslDenseMaxDim = 2400;
-
 }  // namespace wavetank

@@ -27,6 +27,11 @@ struct IntegratorConfig {
   long max_steps = std::numeric_limits<long>::max();  // over the whole run (scenes set their own)
 };
 
+// The largest first-order system the dense-Jacobian methods (SUNDIALS dense
+// LU, GSL's implicit steppers) accept: (2400)^2 doubles is 46 MB and an LU of
+// it takes seconds, every Jacobian.
+constexpr std::size_t kDenseMaxUnknowns = 2400;
+
 struct IntegratorStats {
   long steps = 0;
   long rhs_evals = 0;

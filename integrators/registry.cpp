@@ -44,8 +44,9 @@ IntegratorInfo own(std::string name, int order, bool implicit, bool symplectic, 
 IntegratorInfo sundials(std::string name, int order, bool implicit, bool adaptive, std::string summary,
                         SundialsSpec spec) {
   spec.name = name;
+  const std::size_t max_n = spec.linsol == SundialsLinSol::dense ? kDenseMaxUnknowns : 0;
   return {std::move(name), order, implicit, adaptive, false, false, "sundials", std::move(summary),
-          [spec] { return make_sundials(spec); }, {}};
+          [spec] { return make_sundials(spec); }, {}, max_n};
 }
 
 // ERKStep with a named table: adaptive (embedded pair) and fixed-step variants
@@ -80,7 +81,8 @@ std::vector<IntegratorInfo> build_table() {
                "CVODE BDF, variable order 1-5 (order = max); Newton + matrix-free SPGMR, exact J v",
                {"", SundialsKind::cvode_bdf, SundialsLinSol::spgmr, -1, false}),
       sundials("cvode_bdf_dense", 5, true, true,
-               "CVODE BDF 1-5, Newton + dense LU of the exact Jacobian: small grids only (<= 2400 unknowns)",
+               "CVODE BDF 1-5, Newton + dense LU of the exact Jacobian: small grids only (<= " +
+                   std::to_string(kDenseMaxUnknowns) + " unknowns)",
                {"", SundialsKind::cvode_bdf, SundialsLinSol::dense, -1, false}),
   };
   add_erk(t, "heun_euler", 2, "ARKODE_HEUN_EULER_2_1_2");
@@ -96,8 +98,10 @@ std::vector<IntegratorInfo> build_table() {
                  const std::string& summary) {
     const GslSpec spec{"gsl_" + n, st, fixed, jac};
     t.push_back({"gsl_" + n, order, implicit, !fixed, false, false, "gsl",
-                 summary + (jac ? "; dense Jacobian: small grids only (<= 2400 unknowns)" : ""),
-                 [spec] { return make_gsl(spec); }, {}});
+                 summary + (jac ? "; dense Jacobian: small grids only (<= " + std::to_string(kDenseMaxUnknowns) +
+                                      " unknowns)"
+                                : ""),
+                 [spec] { return make_gsl(spec); }, {}, jac ? kDenseMaxUnknowns : 0});
   };
   gsl("rk4", GslStepper::rk4, 4, false, false, true, "GSL odeiv2 classic RK4, fixed step dt");
   gsl("rkf45", GslStepper::rkf45, 5, false, false, false, "GSL odeiv2 Runge-Kutta-Fehlberg 4(5), adaptive");
@@ -129,6 +133,21 @@ std::string integrator_names() {
   std::string s;
   for (const auto& i : integrator_registry()) s += (s.empty() ? "" : ", ") + i.name;
   return s;
+}
+
+void check_integrator_for(const IntegratorInfo* info, const std::string& name, const Scene& sc,
+                          std::size_t state_size, bool second_order_model) {
+  if (!info) throw SceneError("time.integrator", "unknown integrator '" + name + "'; known: " + integrator_names());
+  if (sc.precision == Precision::float32 && !info->make_float)
+    throw SceneError("model.precision", "integrator '" + info->name + "' runs in double precision only");
+  if (info->second_order && !second_order_model)
+    throw SceneError("time.integrator", "'" + info->name + "' needs a second-order (x, v) model; model '" + sc.model +
+                                            "' is first-order (use a general method such as rk4 or cvode_bdf)");
+  if (info->max_unknowns && state_size > info->max_unknowns)
+    throw SceneError("time.integrator", "'" + info->name + "' needs a dense " + std::to_string(state_size) + "^2 matrix (" +
+                                            std::to_string(state_size * state_size * 8 / (1 << 20)) +
+                                            " MiB): small grids only (<= " + std::to_string(info->max_unknowns) +
+                                            " unknowns; this scene has " + std::to_string(state_size) + ")");
 }
 
 template <>

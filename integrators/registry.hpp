@@ -21,7 +21,16 @@ struct IntegratorInfo {
   std::string summary;
   std::function<std::unique_ptr<Integrator<double>>()> make_double;
   std::function<std::unique_ptr<Integrator<float>>()> make_float;  // empty when double only
+  // Largest first-order system it accepts (a dense Jacobian); 0 = no limit.
+  std::size_t max_unknowns = 0;
 };
+
+// Refuses, before any work, a scene this method cannot run (unknown name,
+// float precision for a double-only method, a first-order model for a
+// second-order split, a system larger than its dense solver takes): throws
+// SceneError naming the key.
+void check_integrator_for(const IntegratorInfo* info, const std::string& name, const Scene& scene,
+                          std::size_t state_size, bool second_order_model);
 
 const std::vector<IntegratorInfo>& integrator_registry();
 // nullptr when unknown

@@ -34,8 +34,6 @@ using VecPtr = std::unique_ptr<std::remove_pointer_t<N_Vector>, VecDel>;
 using LsPtr = std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LsDel>;
 using MatPtr = std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatDel>;
 
-// dense direct solves are for small grids: (2 ndof)^2 doubles and an O(N^3) LU
-constexpr std::size_t kDenseMaxDim = 2400;
 
 class SundialsIntegrator final : public Integrator<double> {
  public:
@@ -59,10 +57,10 @@ class SundialsIntegrator final : public Integrator<double> {
     if (SUNContext_Create(nullptr, &c) != 0) throw std::runtime_error("SUNContext_Create failed");
     ctx_.reset(c);
     yv_.reset(N_VMake_Serial(static_cast<sunindextype>(n_), y, ctx_.get()));
-    if (spec_.linsol == SundialsLinSol::dense && n_ > kDenseMaxDim) {
+    if (spec_.linsol == SundialsLinSol::dense && n_ > kDenseMaxUnknowns) {
       setup_error_ = spec_.name + " needs a dense " + std::to_string(n_) + "^2 matrix (" +
                      std::to_string(n_ * n_ * 8 / (1 << 20)) + " MiB): small grids only (<= " +
-                     std::to_string(kDenseMaxDim) + " unknowns)";
+                     std::to_string(kDenseMaxUnknowns) + " unknowns)";
       return;
     }
     if (spec_.linsol == SundialsLinSol::dense) model.rhs_jacobian_triplets(t0, y, jx_);  // sized here, not while stepping

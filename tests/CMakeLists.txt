@@ -62,6 +62,8 @@ wavetank_test(integrators_test
   integrators/registry_test.cpp
   integrators/cross_library_test.cpp
   integrators/fused_adapter_test.cpp)
+# The driver: the same problem for every method (constraint schedule).
+wavetank_test(run_test run/constraint_schedule_test.cpp)
 # The dispersion experiment's GSL fit of the lattice to water.
 wavetank_test(experiments_test experiments/water_fit_test.cpp ${PROJECT_SOURCE_DIR}/experiments/dispersion/water_fit.cpp)
 target_link_libraries(experiments_test PRIVATE wavetank::reference GSL::gsl)

@@ -7,6 +7,7 @@
 
 #include "app/cli/commands.hpp"
 #include "integrators/registry.hpp"
+#include "run/check.hpp"
 #include "run/driver.hpp"
 #include "io/provenance.hpp"
 #include "io/result_writer.hpp"
@@ -81,12 +82,7 @@ std::vector<std::string> with_cli_overrides(const SimulateArgs& a) {
 bool load_checked(const std::string& path, const std::vector<std::string>& ov, Scene& out) {
   try {
     out = load_scene(path, ov);
-    const auto* info = find_integrator(out.time.integrator);
-    if (!info)
-      throw SceneError("time.integrator", "unknown integrator '" + out.time.integrator +
-                                              "'; known: " + integrator_names());
-    if (out.precision == Precision::float32 && !info->make_float)
-      throw SceneError("model.precision", "integrator '" + info->name + "' runs in double precision only");
+    check_runnable(out);
     return true;
   } catch (const SceneError& e) {
     std::cerr << "wavetank: scene error: " << e.what() << "\n";  // as run_guarded, but the caller decides
