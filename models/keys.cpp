@@ -1,5 +1,6 @@
 #include "models/keys.hpp"
 
+#include <charconv>
 #include <cstdio>
 
 namespace wavetank {
@@ -18,16 +19,20 @@ const char* to_string(KeyType t) {
 }
 
 namespace {
-// The shortest decimal that reads back as the same double.
+// The shortest decimal that reads back as the same double; a float keeps a
+// decimal point (as TOML writes floats).
 std::string shortest(double v) {
   char buf[40];
-  for (int prec = 1; prec <= 17; ++prec) {
-    std::snprintf(buf, sizeof buf, "%.*g", prec, v);
-    if (std::strtod(buf, nullptr) == v) break;
-  }
-  std::string s = buf;
-  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // a TOML float, not an integer
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  std::string s(buf, r.ptr);
+  if (std::isfinite(v) && s.find_first_of(".eE") == std::string::npos) s += ".0";
   return s;
+}
+// The same without the forced decimal point (integer bounds).
+std::string plain(double v) {
+  char buf[40];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
 }
 std::string list(const std::vector<double>& v) {
   std::string s = "[";
@@ -39,10 +44,10 @@ std::string list(const std::vector<double>& v) {
 std::string KeyRange::text() const {
   const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
   if (has_lo && has_hi) {
-    return std::string("in ") + (lo_open ? "(" : "[") + shortest(lo) + ", " + shortest(hi) + (hi_open ? ")" : "]");
+    return std::string("in ") + (lo_open ? "(" : "[") + plain(lo) + ", " + plain(hi) + (hi_open ? ")" : "]");
   }
-  if (has_lo) return std::string(lo_open ? "> " : ">= ") + shortest(lo);
-  if (has_hi) return std::string(hi_open ? "< " : "<= ") + shortest(hi);
+  if (has_lo) return std::string(lo_open ? "> " : ">= ") + plain(lo);
+  if (has_hi) return std::string(hi_open ? "< " : "<= ") + plain(hi);
   return "any";
 }
 

@@ -62,6 +62,9 @@ wavetank_test(integrators_test
   integrators/registry_test.cpp
   integrators/cross_library_test.cpp
   integrators/fused_adapter_test.cpp)
+# The scene key table of experiments/scenes/README.md is the generated one.
+add_test(NAME cli.scene_keys_readme COMMAND $<TARGET_FILE:wavetank-cli> keys --check
+  ${PROJECT_SOURCE_DIR}/experiments/scenes/README.md)
 # The driver: the same problem for every method (constraint schedule).
 wavetank_test(run_test run/constraint_schedule_test.cpp)
 # The dispersion experiment's GSL fit of the lattice to water.

@@ -38,6 +38,10 @@ struct SimulateArgs {
 int cmd_simulate(const SimulateArgs& a);
 int cmd_validate(const std::string& scene, const std::vector<std::string>& set);
 int cmd_integrators(bool json);
+int cmd_models(bool json);
+// Prints the scene key table; with a file: checks (check_file) or rewrites
+// (update_file) its generated section.
+int cmd_keys(const std::string& check_file, const std::string& update_file);
 int cmd_mesh(const std::string& result, long snapshot, const std::string& out, bool ascii, bool force);
 
 struct ReferenceArgs {

@@ -75,6 +75,15 @@ int main(int argc, char** argv) {
   auto* il = app.add_subcommand("integrators", "list the registered integrators");
   il->add_flag("--json", ijson, "machine-readable");
 
+  bool mjson = false;
+  auto* ml = app.add_subcommand("models", "list the registered models (model.kind) and what each supports");
+  ml->add_flag("--json", mjson, "machine-readable");
+
+  std::string kcheck, kupdate;
+  auto* kl = app.add_subcommand("keys", "print every scene key (name, type, default, allowed, meaning) as Markdown");
+  kl->add_option("--check", kcheck, "fail when FILE's generated key table differs from the declarations");
+  kl->add_option("--update", kupdate, "rewrite FILE's generated key table section (between its markers)");
+
   ViewArgs view;
   auto* vw = app.add_subcommand("view", "run a scene live in a window (GLFW + OpenGL); keys in the title/--help");
   vw->add_option("scene", view.scene, "scene TOML file")->required();
@@ -101,6 +110,8 @@ int main(int argc, char** argv) {
   if (s->parsed()) return cmd_simulate(sim);
   if (v->parsed()) return cmd_validate(vscene, vset);
   if (il->parsed()) return cmd_integrators(ijson);
+  if (ml->parsed()) return cmd_models(mjson);
+  if (kl->parsed()) return cmd_keys(kcheck, kupdate);
   if (me->parsed()) return cmd_mesh(mresult, msnap, mout, mascii, mforce);
   if (vw->parsed()) {
     view.overlay = !no_overlay;
