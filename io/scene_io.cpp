@@ -13,6 +13,7 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "io/pgm.hpp"
 #include "io/scene_keys.hpp"
 #include "models/constraints.hpp"
 #include "models/registry.hpp"
@@ -310,6 +311,18 @@ Scene build(const toml::table& root, const std::string& source) {
       // relative to the scene file
       if (s.mask_file[0] != '/' && source.find('/') != std::string::npos)
         s.mask_file = source.substr(0, source.rfind('/') + 1) + s.mask_file;
+      GrayImage img;
+      try {
+        img = read_pgm(s.mask_file, sc.params.nx, sc.params.ny);
+      } catch (const std::runtime_error& e) {
+        throw SceneError(p + ".file", e.what());
+      }
+      // image row 0 is the top: the north edge (j = ny - 1); dark = constrained
+      s.mask.assign(img.pixels.size(), 0);
+      for (int j = 0; j < sc.params.ny; ++j)
+        for (int i = 0; i < sc.params.nx; ++i)
+          s.mask[static_cast<std::size_t>(j) * sc.params.nx + i] =
+              img.pixels[static_cast<std::size_t>(sc.params.ny - 1 - j) * img.width + i] * 2 < img.maxval + 1;
     }
   });
   sc.objects = read_array<ObjectSpec>(root, object_table(), sc, [](ObjectSpec& s, const std::string& p) {

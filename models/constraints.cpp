@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
@@ -57,45 +56,6 @@ bool Object::lower_surface(double t, double x, double y, double& zlo, double& zh
   return true;
 }
 
-GrayImage read_pgm(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot open mask image '" + path + "'");
-  std::string magic;
-  in >> magic;
-  if (magic != "P2" && magic != "P5") throw std::runtime_error("mask image '" + path + "' is not a PGM (P2/P5)");
-  auto next_int = [&]() {
-    int v;
-    while (true) {
-      in >> std::ws;
-      if (in.peek() == '#') {
-        std::string line;
-        std::getline(in, line);
-        continue;
-      }
-      if (!(in >> v)) throw std::runtime_error("mask image '" + path + "': bad header");
-      return v;
-    }
-  };
-  GrayImage img;
-  img.width = next_int();
-  img.height = next_int();
-  img.maxval = next_int();
-  if (img.width <= 0 || img.height <= 0 || img.maxval <= 0 || img.maxval > 255)
-    throw std::runtime_error("mask image '" + path + "': unsupported size or depth");
-  img.pixels.resize(static_cast<std::size_t>(img.width) * img.height);
-  if (magic == "P5") {
-    in.get();
-    std::vector<unsigned char> buf(img.pixels.size());
-    in.read(reinterpret_cast<char*>(buf.data()), static_cast<std::streamsize>(buf.size()));
-    if (in.gcount() != static_cast<std::streamsize>(buf.size()))
-      throw std::runtime_error("mask image '" + path + "': truncated");
-    std::copy(buf.begin(), buf.end(), img.pixels.begin());
-  } else {
-    for (auto& px : img.pixels) px = next_int();
-  }
-  return img;
-}
-
 Constraints::Constraints(const ModelParams& p, const Scene& scene) {
   const int n = p.nodes();
   kind_.assign(n, NodeKind::free);
@@ -119,18 +79,9 @@ Constraints::Constraints(const ModelParams& p, const Scene& scene) {
     const std::string key = "constraint[" + std::to_string(ci) + "]";
     int covered = 0;
     const NodeKind kd = c.kind == ConstraintKind::fixed ? NodeKind::fixed : NodeKind::vertical;
-    GrayImage img;
-    if (c.shape == ShapeKind::mask) {
-      try {
-        img = read_pgm(c.mask_file);
-      } catch (const std::runtime_error& e) {
-        throw SceneError(key + ".file", e.what());
-      }
-      if (img.width != p.nx || img.height != p.ny)
-        throw SceneError(key + ".file", "mask image '" + c.mask_file + "' is " + std::to_string(img.width) + "x" +
-                                 std::to_string(img.height) + ", grid is " + std::to_string(p.nx) + "x" +
-                                 std::to_string(p.ny));
-    }
+    if (c.shape == ShapeKind::mask && c.mask.size() != static_cast<std::size_t>(n))
+      throw SceneError(key + ".file", "the mask holds " + std::to_string(c.mask.size()) + " pixels, the grid " +
+                                          std::to_string(n) + " nodes (masks are read with the scene)");
     for (int j = 0; j < p.ny; ++j)
       for (int i = 0; i < p.nx; ++i) {
         const double x = i * p.h, y = j * p.h;
@@ -143,10 +94,7 @@ Constraints::Constraints(const ModelParams& p, const Scene& scene) {
             break;
           }
           case ShapeKind::rect: in = x >= c.min[0] && x <= c.max[0] && y >= c.min[1] && y <= c.max[1]; break;
-          case ShapeKind::mask:
-            // image row 0 is the top: the north edge (j = ny - 1)
-            in = img.pixels[static_cast<std::size_t>(p.ny - 1 - j) * img.width + i] * 2 < img.maxval + 1;
-            break;
+          case ShapeKind::mask: in = c.mask[static_cast<std::size_t>(j) * p.nx + i] != 0; break;
         }
         if (!in) continue;
         const int k = node_index(p, i, j);

@@ -44,12 +44,4 @@ class Constraints {
   int free_count_ = 0;
 };
 
-// Reads a PGM (P2 or P5) image; throws std::runtime_error on a bad file.
-struct GrayImage {
-  int width = 0, height = 0;
-  std::vector<int> pixels;  // row-major, row 0 at the top
-  int maxval = 255;
-};
-GrayImage read_pgm(const std::string& path);
-
 }  // namespace wavetank

@@ -5,6 +5,7 @@
 // meant to run comes from load_scene / parse_scene / default_scene.
 #pragma once
 #include <array>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -24,7 +25,10 @@ struct ConstraintSpec {
   std::array<double, 2> center{0, 0};
   double radius = 0;
   std::array<double, 2> min{0, 0}, max{0, 0};
-  std::string mask_file;  // PGM (P2/P5); pixel (i,j) dark (< 128) = constrained
+  std::string mask_file;  // PGM (P2/P5); a dark pixel (< half of maxval) is constrained
+  // The mask as read by the scene reader (io/pgm): ny x nx, row j = 0 the
+  // south edge, 1 = constrained. The model never reads files.
+  std::vector<std::uint8_t> mask;
 };
 
 enum class ObjectShape { sphere, box };

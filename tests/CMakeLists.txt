@@ -7,7 +7,7 @@ function(wavetank_test name)
 endfunction()
 
 # Output paths, the lock, partial directories and the commit (io/output_dir.hpp).
-wavetank_test(io_test io/output_dir_test.cpp)
+wavetank_test(io_test io/output_dir_test.cpp io/pgm_test.cpp)
 
 wavetank_test(models_test
   models/spring_mass_test.cpp
