@@ -46,7 +46,7 @@ std::size_t record_reference(const Scene& sc, const StateFn& state, ResultSink& 
   long steps = 0;
   for (Segment s; clock.next(s);) {
     steps += s.full + 1;
-    record(s.t1, steps, s.due.what);
+    record(s.t_record, steps, s.due.what);
   }
   return snaps;
 }

@@ -102,11 +102,11 @@ void Driver<T>::start() {
     have_pending_ = true;
     e0 = Event{};
   }
-  if (e0.what) process_event(e0.t, e0.what, e0.t);
+  if (e0.what) process_event(e0.t, e0.what, e0.t, e0.t);
 }
 
 template <class T>
-bool Driver<T>::process_event(double t, unsigned what, double requested) {
+bool Driver<T>::process_event(double t, unsigned what, double requested, double label) {
   t_ = t;
   const std::size_t n = y_.size();
   T* y = y_.data();
@@ -151,7 +151,7 @@ bool Driver<T>::process_event(double t, unsigned what, double requested) {
   }
   rep_.t_stop = t;
   if (obs_ && (what & (kRecordEvents | kEnd))) {
-    const Sample<T> s{t, requested, step, what, model_, y, en};
+    const Sample<T> s{label, requested, step, what, model_, y, en};
     if (!obs_->observe(s)) {
       rep_.stopped_early = true;
       finished_ = true;
@@ -178,14 +178,10 @@ bool Driver<T>::fixed_segment(const Segment& s) {
                             std::to_string(integ_.time());
     return check_outcome({OutcomeStatus::step_limit, msg});
   }
-  double t = s.t0;
-  if (s.full > 0) {
-    if (!check_outcome(timed(t, cfg_.dt, s.full))) return false;
-    t = integ_.time();
-  }
-  if (!check_outcome(timed(t, s.h_last, 1))) return false;
+  if (s.full > 0 && !check_outcome(timed(s.t0, cfg_.dt, s.full))) return false;
+  if (!check_outcome(timed(s.t_last, s.h_last, 1))) return false;
   if (s.off_grid) ++rep_.off_grid_records;
-  return process_event(s.t1, s.due.what, s.requested);
+  return process_event(s.t1, s.due.what, s.requested, s.t_record);
 }
 
 template <class T>
@@ -196,7 +192,7 @@ bool Driver<T>::adaptive_event(const Event& e) {
     step_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
     if (!check_outcome(o)) return false;
   }
-  return process_event(e.t, e.what, e.t);
+  return process_event(e.t, e.what, e.t, e.t);
 }
 
 template <class T>

@@ -76,7 +76,8 @@ class Driver {
   const RunReport& report();  // as of now
 
  private:
-  bool process_event(double t, unsigned what, double requested);
+  // t: the state's time; label: the time recorded for it (see Segment)
+  bool process_event(double t, unsigned what, double requested, double label);
   bool fixed_segment(const Segment& s);
   bool adaptive_event(const Event& e);
   void fail(RunStatus st, const std::string& msg, double t);

@@ -98,45 +98,48 @@ bool StepClock::next(Segment& s) {
   double tp = 0;
   if (ended_ || !peek_physics(tp)) return false;
   s = Segment{};
-  s.t0 = t_;
-  double t = t_;
+  // step k since the last landing ends at t_land_ + k dt (no accumulated
+  // round-off); only physics events move the landing point
+  auto at = [&](long k) { return k == 0 ? t_land_ : t_land_ + static_cast<double>(k) * dt_; };
+  s.t0 = at(n_);
   auto take = [&](std::size_t n) {  // the first n events of ahead_ become due
     s.requested = ahead_.front().t;
     for (std::size_t q = 0; q < n; ++q) s.due.what |= ahead_[q].what;
     ahead_.erase(ahead_.begin(), ahead_.begin() + static_cast<std::ptrdiff_t>(n));
   };
   for (;;) {
-    if (t + dt_ > tp - eps_) {  // this step reaches the next physics event: land on it
+    const double t = at(n_), t_next = at(n_ + 1);
+    if (t_next > tp - eps_) {  // this step reaches the next physics event: land on it
+      s.t_last = t;
       s.h_last = tp - t;
-      s.t1 = tp;
+      s.t1 = s.t_record = tp;
       std::size_t n = 0;
       while (n < ahead_.size() && ahead_[n].t <= tp) ++n;
       s.off_grid = n > 1 && ahead_.front().t < tp - eps_;
       take(n);
+      t_land_ = tp;
+      n_ = 0;
       break;
     }
     // recording requests this step reaches or passes (all before tp)
     std::size_t n = 0;
-    while (n < ahead_.size() && ahead_[n].t <= t + dt_ + eps_) ++n;
+    while (n < ahead_.size() && ahead_[n].t <= t_next + eps_) ++n;
+    ++n_;
     if (n == 0) {
-      t += dt_;
       ++s.full;
       continue;
     }
+    // the step stays on its grid: recorded at its end, under the requested
+    // time when it ends within eps of it
+    s.t_last = t;
+    s.h_last = dt_;
+    s.t1 = t_next;
     const double last = ahead_[n - 1].t;
-    if (std::abs(t + dt_ - last) <= eps_) {  // on the step grid: land on it exactly
-      s.h_last = last - t;
-      s.t1 = last;
-      s.off_grid = ahead_.front().t < last - eps_;
-    } else {  // between steps: the step stays on its grid and records where it ends
-      s.h_last = dt_;
-      s.t1 = t + dt_;
-      s.off_grid = true;
-    }
+    s.t_record = std::abs(t_next - last) <= eps_ ? last : t_next;
+    s.off_grid = ahead_.front().t < t_next - eps_;
     take(n);
     break;
   }
-  t_ = s.t1;
   if (s.due.what & kEnd) ended_ = true;
   return true;
 }

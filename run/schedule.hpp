@@ -10,10 +10,11 @@
 // Physics events (disturbances, force windows, constraint times, t_end) are
 // part of the problem: every method lands on them exactly. Recording events
 // (series, snapshots) never change what a fixed-step method computes: its
-// steps stay on their grid and a requested time between two steps is
-// recorded at the end of the step that passes it (at the requested time
-// itself when a step ends within eps = 1e-9 dt of it); requests that end up
-// at the same time give one series row and one snapshot frame.
+// steps are exactly dt, on the grid t_land + k dt from the last physics
+// landing, and a requested time is recorded at the end of the step that
+// reaches or passes it (labelled with the requested time when the step ends
+// within eps = 1e-9 dt of it); requests that end up at the same step give one
+// series row and one snapshot frame.
 //
 // StepClock: the steps of size dt a fixed-step run of the scene takes, from
 // one landing to the next, and the events due at the end of each. The driver
@@ -67,17 +68,20 @@ class Schedule {
   double t_end_ = 0, tol_ = 0;
 };
 
-// One landing of a fixed-step run: `full` steps of dt from t0, then one step
-// of h_last reaching t1, where `due` events are due (possibly several
-// recording requests passed in that last step).
+// A stretch of a fixed-step run up to the next step end where something is
+// due: `full` steps of dt from t0, then the last step of h_last from t_last
+// reaching t1. h_last is dt unless the step lands on a physics event (then it
+// ends exactly there). Step ends are t_land + k dt from the last landing.
 struct Segment {
   double t0 = 0;
   long full = 0;
+  double t_last = 0;
   double h_last = 0;
-  double t1 = 0;
-  Event due;               // what is due at t1 (due.what = 0: none)
+  double t1 = 0;           // the state's time after the segment
+  double t_record = 0;     // the time recorded there: the requested time when t1 is within eps of it
+  Event due;               // what is due at t1
   double requested = 0;    // the earliest requested time among the due events
-  bool off_grid = false;   // a recording request was passed, not landed on
+  bool off_grid = false;   // a recording request between steps was passed
 };
 
 class StepClock {
@@ -95,7 +99,9 @@ class StepClock {
   bool peek_physics(double& tp);  // the next physics event time, looking past recording ones
   Schedule schedule_;
   std::vector<Event> ahead_;      // events read from the schedule, not yet due
-  double t_ = 0, dt_ = 0, eps_ = 0;
+  double t_land_ = 0;             // the last physics landing
+  long n_ = 0;                    // steps since
+  double dt_ = 0, eps_ = 0;
   bool started_ = false, ended_ = false;
 };
 

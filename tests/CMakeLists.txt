@@ -66,7 +66,7 @@ wavetank_test(integrators_test
 add_test(NAME cli.scene_keys_readme COMMAND $<TARGET_FILE:wavetank-cli> keys --check
   ${PROJECT_SOURCE_DIR}/experiments/scenes/README.md)
 # The driver: the same problem for every method (constraint schedule).
-wavetank_test(run_test run/constraint_schedule_test.cpp)
+wavetank_test(run_test run/constraint_schedule_test.cpp run/recording_test.cpp)
 # The dispersion experiment's GSL fit of the lattice to water.
 wavetank_test(experiments_test experiments/water_fit_test.cpp ${PROJECT_SOURCE_DIR}/experiments/dispersion/water_fit.cpp)
 target_link_libraries(experiments_test PRIVATE wavetank::reference GSL::gsl)
