@@ -1,4 +1,4 @@
 # wavetank::run: the one driver (scene + model + integrator -> result).
-add_library(wavetank_run schedule.cpp observers.cpp driver.cpp)
+add_library(wavetank_run schedule.cpp observers.cpp driver.cpp meta.cpp)
 add_library(wavetank::run ALIAS wavetank_run)
 target_link_libraries(wavetank_run PUBLIC wavetank::integrators wavetank::io)

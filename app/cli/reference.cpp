@@ -4,12 +4,12 @@
 #include <iostream>
 
 #include "app/cli/commands.hpp"
-#include "io/provenance.hpp"
 #include "io/result_writer.hpp"
 #include "io/scene_io.hpp"
 #include "reference/linear_reference.hpp"
 #include "reference/ocean.hpp"
 #include "reference/record.hpp"
+#include "run/meta.hpp"
 
 namespace wavetank {
 
@@ -58,14 +58,10 @@ int cmd_reference(const ReferenceArgs& a) {
     }
     ResultWriter writer(std::move(*out), sc.params, sc.record.probes.size());
     record_reference(sc, fn, writer);
-    nlohmann::json meta;
-    meta["kind"] = "reference";
+    nlohmann::json meta = result_meta("reference", sc);
     meta["reference"] = info;
-    meta["provenance"] = provenance();
-    meta["scene"] = scene_to_json(sc);
     meta["precision"] = info.value("transform_precision", "double");
     meta["run"] = {{"status", "completed"}, {"t_stop", sc.time.t_end}, {"t_end", sc.time.t_end}};
-    meta["snapshot_times"] = sc.record.snapshots;
     writer.commit(meta);
     if (!a.quiet)
       std::cerr << "[reference] " << sc.name << ": " << a.kind << " via " << info.value("route", "?") << " -> "

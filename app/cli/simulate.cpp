@@ -8,19 +8,13 @@
 #include "app/cli/commands.hpp"
 #include "integrators/registry.hpp"
 #include "run/driver.hpp"
-#include "io/provenance.hpp"
+#include "run/meta.hpp"
 #include "io/result_writer.hpp"
 #include "io/scene_io.hpp"
 
 namespace wavetank {
 
 namespace {
-
-nlohmann::json stats_json(const IntegratorStats& s) {
-  return {{"steps", s.steps},         {"rhs_evals", s.rhs_evals},   {"jac_evals", s.jac_evals},
-          {"jv_evals", s.jv_evals},   {"lin_iters", s.lin_iters},   {"nonlin_iters", s.nonlin_iters},
-          {"rejected", s.rejected},   {"failures", s.failures}};
-}
 
 template <class T>
 int simulate_as(const Scene& sc, const SimulateArgs& a, io::OutputDir out) {
@@ -29,28 +23,8 @@ int simulate_as(const Scene& sc, const SimulateArgs& a, io::OutputDir out) {
   const auto cfg = integrator_config(sc);
   ResultWriter writer(std::move(out), sc.params, sc.record.probes.size());
   const RunReport rep = run_scene(sc, *model, *integ, cfg, &writer);
+  writer.commit(run_meta(sc, *model, rep, cfg));
   const auto* info = find_integrator(sc.time.integrator);
-  nlohmann::json meta;
-  meta["kind"] = "simulation";
-  meta["provenance"] = provenance();
-  meta["scene"] = scene_to_json(sc);
-  meta["model"] = model->name();
-  meta["precision"] = sizeof(T) == 4 ? "float" : "double";
-  meta["integrator"] = {{"name", info->name},     {"order", info->order},       {"implicit", info->implicit},
-                        {"adaptive", info->adaptive}, {"symplectic", info->symplectic}, {"library", info->library},
-                        {"dt", cfg.dt},           {"rtol", cfg.rtol},           {"atol", cfg.atol},
-                        {"max_steps", cfg.max_steps}};
-  meta["run"] = {{"status", to_string(rep.status)},
-                 {"message", rep.message},
-                 {"t_stop", rep.t_stop},
-                 {"t_end", sc.time.t_end},
-                 {"steps", rep.steps},
-                 {"wall_step_s", rep.wall_step_s},
-                 {"wall_total_s", rep.wall_total_s},
-                 {"energy_reference", rep.energy_reference},
-                 {"stats", stats_json(rep.stats)}};
-  meta["snapshot_times"] = sc.record.snapshots;
-  writer.commit(meta);
   if (!a.quiet) {
     std::cerr << "[simulate] " << sc.name << ": " << to_string(rep.status) << " at t = " << rep.t_stop << ", "
               << rep.steps << " steps, " << rep.wall_step_s << " s stepping (" << info->name << ", "
