@@ -1,25 +1,47 @@
-# One folder per experiment.
+# One folder per experiment; the list is experiments.json (also read by
+# run_report.py and checked against README.md's table).
 add_subdirectory(common)
-wavetank_experiment(paper_scene paper_scene/main.cpp)
-wavetank_experiment(stability stability/main.cpp)
-wavetank_experiment(work_precision work_precision/main.cpp work_precision/problems.cpp work_precision/sweep.cpp)
-target_link_libraries(work_precision PRIVATE wavetank::reference)
-add_subdirectory(surface_lod)
-wavetank_experiment(reflection reflection/main.cpp reflection/image_method.cpp reflection/island_wake.cpp)
-wavetank_experiment(dispersion dispersion/main.cpp dispersion/water_fit.cpp dispersion/water_match.cpp
-  dispersion/circular.cpp)
-target_link_libraries(dispersion PRIVATE GSL::gsl)
 add_subdirectory(bench)
-wavetank_experiment(propagation propagation/main.cpp)
-wavetank_experiment(superposition superposition/main.cpp)
-# timing: Google Benchmark binary timing_bench (per step and per part of a
-# step, every model and a representative set of integrators) and the
-# experiment program that runs it and wavetank_bench and tidies their JSON.
+# timing_bench: Google Benchmark binary (per step and per part of a step,
+# every model and a representative set of integrators) that the timing
+# experiment runs beside wavetank_bench, tidying their JSON.
 add_executable(timing_bench timing/timing_bench.cpp)
 target_link_libraries(timing_bench PRIVATE wavetank::run benchmark::benchmark)
-wavetank_experiment(timing timing/main.cpp)
+
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/experiments.json _wt_list)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/experiments.json)
+string(JSON _wt_n LENGTH "${_wt_list}" experiments)
+math(EXPR _wt_last "${_wt_n} - 1")
+foreach(_wt_i RANGE ${_wt_last})
+  string(JSON _wt_e GET "${_wt_list}" experiments ${_wt_i})
+  string(JSON _wt_name GET "${_wt_e}" name)
+  set(_wt_args)
+  foreach(_wt_field sources libs)
+    string(JSON _wt_k ERROR_VARIABLE _wt_err LENGTH "${_wt_e}" ${_wt_field})
+    if(NOT _wt_err AND _wt_k GREATER 0)
+      string(TOUPPER ${_wt_field} _wt_kw)
+      list(APPEND _wt_args ${_wt_kw})
+      math(EXPR _wt_kl "${_wt_k} - 1")
+      foreach(_wt_j RANGE ${_wt_kl})
+        string(JSON _wt_v GET "${_wt_e}" ${_wt_field} ${_wt_j})
+        list(APPEND _wt_args ${_wt_v})
+      endforeach()
+    endif()
+  endforeach()
+  string(JSON _wt_qc ERROR_VARIABLE _wt_err GET "${_wt_e}" quick_check)
+  if(NOT _wt_err)
+    list(APPEND _wt_args QUICK_CHECK ${_wt_qc})
+  endif()
+  wavetank_experiment(${_wt_name} ${_wt_args})
+endforeach()
+
+# timing runs the two benchmark binaries.
 target_compile_definitions(timing PRIVATE WAVETANK_TIMING_BENCH="$<TARGET_FILE:timing_bench>"
   WAVETANK_KERNEL_BENCH="$<TARGET_FILE:wavetank_bench>")
 add_dependencies(timing timing_bench wavetank_bench)
-wavetank_experiment(reduced_models reduced_models/main.cpp)
-target_link_libraries(reduced_models PRIVATE wavetank::reference)
+
+# README.md's experiment table holds exactly the names and questions of experiments.json.
+if(Python3_Interpreter_FOUND)
+  add_test(NAME experiments.readme_table COMMAND ${Python3_EXECUTABLE}
+    ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_table.py ${PROJECT_SOURCE_DIR})
+endif()

@@ -31,19 +31,9 @@ REPORT_HEADER = ["# wavetank results", "",
 class ReportRefused(Exception):
     """results/REPORT.md exists and was not written by this script."""
 
-# Run order; the report follows it.
-EXPERIMENTS = [
-    "paper_scene",
-    "propagation",
-    "reflection",
-    "superposition",
-    "dispersion",
-    "stability",
-    "work_precision",
-    "timing",
-    "reduced_models",
-    "surface_lod",
-]
+# Run order; the report follows it: the one list of experiments (also read by CMake).
+with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "experiments.json")) as _f:
+    EXPERIMENTS = [e["name"] for e in json.load(_f)["experiments"]]
 
 
 def main():

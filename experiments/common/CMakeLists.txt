@@ -3,16 +3,26 @@ add_library(wavetank_experiment experiment.cpp)
 add_library(wavetank::experiment ALIAS wavetank_experiment)
 target_link_libraries(wavetank_experiment PUBLIC wavetank::run wavetank::reference)
 
-# wavetank_experiment(NAME sources...): the program experiments/NAME/NAME, its
-# --quick run as a ctest test (label "experiment") that checks its outputs.
-# Both tests rewrite their own result of the last run: --force.
+# wavetank_experiment(NAME SOURCES s... [LIBS l...] [QUICK_CHECK script.cmake]):
+# the program experiments/bin/NAME from experiments/NAME/s..., its --quick run
+# as a ctest test (label "experiment"; with QUICK_CHECK, that CMake script
+# run with -DEXE -DSRC -DWORK runs and checks it). Both tests rewrite their
+# own result of the last run: --force.
 function(wavetank_experiment name)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE wavetank::experiment)
+  cmake_parse_arguments(E "" "QUICK_CHECK" "SOURCES;LIBS" ${ARGN})
+  list(TRANSFORM E_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/experiments/${name}/)
+  add_executable(${name} ${E_SOURCES})
+  target_link_libraries(${name} PRIVATE wavetank::experiment ${E_LIBS})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/experiments/bin)
-  add_test(NAME experiment.${name}.quick
-    COMMAND $<TARGET_FILE:${name}> --quick --force --root ${PROJECT_SOURCE_DIR}
-            --out ${PROJECT_BINARY_DIR}/quick_results/${name})
+  if(E_QUICK_CHECK)
+    add_test(NAME experiment.${name}.quick COMMAND ${CMAKE_COMMAND}
+      -DEXE=$<TARGET_FILE:${name}> -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${PROJECT_BINARY_DIR}/quick_results
+      -P ${PROJECT_SOURCE_DIR}/experiments/${name}/${E_QUICK_CHECK})
+  else()
+    add_test(NAME experiment.${name}.quick
+      COMMAND $<TARGET_FILE:${name}> --quick --force --root ${PROJECT_SOURCE_DIR}
+              --out ${PROJECT_BINARY_DIR}/quick_results/${name})
+  endif()
   set_tests_properties(experiment.${name}.quick PROPERTIES LABELS experiment
     ENVIRONMENT "WAVETANK_SOURCE=${PROJECT_SOURCE_DIR};OMP_WAIT_POLICY=passive")
   # The default (report) mode with its invariants, into the build tree: label
