@@ -40,6 +40,13 @@ target_compile_definitions(timing PRIVATE WAVETANK_TIMING_BENCH="$<TARGET_FILE:t
   WAVETANK_KERNEL_BENCH="$<TARGET_FILE:wavetank_bench>")
 add_dependencies(timing timing_bench wavetank_bench)
 
+# The shared command line end to end, on paper_scene (the quickest): --help,
+# bad flags, scenes found from outside the repository, --set, scene errors.
+add_test(NAME experiments.command_line COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:paper_scene> -DNAME=paper_scene
+  -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${PROJECT_BINARY_DIR}/command_line_work
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/common/cli_check.cmake)
+set_tests_properties(experiments.command_line PROPERTIES LABELS experiment)
+
 # README.md's experiment table holds exactly the names and questions of experiments.json.
 if(Python3_Interpreter_FOUND)
   add_test(NAME experiments.readme_table COMMAND ${Python3_EXECUTABLE}

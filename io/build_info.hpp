@@ -10,6 +10,7 @@ struct BuildInfo {
   const char* gsl_version;
   const char* fftw_version;
   const char* eigen_version;
+  const char* source_dir;  // the source tree it was built from (the experiments' default root)
 };
 const BuildInfo& build_info();
 }  // namespace wavetank

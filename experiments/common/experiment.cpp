@@ -1,73 +1,93 @@
+// The one translation unit of the experiments that includes CLI11 (it
+// compiles slowly): the shared command line, the guard around main, scene
+// loading, tables and meta.json.
 #include "experiments/common/experiment.hpp"
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <mutex>
+#include <set>
 #include <sstream>
 
+#include "experiments/common/source_root.hpp"
 #include "io/provenance.hpp"
 #include "io/scene_io.hpp"
 
-namespace fs = std::filesystem;
-
 namespace wavetank::exp {
 
-std::string output_help(const std::string& name) {
-  return "  --out DIR   output directory (default REPO/results/" + name +
-         "): a new path, or an existing wavetank\n"
-         "              result (its meta.json says \"written_by\": \"wavetank\") to replace with --force;\n"
-         "              refused: '.', '..', '/', the home folder, the current directory or one containing\n"
-         "              it, anything wavetank did not write, a result holding files not in its\n"
-         "              manifest, a DIR another run is writing\n"
-         "  --force     replace an existing wavetank result at DIR (swapped in atomically at the end)\n";
+namespace {
+
+template <class... F>
+struct Overloaded : F... {
+  using F::operator()...;
+};
+template <class... F>
+Overloaded(F...) -> Overloaded<F...>;
+
+std::string set_key(const std::string& kv) { return kv.substr(0, kv.find('=')); }
+
+// What the scene loaders saw, for meta.json and the --set notes.
+struct SceneLog {
+  std::mutex m;
+  std::set<std::string> files;
+  std::set<std::string> noted;  // --set keys already reported as overridden
+};
+SceneLog& scene_log() {
+  static SceneLog log;
+  return log;
 }
 
-Args parse_args(int argc, char** argv, const std::string& name, const std::string& help,
-                const std::vector<std::string>& extra_flags, const std::string& usage) {
+}  // namespace
+
+Args parse_args(int argc, char** argv, const std::string& name, const std::string& description,
+                const Options& options) {
   set_command_line(argc, argv);
   Args a;
   a.name = name;
-  const char* src = std::getenv("WAVETANK_SOURCE");
-  a.root = src ? src : fs::current_path().string();
-  a.out = a.root + "/results/" + name;
-  bool out_given = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string s = argv[i];
-    if (s == "--help" || s == "-h") {
-      if (!usage.empty()) {
-        std::cout << usage;
-        std::exit(0);
-      }
-      std::cout << name << ": " << help << "\n\nusage: " << name << " [--quick] [--out DIR] [--force] [--root REPO]";
-      for (const auto& f : extra_flags) std::cout << " [" << f << "]";
-      std::cout << "\n  --quick     small sizes (the ctest smoke test)\n"
-                << output_help(name)
-                << "  --root REPO repository root (default $WAVETANK_SOURCE or the current directory)\n";
-      std::exit(0);
-    } else if (s == "--quick") {
-      a.quick = true;
-    } else if (s == "--force") {
-      a.force = true;
-    } else if (s == "--out" && i + 1 < argc) {
-      a.out = argv[++i];
-      out_given = true;
-    } else if (s == "--root" && i + 1 < argc) {
-      a.root = argv[++i];
-      if (!out_given) a.out = a.root + "/results/" + name;
-    } else {
-      bool known = false;
-      for (const auto& f : extra_flags)
-        if (f.rfind(s, 0) == 0) known = true;
-      if (!known) {
-        std::cerr << name << ": unknown option '" << s << "' (see --help)\n";
-        std::exit(2);
-      }
-      a.extra.push_back(s);
-      if (i + 1 < argc && argv[i + 1][0] != '-') a.extra.push_back(argv[++i]);
-    }
+  a.root = source_root();
+  CLI::App app{name + ": " + description, name};
+  app.add_flag("--quick", a.quick, "small sizes (the ctest smoke test)");
+  app.add_option("--out", a.out,
+                 "output directory: a new path, or a wavetank result to replace with --force (the output rules: "
+                 "README.md)")
+      ->type_name("DIR")
+      ->default_str("REPO/results/" + name);
+  app.add_flag("--force", a.force, "replace an existing wavetank result at DIR (swapped in atomically at the end)");
+  app.add_option("--root", a.root, "repository root: scenes, plot scripts, results/ ($WAVETANK_SOURCE, else the source tree)")
+      ->type_name("REPO")
+      ->capture_default_str();
+  app.add_option("--set", a.set,
+                 "override a key of every scene loaded (repeatable, TOML value); the experiment's own variations win")
+      ->type_name("KEY=VALUE")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->check(CLI::Validator(
+          [](const std::string& s) {
+            const auto eq = s.find('=');
+            return eq == std::string::npos || eq == 0 ? std::string("must look like KEY=VALUE") : std::string();
+          },
+          ""));
+  for (const auto& e : options.entries())
+    std::visit(Overloaded{[&](bool* b) { app.add_flag(e.name, *b, e.help); },
+                          [&](std::string* s) { app.add_option(e.name, *s, e.help)->capture_default_str(); },
+                          [&](double* d) { app.add_option(e.name, *d, e.help)->capture_default_str(); }},
+               e.target);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << app.help();
+    std::exit(0);
+  } catch (const CLI::CallForAllHelp&) {
+    std::cout << app.help();
+    std::exit(0);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << name << ": " << e.what() << " (see --help)\n";
+    std::exit(2);
   }
+  if (a.out.empty()) a.out = a.root + "/results/" + name;
   try {  // before any work: a refused --out costs nothing
     io::check_output_dir(a.out, a.force);
   } catch (const io::OutputRefused& e) {
@@ -75,6 +95,45 @@ Args parse_args(int argc, char** argv, const std::string& name, const std::strin
     std::exit(2);
   }
   return a;
+}
+
+int guarded_main(const std::string& name, int argc, char** argv, int (*run)(int, char**)) {
+  try {
+    return run(argc, argv);
+  } catch (const SceneError& e) {
+    std::cerr << name << ": scene error: " << e.what() << "\n";
+    return 2;
+  } catch (const io::OutputRefused& e) {
+    std::cerr << name << ": refused: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << name << ": error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+Scene scene_at(const Args& a, const std::string& path, const Overrides& typed) {
+  {
+    auto& log = scene_log();
+    std::lock_guard<std::mutex> lock(log.m);
+    const std::string prefix = a.root + "/";
+    log.files.insert(path.rfind(prefix, 0) == 0 ? path.substr(prefix.size()) : path);
+    for (const auto& kv : a.set) {
+      const std::string key = set_key(kv);
+      for (const auto& ov : typed)
+        if (ov.key == key && log.noted.insert(key).second)
+          progress(a.name, "note: --set " + key + " is replaced by the experiment's own value where it varies it");
+    }
+  }
+  return load_scene_with(path, typed, a.set);
+}
+
+Scene own_scene(const Args& a, const std::string& file, const Overrides& typed) {
+  return scene_at(a, a.root + "/experiments/" + a.name + "/scenes/" + file, typed);
+}
+
+Scene shared_scene(const Args& a, const std::string& file, const Overrides& typed) {
+  return scene_at(a, a.root + "/experiments/scenes/" + file, typed);
 }
 
 namespace {
@@ -140,17 +199,20 @@ void progress(const std::string& experiment, const std::string& msg) {
   std::cerr << "[" << experiment << "] " << msg << std::endl;
 }
 
-void write_meta(const Output& out, const std::string& experiment, bool quick, const nlohmann::json& extra) {
+void write_meta(const Args& a, const Output& out, const nlohmann::json& extra) {
   nlohmann::json m = extra;
-  m["experiment"] = experiment;
-  m["mode"] = quick ? "quick" : "default";
+  m["experiment"] = a.name;
+  m["mode"] = a.quick ? "quick" : "default";
   m["provenance"] = provenance();
+  m["set"] = a.set;
+  {
+    auto& log = scene_log();
+    std::lock_guard<std::mutex> lock(log.m);
+    m["scene_files"] = log.files;
+  }
   std::ofstream f(out.path("meta.json"));
   f << m.dump(2) << "\n";
-}
-
-Scene load_shipped_scene(const Args& a, const std::string& file, const std::vector<std::string>& overrides) {
-  return load_scene(a.root + "/experiments/scenes/" + file, overrides);
+  if (!f) throw std::runtime_error("cannot write " + out.path("meta.json"));
 }
 
 int run_plot_script(const Args& a, const std::string& script_rel, const std::string& dir) {
@@ -159,11 +221,11 @@ int run_plot_script(const Args& a, const std::string& script_rel, const std::str
   return std::system(cmd.c_str());
 }
 
-int finish(const Args& a, Output& out, const std::string& name, const Checks& check) {
+int finish(const Args& a, Output& out, const Checks& check) {
   if (!a.quick) {  // plots from the files alone, before the directory is committed
-    progress(name, "plots");
-    if (run_plot_script(a, "experiments/" + name + "/plot.py", out.partial_dir()) != 0) {
-      progress(name, "plot script failed; nothing written");
+    progress(a.name, "plots");
+    if (run_plot_script(a, "experiments/" + a.name + "/plot.py", out.partial_dir()) != 0) {
+      progress(a.name, "plot script failed; nothing written");
       return 1;
     }
   }

@@ -102,9 +102,7 @@ ModelParams lattice(const ModeCase& c) {
   return L;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   const auto a = exp::parse_args(argc, argv, "dispersion",
                                  "omega(k) of standing lattice modes vs lattice theory, membrane and water; s = 1 "
                                  "amplitude dependence (symplectic Euler, periodic 32 x 32)");
@@ -262,6 +260,10 @@ int main(int argc, char** argv) {
                          {"matched_lattice", "s = 0.8, diagonals"}, {"seconds_per_time_unit", seconds_per_time_unit},
                          {"g", water.g}, {"sigma", water.sigma}, {"rho", water.rho}}}};
   extra.update(water_meta);
-  exp::write_meta(out, "dispersion", a.quick, extra);
-  return exp::finish(a, out, "dispersion", check);
+  exp::write_meta(a, out, extra);
+  return exp::finish(a, out, check);
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return exp::guarded_main("dispersion", argc, argv, run); }

@@ -7,48 +7,55 @@
 
 #include "experiments/common/experiment.hpp"
 #include "integrators/registry.hpp"
-#include "run/driver.hpp"
-#include "models/folding.hpp"
-#include "io/provenance.hpp"
 #include "io/result_writer.hpp"
-#include "io/scene_io.hpp"
+#include "models/folding.hpp"
+#include "run/driver.hpp"
+#include "run/meta.hpp"
 
 using namespace wavetank;
 
 namespace {
 
-// Records, besides the result files, per-snapshot folding and the largest
-// horizontal displacement (zero wherever nodes are vertical-only).
-struct Tracker : ResultSink {
-  ResultWriter* w;
+const char* kName = "paper_scene";
+
+// Per-snapshot folding and the largest horizontal displacement (zero
+// wherever nodes are vertical-only), and the extremes and energies of the
+// series rows: what the summary table needs beside the result files.
+struct Tracker {
   ModelParams p;
   long max_folded = 0;
   double first_fold_t = -1;
   double max_horizontal = 0;
-  std::vector<SeriesRow> rows;
-  void series(const SeriesRow& r) override {
-    rows.push_back(r);
-    w->series(r);
-  }
-  void snapshot(double t, long step, const double* h, const double* pos, const double* nrm) override {
-    w->snapshot(t, step, h, pos, nrm);
-    if (!pos) return;
-    const long f = count_folded_triangles(p, pos);
-    if (f > 0 && first_fold_t < 0) first_fold_t = t;
+  double zmax = -1e300, zmin = 1e300, e0 = NAN, e1 = NAN;
+  std::vector<double> z, pos;
+  bool observe(const Sample<double>& s) {
+    if (s.what & (kSeries | kEnd)) {
+      z.resize(s.model.nodes());
+      s.model.heights(s.y, z.data());
+      const auto [mn, mx] = std::minmax_element(z.begin(), z.end());
+      zmax = std::max(zmax, *mx);
+      zmin = std::min(zmin, *mn);
+      if (std::isnan(e0)) e0 = s.energy.total();
+      e1 = s.energy.total();
+    }
+    if (!(s.what & kSnapshot)) return true;
+    pos.resize(3 * s.model.nodes());
+    s.model.positions(s.y, pos.data());
+    const long f = count_folded_triangles(p, pos.data());
+    if (f > 0 && first_fold_t < 0) first_fold_t = s.t;
     max_folded = std::max(max_folded, f);
     for (int j = 0; j < p.ny; ++j)
       for (int i = 0; i < p.nx; ++i) {
-        const double* q = pos + 3 * (static_cast<std::size_t>(j) * p.nx + i);
+        const double* q = pos.data() + 3 * (static_cast<std::size_t>(j) * p.nx + i);
         max_horizontal = std::max({max_horizontal, std::abs(q[0] - i * p.h), std::abs(q[1] - j * p.h)});
       }
+    return true;
   }
 };
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  const auto a = exp::parse_args(argc, argv, "paper_scene",
-                                 "the paper's Figs. 4-6 with its integrator (symplectic Euler, Table 1)");
+int run(int argc, char** argv) {
+  const auto a =
+      exp::parse_args(argc, argv, kName, "the paper's Figs. 4-6 with its integrator (symplectic Euler, Table 1)");
   exp::Output out(a);
   struct Case {
     std::string name, file, figure;
@@ -59,53 +66,47 @@ int main(int argc, char** argv) {
   exp::Table table({"case", "figure", "integrator", "precision", "dt", "status", "message", "steps", "wall_step_s",
                     "ms_per_step", "max_height", "min_height", "energy_initial", "energy_final",
                     "max_folded_triangles", "first_fold_t", "max_horizontal_displacement"});
-  exp::Checks check("paper_scene");
+  exp::Checks check(kName);
   for (std::size_t c = 0; c < cases.size(); ++c) {
     const auto& cs = cases[c];
-    std::vector<std::string> ov;
-    if (a.quick) ov = {"time.t_end=12.0", "record.snapshots=[0.0, 4.0, 8.0, 12.0]"};
-    const Scene sc = exp::load_shipped_scene(a, cs.file, ov);
-    exp::progress("paper_scene", "case " + std::to_string(c + 1) + "/" + std::to_string(cases.size()) + ": " +
-                                     cs.name + " (" + cs.figure + ")");
+    Overrides ov;
+    if (a.quick) ov = {{"time.t_end", 12.0}, {"record.snapshots", std::vector<double>{0.0, 4.0, 8.0, 12.0}}};
+    const Scene sc = exp::shared_scene(a, cs.file, ov);
+    exp::progress(kName, "case " + std::to_string(c + 1) + "/" + std::to_string(cases.size()) + ": " + cs.name +
+                             " (" + cs.figure + ")");
     auto model = make_model<double>(sc);
     auto integ = make_integrator<double>(sc.time.integrator);
     const auto cfg = integrator_config(sc);
     // a result directory of its own inside this run's partial directory
     ResultWriter w(io::OutputDir(out.path(cs.name), false), sc.params, sc.record.probes.size());
+    ResultRecorder<double> rec(sc, *model, w);
     Tracker tr;
-    tr.w = &w;
     tr.p = sc.params;
-    const RunReport rep = run_scene(sc, *model, *integ, cfg, &tr);
-    nlohmann::json meta;
-    meta["kind"] = "simulation";
-    meta["provenance"] = provenance();
-    meta["scene"] = scene_to_json(sc);
-    meta["integrator"] = {{"name", sc.time.integrator}, {"dt", cfg.dt}};
-    meta["precision"] = "double";
-    meta["run"] = {{"status", to_string(rep.status)}, {"message", rep.message}, {"steps", rep.steps},
-                   {"wall_step_s", rep.wall_step_s}};
-    w.commit(meta);
-    double zmax = -1e300, zmin = 1e300;
-    for (const auto& r : tr.rows) {
-      zmax = std::max(zmax, r.max_height);
-      zmin = std::min(zmin, r.min_height);
-    }
-    const double e0 = tr.rows.empty() ? NAN : tr.rows.front().energy.total();
-    const double e1 = tr.rows.empty() ? NAN : tr.rows.back().energy.total();
+    CallbackObserver<double> track([&](const Sample<double>& s) { return tr.observe(s); });
+    Tee<double> both({&rec, &track});
+    const RunReport rep = run_observed<double>(sc, *model, *integ, cfg, &both);
+    w.commit(run_meta(sc, *model, rep, cfg));
     table.row()
         .add(cs.name).add(cs.figure).add(sc.time.integrator).add("double").add(sc.time.dt)
         .add(to_string(rep.status)).add(rep.message).add(rep.steps).add(rep.wall_step_s)
         .add(rep.steps ? 1e3 * rep.wall_step_s / rep.steps : NAN)
-        .add(zmax).add(zmin).add(e0).add(e1).add(tr.max_folded).add(tr.first_fold_t).add(tr.max_horizontal);
+        .add(tr.zmax).add(tr.zmin).add(tr.e0).add(tr.e1).add(tr.max_folded).add(tr.first_fold_t)
+        .add(tr.max_horizontal);
     check(rep.status == RunStatus::completed, cs.name + " completes at the paper's dt = 0.4");
     if (cs.name == "fig4_fixed_shore") {
       check(tr.max_folded == 0, "Fig. 4 disturbance keeps the surface single-valued");
-      check(e1 < e0, "Fig. 4 energy decays under damping gamma = 0.05");
+      check(tr.e1 < tr.e0, "Fig. 4 energy decays under damping gamma = 0.05");
     }
-    if (cs.name == "fig5_explosion") check(tr.max_folded > 0, "Fig. 5 explosion folds the surface (non-single-valued)");
-    if (cs.name == "fig6_all_vertical") check(tr.max_horizontal == 0.0, "Fig. 6 all-vertical: no horizontal motion");
+    if (cs.name == "fig5_explosion")
+      check(tr.max_folded > 0, "Fig. 5 explosion folds the surface (non-single-valued)");
+    if (cs.name == "fig6_all_vertical")
+      check(tr.max_horizontal == 0.0, "Fig. 6 all-vertical: no horizontal motion");
   }
   table.write(out.path("summary.csv"));
-  exp::write_meta(out, "paper_scene", a.quick, {{"checks", check.json()}, {"cases", cases.size()}});
-  return exp::finish(a, out, "paper_scene", check);
+  exp::write_meta(a, out, {{"checks", check.json()}, {"cases", cases.size()}});
+  return exp::finish(a, out, check);
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return exp::guarded_main(kName, argc, argv, run); }

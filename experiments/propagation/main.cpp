@@ -175,9 +175,7 @@ std::vector<Case> make_cases(bool quick) {
   return cs;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   const auto a = exp::parse_args(argc, argv, kName,
                                  "front speed of circular waves: isotropy, amplitude (s = 1), pre-tension (s < 1) "
                                  "beside linear theory, exact vs fast 1/l; symplectic Euler, dt = 0.4");
@@ -367,7 +365,7 @@ int main(int argc, char** argv) {
     check(std::isfinite(r_fast) && std::isfinite(r_exact) && r_fast > 3 * std::max(r_exact, 0.0) && r_fast > 0,
           what.str());
   }
-  exp::write_meta(out, kName, a.quick,
+  exp::write_meta(a, out,
                   {{"checks", check.json()},
                    {"setup",
                     {{"grid", S.n}, {"sigma", S.sigma}, {"r_fit_lo", S.r_lo}, {"r_stop", S.r_stop},
@@ -375,5 +373,9 @@ int main(int argc, char** argv) {
                      {"dt", 0.4}, {"h", 1.0}, {"m", 4.0}, {"c", 7.0}, {"boundary", "fixed"},
                      {"disturbance", "Gaussian velocity kick at the centre node"}}},
                    {"amplitude_law", laws}});
-  return exp::finish(a, out, kName, check);
+  return exp::finish(a, out, check);
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return exp::guarded_main(kName, argc, argv, run); }

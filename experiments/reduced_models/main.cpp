@@ -16,7 +16,6 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
-#include <sstream>
 
 #include "experiments/common/experiment.hpp"
 #include "experiments/common/field_run.hpp"
@@ -74,19 +73,25 @@ double time_run(const Scene& sc, int reps) {
   });
 }
 
-std::string long_wave_toml(int n, double h, double m, double gamma, double dt, double t_end, double amp) {
-  std::ostringstream t;
-  t << "name = \"long_waves_" << n << "\"\n[grid]\nnx = " << n << "\nny = " << n << "\nh = " << h
-    << "\ndiagonals = true\n[model]\nm = " << m << "\nc = 7.0\ngamma = " << gamma << "\ns = 0.8\n"
-    << "[boundary]\nkind = \"periodic\"\n[time]\ndt = " << dt << "\nt_end = " << t_end
-    << "\nintegrator = \"symplectic_euler\"\n[[disturbance]]\nkind = \"velocity\"\nt = 0.0\ncenter = ["
-    << 0.5 * n * h << ", " << 0.5 * n * h << "]\nradius = 6.0\namplitude = " << amp << "\n";
-  return t.str();
+// One grid of the long-wave case: the scene file's fine grid with this
+// grid's size, spacing, mass and damping per node, step, end and kick.
+Scene long_wave_scene(const exp::Args& a, int n, double h, double m, double gamma, double dt, double t_end,
+                      double amp) {
+  const double c = 0.5 * n * h;
+  return exp::own_scene(a, "long_waves.toml",
+                        {{"name", "long_waves_" + std::to_string(n)},
+                         {"grid.nx", static_cast<long long>(n)},
+                         {"grid.ny", static_cast<long long>(n)},
+                         {"grid.h", h},
+                         {"model.m", m},
+                         {"model.gamma", gamma},
+                         {"time.dt", dt},
+                         {"time.t_end", t_end},
+                         {"disturbance.0.center", std::vector<double>{c, c}},
+                         {"disturbance.0.amplitude", amp}});
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   const auto a = exp::parse_args(argc, argv, kName,
                                  "reduced models a scene allows (height-only, no normals, coarser grid for long "
                                  "waves) against the full model: speed gained, error paid");
@@ -100,11 +105,11 @@ int main(int argc, char** argv) {
   // ---- 1. Fig. 6: all nodes vertical-only -> height-only model --------------
   exp::progress(kName, "Fig. 6 scene: height-only against full model");
   {
-    std::vector<std::string> ov;
-    if (a.quick) ov = {"time.t_end=16.0", "record.snapshots=[0.0, 16.0]"};
-    const Scene full = exp::load_shipped_scene(a, "paper_fig6_crossing.toml", ov);
-    ov.push_back("model.kind=\"height\"");
-    const Scene red = exp::load_shipped_scene(a, "paper_fig6_crossing.toml", ov);
+    Overrides ov;
+    if (a.quick) ov = {{"time.t_end", 16.0}, {"record.snapshots", std::vector<double>{0.0, 16.0}}};
+    const Scene full = exp::shared_scene(a, "paper_fig6_crossing.toml", ov);
+    ov.push_back({"model.kind", std::string("height")});
+    const Scene red = exp::shared_scene(a, "paper_fig6_crossing.toml", ov);
     std::string s1, s2;
     const auto hf = height_history(full, 4.0, &s1), hr = height_history(red, 4.0, &s2);
     double dmax = 0, nrm = 0, dl2 = 0;
@@ -134,15 +139,13 @@ int main(int argc, char** argv) {
   // ---- 2. Fig. 4 displayed every step: normals only when rendering ----------
   exp::progress(kName, "Fig. 4 scene, a frame every step: normals off against on");
   {
-    const std::string t_end = a.quick ? "8.0" : "40.0";
+    const double t_end = a.quick ? 8.0 : 40.0;
     auto scene = [&](bool normals) {
-      std::ostringstream snaps;
-      snaps << "record.snapshots=[";
-      const int frames = static_cast<int>(std::stod(t_end) / 0.4 + 0.5);
-      for (int q = 0; q <= frames; ++q) snaps << (q ? ", " : "") << fmt(std::min(q * 0.4, std::stod(t_end)));
-      snaps << "]";
-      return exp::load_shipped_scene(a, "paper_fig4.toml", {"time.t_end=" + t_end, snaps.str(),
-                                                            std::string("record.normals=") + (normals ? "true" : "false")});
+      std::vector<double> snaps;  // a frame every step of 0.4 (q 4 / 10: the decimal q x 0.4, correctly rounded)
+      const int frames = static_cast<int>(t_end / 0.4 + 0.5);
+      for (int q = 0; q <= frames; ++q) snaps.push_back(std::min(q * 4 / 10.0, t_end));
+      return exp::shared_scene(a, "paper_fig4.toml",
+                               {{"time.t_end", t_end}, {"record.snapshots", snaps}, {"record.normals", normals}});
     };
     double w[2] = {0, 0};
     AlignedVector<double> y[2];
@@ -175,8 +178,8 @@ int main(int argc, char** argv) {
   exp::progress(kName, "long waves: 48 x 48, h = 2 against 96 x 96, h = 1");
   const int nf = a.quick ? 48 : 96, nc = nf / 2;
   const double t_end = a.quick ? 20.0 : 40.0, amp = 0.02, sample = 4.0;
-  const Scene fine = parse_scene(long_wave_toml(nf, 1.0, 4.0, 0.05, 0.2, t_end, amp), "fine.toml");
-  const Scene coarse = parse_scene(long_wave_toml(nc, 2.0, 16.0, 0.2, 0.4, t_end, amp), "coarse.toml");
+  const Scene fine = long_wave_scene(a, nf, 1.0, 4.0, 0.05, 0.2, t_end, amp);
+  const Scene coarse = long_wave_scene(a, nc, 2.0, 16.0, 0.2, 0.4, t_end, amp);
   const double c0f = membrane_speed(fine.params), c0c = membrane_speed(coarse.params);
   std::string sf, sc;
   const auto hf = height_history(fine, sample, &sf), hc = height_history(coarse, sample, &sc);
@@ -247,7 +250,7 @@ int main(int argc, char** argv) {
         "coarse-grid error " + fmt(e_end) + " within the linear dispersion prediction " + fmt(p_end) +
             " x 1.1 + nonlinearity " + fmt(nl_f));
 
-  exp::write_meta(out, kName, a.quick,
+  exp::write_meta(a, out,
                   {{"checks", check.json()},
                    {"repetitions", reps},
                    {"timing", "wall time (steady_clock), best of the repetitions, same run, 1 thread"},
@@ -262,5 +265,9 @@ int main(int argc, char** argv) {
                      {"kick_radius", 6.0},
                      {"scaling", "h x2, m x4 (mass per area), c x1 (tension per length c(1-s)), gamma x4 (same "
                                  "rate gamma/m), dt x2 (same omega_max dt)"}}}});
-  return exp::finish(a, out, kName, check);
+  return exp::finish(a, out, check);
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return exp::guarded_main(kName, argc, argv, run); }

@@ -30,9 +30,7 @@ const EdgeKind kEdges[] = {EdgeKind::fixed, EdgeKind::vertical, EdgeKind::half_c
 double expected_r(EdgeKind e) { return e == EdgeKind::fixed ? -1.0 : 1.0; }
 const char* exact_plane(EdgeKind e) { return e == EdgeKind::vertical ? "half_cell_outside" : "edge_nodes"; }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   const auto a = exp::parse_args(argc, argv, "reflection",
                                  "image-method reflection coefficients of fixed / vertical / half_cell edges, "
                                  "island shadow, moving-object wake (symplectic Euler)");
@@ -220,6 +218,10 @@ int main(int argc, char** argv) {
       {"island", {{"nx", is.nx}, {"ny", is.ny}, {"island_x", is.island_x}, {"island_r", is.island_r},
                   {"pulse_radius", is.radius}, {"amplitude", is.amplitude}, {"t_end", is.t_end}, {"s", is.s}}},
       {"c0", c0}};
-  exp::write_meta(out, "reflection", a.quick, extra);
-  return exp::finish(a, out, "reflection", check);
+  exp::write_meta(a, out, extra);
+  return exp::finish(a, out, check);
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return exp::guarded_main("reflection", argc, argv, run); }

@@ -22,21 +22,6 @@ namespace {
 
 const char* kName = "stability";
 
-// A small scene that seeds every mode: a single-node kick with in-plane and
-// vertical parts, small enough (0.05) that the linear bound applies.
-const char* kProbe = R"(
-name = "stability_probe"
-[grid]
-nx = 16
-ny = 16
-[[disturbance]]
-kind = "velocity"
-center = [7.0, 7.0]
-radius = 0.0
-amplitude = 0.05
-direction = [0.3, 0.2, 1.0]
-)";
-
 template <class T>
 RunReport run_steps(Scene sc, const std::string& integ, double dt, long steps, AlignedVector<T>* y = nullptr) {
   sc.time.integrator = integ;
@@ -72,9 +57,7 @@ double largest_stable_dt(const Scene& sc, const std::string& integ, double lo, d
 
 using exp::fmt;
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   const auto a = exp::parse_args(argc, argv, kName,
                                  "largest stable dt against the analytic bound, hard cases, long-run energy drift");
   exp::Output out(a);
@@ -99,8 +82,7 @@ int main(int argc, char** argv) {
                  "dt_bound_analytic", "dt_max_measured", "ratio_measured_over_bound", "trials"});
   double worst_dev = 0;
   for (const auto& p : sweep) {
-    const Scene sc = parse_scene(kProbe, "stability_probe",
-                                 {"model.c=" + fmt(p.c), "model.m=" + fmt(p.m), "model.gamma=" + fmt(p.gamma)});
+    const Scene sc = exp::own_scene(a, "probe.toml", {{"model.c", p.c}, {"model.m", p.m}, {"model.gamma", p.gamma}});
     auto model = make_second_order_model<double>(sc);
     const double w2 = exp::omega_max_squared(*model);
     const double bound = exp::symplectic_euler_dt_bound(w2, p.gamma / p.m);
@@ -123,7 +105,7 @@ int main(int argc, char** argv) {
   exp::Table t2({"integrator", "order", "implicit", "symplectic", "library", "precision", "steps_per_trial",
                  "dt_max_measured", "search_limit", "status", "dt_bound_symplectic_euler"});
   {
-    const Scene sc = parse_scene(kProbe, "stability_probe");
+    const Scene sc = exp::own_scene(a, "probe.toml");
     auto model = make_second_order_model<double>(sc);
     const double bound = exp::symplectic_euler_dt_bound(exp::omega_max_squared(*model), 0.05 / 4.0);
     const double limit = 20.0;
@@ -146,29 +128,28 @@ int main(int argc, char** argv) {
   {
     struct H {
       std::string name, file;
-      std::vector<std::string> ov;
+      Overrides ov;
       bool is_float;
       std::string baseline;
     };
-    const std::string T = a.quick ? "time.t_end=8.0" : "time.t_end=40.0";
-    const std::string S = "record.snapshots=[]";
+    const Override T{"time.t_end", a.quick ? 8.0 : 40.0};
+    const Override S{"record.snapshots", std::vector<double>{}};
+    const Override fast{"model.inv_sqrt", std::string("fast")}, paper{"model.stretch", std::string("paper")};
     const std::vector<H> cases = {
         {"paper_fig4", "paper_fig4.toml", {T, S}, false, ""},
         {"explosion_amp8", "paper_fig5_explosion.toml", {T, S}, false, ""},
-        {"explosion_amp20", "paper_fig5_explosion.toml", {T, S, "disturbance.0.amplitude=20.0"}, false, ""},
+        {"explosion_amp20", "paper_fig5_explosion.toml", {T, S, {"disturbance.0.amplitude", 20.0}}, false, ""},
         {"all_vertical", "paper_fig6_crossing.toml", {T, S}, false, ""},
-        {"stiff_c1000", "paper_fig4.toml", {T, S, "model.c=1000.0"}, false, ""},
-        {"stiff_c1000_dt0.02", "paper_fig4.toml", {T, S, "model.c=1000.0", "time.dt=0.02"}, false, ""},
+        {"stiff_c1000", "paper_fig4.toml", {T, S, {"model.c", 1000.0}}, false, ""},
+        {"stiff_c1000_dt0.02", "paper_fig4.toml", {T, S, {"model.c", 1000.0}, {"time.dt", 0.02}}, false, ""},
         {"float", "paper_fig4.toml", {T, S}, true, "paper_fig4"},
-        {"fast_inv_sqrt_stable_form", "paper_fig4.toml", {T, S, "model.inv_sqrt=fast"}, false, "paper_fig4"},
-        {"fast_inv_sqrt_paper_form", "paper_fig4.toml", {T, S, "model.inv_sqrt=fast", "model.stretch=paper"}, false,
-         "paper_fig4"},
-        {"fast_inv_sqrt_paper_form_float", "paper_fig4.toml",
-         {T, S, "model.inv_sqrt=fast", "model.stretch=paper"}, true, "paper_fig4"},
+        {"fast_inv_sqrt_stable_form", "paper_fig4.toml", {T, S, fast}, false, "paper_fig4"},
+        {"fast_inv_sqrt_paper_form", "paper_fig4.toml", {T, S, fast, paper}, false, "paper_fig4"},
+        {"fast_inv_sqrt_paper_form_float", "paper_fig4.toml", {T, S, fast, paper}, true, "paper_fig4"},
     };
     std::map<std::string, std::vector<double>> finals;
     for (const auto& h : cases) {
-      const Scene sc = exp::load_shipped_scene(a, h.file, h.ov);
+      const Scene sc = exp::shared_scene(a, h.file, h.ov);
       RunReport rep;
       std::vector<double> z(static_cast<std::size_t>(sc.params.nodes()));
       double e0 = NAN, e1 = NAN;
@@ -176,18 +157,15 @@ int main(int argc, char** argv) {
         using T2 = decltype(tag);
         auto model = make_model<T2>(sc);
         auto in = make_integrator<T2>(sc.time.integrator);
-        struct EnergySink : ResultSink {
-          double first = NAN, last = NAN;
-          void series(const SeriesRow& r) override {
-            if (std::isnan(first)) first = r.energy.total();
-            last = r.energy.total();
+        CallbackObserver<T2> energies([&](const Sample<T2>& smp) {  // the series rows' energies
+          if (smp.what & (kSeries | kEnd)) {
+            if (std::isnan(e0)) e0 = smp.energy.total();
+            e1 = smp.energy.total();
           }
-          void snapshot(double, long, const double*, const double*, const double*) override {}
-        } es;
+          return true;
+        });
         AlignedVector<T2> y;
-        rep = run_scene(sc, *model, *in, integrator_config(sc), &es, &y);
-        e0 = es.first;
-        e1 = es.last;
+        rep = run_observed<T2>(sc, *model, *in, integrator_config(sc), &energies, &y);
         model->heights(y.data(), z.data());
       };
       if (h.is_float) go(float{});
@@ -227,19 +205,7 @@ int main(int argc, char** argv) {
   std::string fe_status;
   for (const std::string integ : {"symplectic_euler", "forward_euler"}) {
     if (!find_integrator(integ)) continue;
-    Scene sc = parse_scene(R"(
-name = "long_run"
-[grid]
-nx = 20
-ny = 20
-[model]
-gamma = 0.0
-s = 0.9
-[[disturbance]]
-center = [9.5, 9.5]
-amplitude = 0.2
-)",
-                           "long_run");
+    Scene sc = exp::own_scene(a, "long_run.toml");
     sc.time.t_end = long_steps * sc.time.dt;
     sc.record.series_dt = sc.time.dt;  // the observer sees every step
     auto model = make_second_order_model<double>(sc);
@@ -300,24 +266,27 @@ amplitude = 0.2
   std::vector<long> folds;
   for (double dt : {0.4, 0.2, 0.1, 0.05}) {
     if (a.quick && dt < 0.1) continue;
-    const Scene sc = exp::load_shipped_scene(
-        a, "paper_fig5_explosion.toml",
-        {"time.dt=" + fmt(dt), "time.t_end=16.0", "record.snapshots=[2.0, 4.0, 6.0, 8.0, 10.0, 12.0, 14.0, 16.0]"});
+    const Scene sc = exp::shared_scene(a, "paper_fig5_explosion.toml",
+                                       {{"time.dt", dt},
+                                        {"time.t_end", 16.0},
+                                        {"record.snapshots", std::vector<double>{2, 4, 6, 8, 10, 12, 14, 16}}});
     auto model = make_second_order_model<double>(sc);
     auto in = make_integrator<double>("symplectic_euler");
-    struct FoldSink : ResultSink {
-      ModelParams p;
+    struct {
       long max_f = 0;
       double first = -1;
-      void series(const SeriesRow&) override {}
-      void snapshot(double t, long, const double*, const double* pos, const double*) override {
-        const long f = count_folded_triangles(p, pos);
-        if (f > 0 && first < 0) first = t;
-        max_f = std::max(max_f, f);
-      }
     } fs;
-    fs.p = sc.params;
-    const auto rep = run_scene(sc, *model, *in, integrator_config(sc), &fs);
+    std::vector<double> pos;
+    CallbackObserver<double> folding([&](const Sample<double>& smp) {  // folded triangles at every snapshot
+      if (!(smp.what & kSnapshot)) return true;
+      pos.resize(3 * smp.model.nodes());
+      smp.model.positions(smp.y, pos.data());
+      const long f = count_folded_triangles(sc.params, pos.data());
+      if (f > 0 && fs.first < 0) fs.first = smp.t;
+      fs.max_f = std::max(fs.max_f, f);
+      return true;
+    });
+    const auto rep = run_observed<double>(sc, *model, *in, integrator_config(sc), &folding);
     folds.push_back(fs.max_f);
     t5.row().add(dt).add("symplectic_euler").add("double").add(to_string(rep.status)).add(fs.max_f).add(fs.first);
     exp::progress(kName, "  dt " + fmt(dt) + ": " + std::to_string(fs.max_f) + " folded triangles");
@@ -327,11 +296,15 @@ amplitude = 0.2
   for (long f : folds) persists = persists && f > 0;
   check(persists, "the explosion folds at every dt (physics, not a time-step artefact)");
 
-  exp::write_meta(out, kName, a.quick,
+  exp::write_meta(a, out,
                   {{"checks", check.json()},
                    {"model", "spring_mass, exact 1/l, stable stretch unless a row says otherwise"},
-                   {"probe_scene", kProbe},
+                   {"probe_scene", "experiments/stability/scenes/probe.toml"},
                    {"stability_criterion",
                     "completed without a non-finite state and with energy below 100x its value after the kick"}});
-  return exp::finish(a, out, kName, check);
+  return exp::finish(a, out, check);
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return exp::guarded_main(kName, argc, argv, run); }

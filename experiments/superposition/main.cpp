@@ -74,9 +74,7 @@ exp::FieldRunResult run_one(const Scene& sc, double sample_dt, double t_end, Fra
   });
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   const auto a = exp::parse_args(argc, argv, kName,
                                  "linearity residual ||z_AB - z_A - z_B|| / ||z_A + z_B|| of two crossing kicks "
                                  "against time and amplitude: s = 1 full, s = 1 all vertical-only (Fig. 6), s = 0.9");
@@ -207,12 +205,16 @@ int main(int argc, char** argv) {
          << " >= 0.1 (does not vanish)";
     check(std::isfinite(r_small) && r_small >= 0.1, what.str());
   }
-  exp::write_meta(out, kName, a.quick,
+  exp::write_meta(a, out,
                   {{"checks", check.json()},
                    {"setup",
                     {{"grid", S.n}, {"half_separation", S.half_sep}, {"sigma", S.sigma}, {"tau_end", S.tau_end},
                      {"t_end_linear", S.t_lin}, {"integrator", "symplectic_euler"}, {"dt", 0.4}, {"m", 4.0},
                      {"c", 7.0}, {"h", 1.0}, {"norm", "L2 over all node heights"},
                      {"disturbance", "two Gaussian velocity kicks of equal amplitude"}}}});
-  return exp::finish(a, out, kName, check);
+  return exp::finish(a, out, check);
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return exp::guarded_main(kName, argc, argv, run); }

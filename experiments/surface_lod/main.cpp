@@ -2,15 +2,13 @@
 // (surface/adaptive_mesh.hpp) saves on the paper's 50 x 50 surface,
 // at what screen-space error, and what it costs to render. Reproduces the
 // paper's Figs. 8 and 9 (full vs simplified, wireframe and shaded).
-// Surface: experiments/scenes/paper_fig4.toml stepped with the paper's
+// Surface: experiments/scenes/paper_fig4.toml (or --scene) stepped with the paper's
 // symplectic Euler (dt 0.4) to t_snap; camera: oblique view of the tank.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iostream>
 #include <string>
 #include <vector>
 
@@ -18,7 +16,6 @@
 #include "experiments/common/experiment.hpp"
 #include "integrators/registry.hpp"
 #include "run/driver.hpp"
-#include "io/provenance.hpp"
 #include "io/scene_io.hpp"
 #include "surface/mesh_check.hpp"
 #include "surface/ply.hpp"
@@ -28,18 +25,6 @@ namespace fs = std::filesystem;
 using namespace wavetank;
 
 namespace {
-
-struct Capture final : ResultSink {
-  std::vector<double> pos, nrm;
-  double t = -1;
-  void series(const SeriesRow&) override {}
-  void snapshot(double tt, long, const double*, const double* p, const double* n) override {
-    t = tt;
-    if (p) pos.assign(p, p + 3 * nodes);
-    if (n) nrm.assign(n, n + 3 * nodes);
-  }
-  std::size_t nodes = 0;
-};
 
 // Reference camera: from the south-west, above the tank, looking at its
 // centre; `dist` scales the eye's offset from the target.
@@ -57,49 +42,41 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-std::string usage() {
-  return "surface_lod [--quick] [--out DIR] [--force] [--root REPO] [--scene FILE] [--t-snap T]\n"
-         "  Triangle count and screen-space error of the adaptive triangulation against camera\n"
-         "  distance and error bound, rendering cost with and without it, Figs. 8/9 images.\n"
-         "  --quick     small sweep, few timing repetitions (the ctest run)\n" +
-         exp::output_help("surface_lod") +
-         "  --root REPO repository root: scene and results paths below it (default $WAVETANK_SOURCE or the\n"
-         "              current directory)\n"
-         "  --scene     scene TOML (default REPO/experiments/scenes/paper_fig4.toml)\n"
-         "  --t-snap    time of the snapshot shown (default 24)\n";
-}
+const char* kName = "surface_lod";
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  // the shared command line (--quick, --out, --force, --root; the output
-  // rules checked before any work) plus this experiment's --scene, --t-snap
-  const exp::Args args = exp::parse_args(argc, argv, "surface_lod", "", {"--scene", "--t-snap"}, usage());
-  const bool quick = args.quick;
-  const std::string& out = args.out;
-  const std::string& root = args.root;
-  std::string scene_path = root + "/experiments/scenes/paper_fig4.toml";
+int run(int argc, char** argv) {
+  std::string scene_path;  // empty: the shared paper_fig4.toml
   double t_snap = 24.0;
-  for (std::size_t k = 0; k + 1 < args.extra.size(); k += 2) {
-    if (args.extra[k] == "--scene") scene_path = args.extra[k + 1];
-    else if (args.extra[k] == "--t-snap") t_snap = std::stod(args.extra[k + 1]);
-  }
-  if (args.extra.size() % 2 != 0) {
-    std::cerr << "surface_lod: " << args.extra.back() << " needs a value (see --help)\n";
-    return 2;
-  }
+  const exp::Args args = exp::parse_args(
+      argc, argv, kName,
+      "triangle count and screen-space error of the adaptive triangulation against camera distance and error "
+      "bound, rendering cost with and without it, Figs. 8/9 images",
+      exp::Options()
+          .option("--scene", scene_path, "scene TOML (default REPO/experiments/scenes/paper_fig4.toml)")
+          .option("--t-snap", t_snap, "time of the snapshot shown"));
+  const bool quick = args.quick;
   exp::Output output(args);  // the lock is held from here to the commit
-  try {
-    Scene sc = load_scene(scene_path, {});
-    sc.record.snapshots = {t_snap};
-    sc.record.positions = true;
-    sc.record.normals = true;
-    sc.time.t_end = t_snap;
+  exp::Checks check(kName);
+  {
+    const Overrides ov = {{"record.snapshots", std::vector<double>{t_snap}}, {"time.t_end", t_snap}};
+    const Scene sc = scene_path.empty() ? exp::shared_scene(args, "paper_fig4.toml", ov)
+                                        : exp::scene_at(args, scene_path, ov);
     auto model = make_model<double>(sc);
     auto integ = make_integrator<double>(sc.time.integrator);
-    Capture cap;
-    cap.nodes = model->nodes();
-    const RunReport rep = run_scene(sc, *model, *integ, integrator_config(sc), &cap);
+    struct {
+      std::vector<double> pos, nrm;
+      double t = -1;
+    } cap;
+    CallbackObserver<double> capture([&](const Sample<double>& s) {  // positions and normals at the snapshot
+      if (!(s.what & kSnapshot)) return true;
+      cap.t = s.t;
+      cap.pos.resize(3 * s.model.nodes());
+      cap.nrm.resize(3 * s.model.nodes());
+      s.model.positions(s.y, cap.pos.data());
+      s.model.normals(s.y, cap.nrm.data());
+      return true;
+    });
+    const RunReport rep = run_observed<double>(sc, *model, *integ, integrator_config(sc), &capture);
     if (rep.status != RunStatus::completed || cap.pos.empty() || cap.nrm.empty())
       throw std::runtime_error("run did not reach the snapshot: " + rep.message);
     const int nx = sc.params.nx, ny = sc.params.ny;
@@ -190,11 +167,11 @@ int main(int argc, char** argv) {
     write_ply((tmp / "mesh_simplified.ply").string(), make_ply_mesh(simp, cap.pos.data(), cap.nrm.data(), rgb.data()));
 
     const DroppedError fe = dropped_error(simp, cap.pos.data(), cam);
+    check(all_ok, "no cracks, the bound held at every dropped node, full detail at bound 0");
+    check(monotone, "the triangle count does not increase with the bound");
     nlohmann::json meta;
-    meta["kind"] = "surface_lod";
-    meta["provenance"] = provenance();
+    meta["checks"] = check.json();
     meta["scene"] = scene_to_json(sc);
-    meta["mode"] = quick ? "quick" : "default";
     meta["snapshot"] = {{"t", cap.t}, {"integrator", sc.time.integrator}, {"dt", sc.time.dt}, {"precision", "double"},
                         {"run_status", to_string(rep.status)}};
     meta["camera"] = {{"eye", cam.eye}, {"target", cam.target}, {"up", cam.up}, {"fov_y_deg", cam.fov_y_deg},
@@ -209,20 +186,14 @@ int main(int argc, char** argv) {
     meta["timing_repetitions"] = reps;
     meta["invariants_ok"] = all_ok;  // no cracks, bound held, full detail at tau 0
     meta["count_monotone_in_tau"] = monotone;
-    std::ofstream(tmp / "meta.json") << meta.dump(2) << "\n";
-    if (!quick) {  // the plot and report.json, from the files alone, before the rename
-      const char* py = std::getenv("WAVETANK_PYTHON");
-      const std::string cmd = std::string(py ? py : "/usr/bin/python3") + " '" + root +
-                              "/experiments/surface_lod/plot.py' '" + tmp.string() + "'";
-      if (std::system(cmd.c_str()) != 0) throw std::runtime_error("plot script failed: " + cmd);
-    }
-
-    output.commit();
-    std::cerr << "[surface_lod] t = " << cap.t << ": full " << full.triangles() << " -> " << simp.triangles()
-              << " triangles at " << fig_tau << " px (max err " << fe.max_px << " px) -> " << out << "\n";
-    return all_ok && monotone ? 0 : 1;
-  } catch (const std::exception& e) {
-    std::cerr << "surface_lod: error: " << e.what() << "\n";
-    return 1;
+    exp::write_meta(args, output, meta);
+    exp::progress(kName, "t = " + exp::fmt(cap.t) + ": full " + std::to_string(full.triangles()) + " -> " +
+                             std::to_string(simp.triangles()) + " triangles at " + exp::fmt(fig_tau) +
+                             " px (max err " + exp::fmt(fe.max_px) + " px) -> " + args.out);
   }
+  return exp::finish(args, output, check);
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return exp::guarded_main(kName, argc, argv, run); }

@@ -37,7 +37,7 @@ double to_seconds(const nlohmann::json& b, const char* key) {
   return b.value(key, 0.0) * f;
 }
 
-int run(const std::string& cmd) {
+int run_command(const std::string& cmd) {
   exp::progress(kName, "running: " + cmd);
   return std::system(cmd.c_str());
 }
@@ -48,9 +48,7 @@ nlohmann::json read_json(const std::string& path) {
   return nlohmann::json::parse(in);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   const auto a = exp::parse_args(argc, argv, kName,
                                  "per-step cost against grid size for each model and integrator (Google Benchmark), "
                                  "the cost of each part of a step, beside the paper's 4.8 ms per 50x50 step");
@@ -61,7 +59,7 @@ int main(int argc, char** argv) {
   // single thread for every row (SUNDIALS and GSL are serial; the fused kernel
   // would take both cores at >= 2^16 nodes); OMP passive so idle threads sleep
   const std::string env = "OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive ";
-  const int rc = run(env + "'" WAVETANK_TIMING_BENCH "' --timing_sizes=" + sizes + (a.quick ? " --timing_quick" : "") +
+  const int rc = run_command(env + "'" WAVETANK_TIMING_BENCH "' --timing_sizes=" + sizes + (a.quick ? " --timing_quick" : "") +
                      " --benchmark_format=console --benchmark_out_format=json --benchmark_out='" + tb_json + "'");
   check(rc == 0, "timing_bench exits 0");
   // wavetank_bench: its 50 x 50 rows and the machine limits (stream triad,
@@ -71,7 +69,7 @@ int main(int argc, char** argv) {
   // its own (rows name them)
   // and its 1024^2 rows (the bandwidth target); the default run takes the
   // medians of 5 randomly interleaved repetitions (the VM's clock drifts)
-  const int rk = run(std::string("'" WAVETANK_KERNEL_BENCH "' '--benchmark_filter=") +
+  const int rk = run_command(std::string("'" WAVETANK_KERNEL_BENCH "' '--benchmark_filter=") +
                      (a.quick ? "(/50/|/50$|StreamTriad|InCacheMulAdd|FastInvSqrtError)' --benchmark_min_time=0.002"
                               : "(/50/|/50$|/1024/|StreamTriad|InCacheMulAdd|FastInvSqrtError)' --benchmark_repetitions=5 "
                                 "--benchmark_enable_random_interleaving=true") +
@@ -84,7 +82,7 @@ int main(int argc, char** argv) {
     kb = read_json(kb_json);
   } catch (const std::exception& e) {
     check(false, std::string("benchmark JSON parses: ") + e.what());
-    exp::write_meta(out, kName, a.quick, {{"checks", check.json()}});
+    exp::write_meta(a, out, {{"checks", check.json()}});
     out.commit();
     return 1;
   }
@@ -175,7 +173,7 @@ int main(int argc, char** argv) {
         break;
       }
   }
-  exp::write_meta(out, kName, a.quick,
+  exp::write_meta(a, out,
                   {{"checks", check.json()},
                    {"cpu_model", cpu},
                    {"benchmark_context", tb["context"]},
@@ -194,5 +192,9 @@ int main(int argc, char** argv) {
                     "iteration, grids up to 256^2 only; start-up to t = 4 untimed; restart from the kick every 100 time units (untimed)"},
                    {"times", "cpu_time of a single-threaded process (the shared machine's other load is not "
                              "counted); real_time kept beside it"}});
-  return exp::finish(a, out, kName, check);
+  return exp::finish(a, out, check);
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return exp::guarded_main(kName, argc, argv, run); }

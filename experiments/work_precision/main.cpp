@@ -39,16 +39,14 @@ double loglog_slope(const std::vector<double>& x, const std::vector<double>& y) 
   return (n * sxy - sx * sy) / (n * sxx - sx * sx);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  const auto a = exp::parse_args(argc, argv, kName,
-                                 "error against wall time and RHS evaluations for every integrator on three problems",
-                                 {"--with-dense"});
+int run(int argc, char** argv) {
   // dense-Jacobian methods (dense LU of the 6n unknowns every Jacobian update)
   // take 15-25 s for ONE loose run on 12x12: by default they run once, on
   // (a), and are recorded as skipped elsewhere; --with-dense runs them all.
-  const bool with_dense = std::find(a.extra.begin(), a.extra.end(), "--with-dense") != a.extra.end();
+  bool with_dense = false;
+  const auto a = exp::parse_args(
+      argc, argv, kName, "error against wall time and RHS evaluations for every integrator on three problems",
+      exp::Options().flag("--with-dense", with_dense, "run the dense-Jacobian methods on every problem, not only (a)"));
   auto is_dense = [](const IntegratorInfo& i) { return i.summary.find("dense") != std::string::npos; };
   exp::Output out(a);
   exp::Checks check(kName, /*print_passes=*/true);
@@ -244,12 +242,16 @@ int main(int argc, char** argv) {
   for (const auto& p : probs)
     jp.push_back({{"name", p.name}, {"description", p.description}, {"reference", p.reference},
                   {"floor_rel_l2", p.floor_rel_l2}, {"floor_how", p.floor_how}, {"y_scale", p.y_scale}});
-  exp::write_meta(out, kName, a.quick,
+  exp::write_meta(a, out,
                   {{"checks", check.json()}, {"problems", jp}, {"dt_ladder", dts}, {"rtol_ladder", rtols},
                    {"atol", "rtol * y_scale (y_scale = kick amplitude: the peak of |y0|)"},
                    {"adaptive_dt_hint", 0.4}, {"max_steps", max_steps}, {"budget_s_per_point", budget_s},
                    {"dense_jacobian_methods", with_dense ? "all problems" : "problem (a) only (--with-dense for all)"},
                    {"timing", "wall_s = driver time inside advance_to; up to 3 repetitions for runs under 0.25 s, else 1"},
                    {"precision", "double"}, {"model", "spring_mass (full 3-D), diagonals, exact 1/l, stable stretch"}});
-  return exp::finish(a, out, kName, check);
+  return exp::finish(a, out, check);
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return exp::guarded_main(kName, argc, argv, run); }
