@@ -49,17 +49,23 @@ struct Setup {
   double sample_dt = 0.8;  // every 2 steps of dt = 0.4
 };
 
-std::string scene_toml(const Setup& S, const Case& c) {
-  std::ostringstream t;
+// The case's scene: front.toml with the case's grid, model, run length and kick.
+Scene case_scene(const exp::Args& a, const Setup& S, const Case& c) {
   const double mid = 0.5 * (S.n - 1);
-  t << "name = \"" << kName << "_" << c.name << "\"\n"
-    << "[grid]\nnx = " << S.n << "\nny = " << S.n << "\ndiagonals = " << (c.diag ? "true" : "false") << "\n"
-    << "[model]\ns = " << c.s << "\ngamma = " << c.gamma << "\ninv_sqrt = \"" << c.inv_sqrt << "\"\nstretch = \""
-    << c.stretch << "\"\nprecision = \"" << c.precision << "\"\n"
-    << "[boundary]\nkind = \"fixed\"\n[time]\ndt = 0.4\nt_end = " << c.t_max << "\n"
-    << "[[disturbance]]\nkind = \"velocity\"\ncenter = [" << mid << ", " << mid << "]\nradius = " << S.sigma
-    << "\namplitude = " << c.amp << "\n";
-  return t.str();
+  return exp::own_scene(a, "front.toml",
+                        {{"name", std::string(kName) + "_" + c.name},
+                         {"grid.nx", static_cast<long long>(S.n)},
+                         {"grid.ny", static_cast<long long>(S.n)},
+                         {"grid.diagonals", c.diag},
+                         {"model.s", c.s},
+                         {"model.gamma", c.gamma},
+                         {"model.inv_sqrt", c.inv_sqrt},
+                         {"model.stretch", c.stretch},
+                         {"model.precision", c.precision},
+                         {"time.t_end", c.t_max},
+                         {"disturbance.0.center", std::vector<double>{mid, mid}},
+                         {"disturbance.0.radius", S.sigma},
+                         {"disturbance.0.amplitude", c.amp}});
 }
 
 struct Sample {
@@ -208,7 +214,7 @@ int run(int argc, char** argv) {
     const Case& c = cases[k];
     exp::progress(kName, "case " + std::to_string(k + 1) + "/" + std::to_string(cases.size()) + ": " + c.group +
                              " " + c.name);
-    const Scene sc = parse_scene(scene_toml(S, c), c.name);
+    const Scene sc = case_scene(a, S, c);
     CaseResult r = c.precision == "float" ? run_case<float>(sc, S, c) : run_case<double>(sc, S, c);
     const LatticeDispersion L = !sc.params.paper_stretch ? lattice_dispersion(sc.params)
                               : c.precision == "float" ? lattice_dispersion_paper_stretch<float>(sc.params)
