@@ -45,20 +45,27 @@ struct Setup {
   int samples = 200;
 };
 
-std::string scene_toml(const Setup& S, const Case& c, double amp, double gamma, double t_end, int which) {
-  std::ostringstream t;
+// Run A (which = 1: the kick west of the centre), B (2: east) or A+B (3):
+// the kick files of the case's shape with its grid, model, end and kicks.
+Scene kick_scene(const exp::Args& a, const Setup& S, const Case& c, double amp, double gamma, double t_end,
+                 int which) {
   const double mid = 0.5 * (S.n - 1);
-  t << "name = \"" << kName << "_" << c.name << "\"\n[grid]\nnx = " << S.n << "\nny = " << S.n << "\n"
-    << "[model]\nkind = \"" << (c.all_vertical ? "height" : "spring_mass") << "\"\ns = " << c.s
-    << "\ngamma = " << gamma << "\n[boundary]\nkind = \"" << (c.all_vertical ? "vertical" : "fixed") << "\"\n"
-    << "[time]\ndt = 0.4\nt_end = " << t_end << "\n";
-  if (c.all_vertical) t << "[[constraint]]\nkind = \"vertical\"\nshape = \"all\"\n";
+  Overrides ov = {{"name", std::string(kName) + "_" + c.name},
+                  {"grid.nx", static_cast<long long>(S.n)},
+                  {"grid.ny", static_cast<long long>(S.n)},
+                  {"model.s", c.s},
+                  {"model.gamma", gamma},
+                  {"time.t_end", t_end}};
+  int k = 0;
   for (int src = 0; src < 2; ++src) {
     if (!(which & (1 << src))) continue;
-    t << "[[disturbance]]\nkind = \"velocity\"\ncenter = [" << (mid + (src ? 1 : -1) * S.half_sep) << ", " << mid
-      << "]\nradius = " << S.sigma << "\namplitude = " << amp << "\n";
+    const std::string d = "disturbance." + std::to_string(k++) + ".";
+    ov.push_back({d + "center", std::vector<double>{mid + (src ? 1 : -1) * S.half_sep, mid}});
+    ov.push_back({d + "radius", S.sigma});
+    ov.push_back({d + "amplitude", amp});
   }
-  return t.str();
+  const std::string file = std::string(which == 3 ? "kicks_2" : "kicks_1") + (c.all_vertical ? "_all_vertical" : "");
+  return exp::own_scene(a, file + ".toml", ov);
 }
 
 using Frames = std::vector<std::vector<double>>;
@@ -119,13 +126,13 @@ int run(int argc, char** argv) {
         const double t_end = c.scale_time ? S.tau_end / std::sqrt(amp) : S.t_lin;
         const double sdt = 0.4 * std::max(1.0, std::round(t_end / S.samples / 0.4));  // on the step grid
         Frames fa, fb, fab;
-        const auto ra = run_one(parse_scene(scene_toml(S, c, amp, g, t_end, 1), c.name), sdt, t_end, fa);
-        const auto rb = run_one(parse_scene(scene_toml(S, c, amp, g, t_end, 2), c.name), sdt, t_end, fb);
+        const auto ra = run_one(kick_scene(a, S, c, amp, g, t_end, 1), sdt, t_end, fa);
+        const auto rb = run_one(kick_scene(a, S, c, amp, g, t_end, 2), sdt, t_end, fb);
         double r_end = NAN, r_max = 0, t_max = NAN;
         std::vector<std::size_t> snap_k;
         const bool snaps = g == 0 && amp == c.amps[c.amps.size() / 2];
         const auto rab = run_one(
-            parse_scene(scene_toml(S, c, amp, g, t_end, 3), c.name), sdt, t_end, fab,
+            kick_scene(a, S, c, amp, g, t_end, 3), sdt, t_end, fab,
             [&](std::size_t k, const std::vector<double>& z) {
               if (k >= fa.size() || k >= fb.size() || k == 0) return;  // k = 0: heights still zero
               double num = 0, den = 0;
