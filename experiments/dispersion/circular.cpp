@@ -12,7 +12,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <sstream>
 
 #include "experiments/common/field_run.hpp"
 #include "experiments/common/fit.hpp"
@@ -49,15 +48,16 @@ double front_of(const std::vector<double>& z, int n, double thr_frac) {
 
 }  // namespace
 
-void run_circular(bool quick, const WaterMatch& wm, const Output& out, Checks& check, nlohmann::json& meta) {
-  const int n = quick ? 61 : 121;
+void run_circular(const Args& a, const WaterMatch& wm, const Output& out, Checks& check, nlohmann::json& meta) {
+  const int n = a.quick ? 61 : 121;
   const double R = 3.0, A = 1e-3, sample_dt = 0.8, r_lo = 6, r_stop = 0.4 * n, thr = 0.1;
-  std::ostringstream t;
-  t << "name = \"dispersion_circular\"\n[grid]\nnx = " << n << "\nny = " << n
-    << "\n[model]\ns = " << wm.model_s << "\ngamma = 0.0\n[boundary]\nkind = \"periodic\"\n[time]\ndt = 0.4\n"
-    << "t_end = 1000\n[[disturbance]]\nkind = \"position\"\ncenter = [" << n / 2 << ", " << n / 2
-    << "]\nradius = " << R << "\namplitude = " << A << "\n";
-  const Scene sc = parse_scene(t.str(), "circular");
+  const Scene sc = own_scene(a, "circular.toml",
+                             {{"grid.nx", static_cast<long long>(n)},
+                              {"grid.ny", static_cast<long long>(n)},
+                              {"model.s", wm.model_s},
+                              {"disturbance.0.center", std::vector<double>{double(n / 2), double(n / 2)}},
+                              {"disturbance.0.radius", R},
+                              {"disturbance.0.amplitude", A}});
   const double c0 = membrane_speed(sc.params), t_max = 2.5 * r_stop / c0;
   const double T = wm.seconds_per_unit, L = wm.fit.metres_per_h;
   Table fronts({"source", "t", "t_s", "r_h", "r_m"});
@@ -132,12 +132,10 @@ void run_circular(bool quick, const WaterMatch& wm, const Output& out, Checks& c
                       {"arrival_rel_diff_sim_vs_water", arr_stop["lattice_simulation"] / arr_stop["water"] - 1}};
 }
 
-void run_ocean(bool quick, const WaterMatch& wm, const Output& out, Checks& check, nlohmann::json& meta) {
-  const int n = quick ? 32 : 64;
-  std::ostringstream t;
-  t << "name = \"dispersion_ocean\"\n[grid]\nnx = " << n << "\nny = " << n
-    << "\n[boundary]\nkind = \"periodic\"\n";
-  const Scene sc = parse_scene(t.str(), "ocean");
+void run_ocean(const Args& a, const WaterMatch& wm, const Output& out, Checks& check, nlohmann::json& meta) {
+  const int n = a.quick ? 32 : 64;
+  const Scene sc =
+      own_scene(a, "ocean.toml", {{"grid.nx", static_cast<long long>(n)}, {"grid.ny", static_cast<long long>(n)}});
   OceanParams op;
   op.metres_per_h = wm.fit.metres_per_h;
   op.seconds_per_unit = wm.seconds_per_unit;

@@ -40,22 +40,24 @@ struct ModeResult {
   std::string status = "ok", message;
 };
 
-Scene mode_scene(const ModeCase& c, double t_end) {
-  std::string toml = "name = \"dispersion_mode\"\n[grid]\nnx = " + std::to_string(c.n) + "\nny = " +
-                     std::to_string(c.n) + "\ndiagonals = " + (c.diagonals ? "true" : "false") +
-                     "\n[model]\nm = 4.0\nc = 7.0\ngamma = 0.0\n[boundary]\nkind = \"periodic\"\n[time]\n";
-  return parse_scene(toml, "dispersion", {"model.s=" + std::to_string(c.s), "time.dt=" + std::to_string(c.dt),
-                                          "time.t_end=" + std::to_string(t_end)});
+Scene mode_scene(const exp::Args& a, const ModeCase& c, double t_end) {
+  return exp::own_scene(a, "mode.toml",
+                        {{"grid.nx", static_cast<long long>(c.n)},
+                         {"grid.ny", static_cast<long long>(c.n)},
+                         {"grid.diagonals", c.diagonals},
+                         {"model.s", c.s},
+                         {"time.dt", c.dt},
+                         {"time.t_end", t_end}});
 }
 
-ModeResult measure_mode(const ModeCase& c, double omega_guess) {
+ModeResult measure_mode(const exp::Args& a, const ModeCase& c, double omega_guess) {
   ModeResult r;
   const double t_end = std::min(c.t_max, c.periods * 2 * kPi / omega_guess);
   r.t_run = t_end;
   const long steps = static_cast<long>(std::ceil(t_end / c.dt - 1e-9));
   std::vector<double> times;
   for (long st = 1; st <= steps; ++st) times.push_back(st * c.dt);
-  exp::DirectRun run(mode_scene(c, t_end), times);
+  exp::DirectRun run(mode_scene(a, c, t_end), times);
   const int n = c.n;
   const double kx = 2 * kPi * c.p / n, ky = 2 * kPi * c.q / n;
   std::vector<double> w(run.nodes());
@@ -153,7 +155,7 @@ int run(int argc, char** argv) {
         ++done;
         exp::progress("dispersion", "mode " + std::to_string(done) + "/" + std::to_string(total) + ": " + dir +
                                         " p = " + std::to_string(p) + (diag ? "" : " (no diagonals)"));
-        const ModeResult r = measure_mode(c, om);
+        const ModeResult r = measure_mode(a, c, om);
         const double e_lat = r.omega / om - 1, e_se = r.omega / om_se - 1;
         modes.row().add(dir).add(diag ? "true" : "false").add(c.s).add(c.amplitude).add(c.dt).add(n).add(c.p)
             .add(c.q).add(kx).add(ky).add(kk).add(r.omega).add(om).add(om_se).add(om_mem).add(om_w).add(e_lat)
@@ -193,7 +195,7 @@ int run(int argc, char** argv) {
     const double kx = 2 * kPi * c.p / n, om = lattice_omega(L, kx, 0);
     const double om_se = symplectic_euler_omega(om, dt);
     exp::progress("dispersion", "dt sweep: dt = " + std::to_string(dt));
-    const ModeResult r = measure_mode(c, om);
+    const ModeResult r = measure_mode(a, c, om);
     dts.row().add(dt).add(c.p).add(kx).add(r.omega).add(om).add(om_se).add(r.omega / om - 1)
         .add(r.omega / om_se - 1).add(om_se / om - 1).add(r.status);
     if (dt == 0.4) {
@@ -226,7 +228,7 @@ int run(int argc, char** argv) {
       const double om = s < 1 ? lattice_omega(L, kx, 0) : NAN;
       exp::progress("dispersion", "amplitude: s = " + std::to_string(s) + ", A = " + std::to_string(A));
       // s = 1: size the run by t_max (no linear frequency exists)
-      const ModeResult r = measure_mode(c, s < 1 ? om : 2 * kPi * periods / c.t_max);
+      const ModeResult r = measure_mode(a, c, s < 1 ? om : 2 * kPi * periods / c.t_max);
       amp.row().add(s).add(A).add(c.p).add(kx).add(c.dt).add(r.omega).add(om).add(r.crossings).add(r.t_run)
           .add(r.status).add(r.message);
       if (s == 1.0) om1.push_back(r.omega);
@@ -246,8 +248,8 @@ int run(int argc, char** argv) {
   // ---- 4. water: GSL fit of the lattice, circular waves in metres and seconds, ocean synthesis
   nlohmann::json water_meta = nlohmann::json::object();
   const exp::WaterMatch wm = exp::run_water_fit(a.quick, out, check, water_meta);
-  exp::run_circular(a.quick, wm, out, check, water_meta);
-  exp::run_ocean(a.quick, wm, out, check, water_meta);
+  exp::run_circular(a, wm, out, check, water_meta);
+  exp::run_ocean(a, wm, out, check, water_meta);
 
   nlohmann::json extra = {
       {"checks", check.json()},

@@ -22,7 +22,7 @@ struct WaterMatch {
 };
 
 WaterMatch run_water_fit(bool quick, const Output& out, Checks& check, nlohmann::json& meta);
-void run_circular(bool quick, const WaterMatch& wm, const Output& out, Checks& check, nlohmann::json& meta);
-void run_ocean(bool quick, const WaterMatch& wm, const Output& out, Checks& check, nlohmann::json& meta);
+void run_circular(const Args& a, const WaterMatch& wm, const Output& out, Checks& check, nlohmann::json& meta);
+void run_ocean(const Args& a, const WaterMatch& wm, const Output& out, Checks& check, nlohmann::json& meta);
 
 }  // namespace wavetank::exp
