@@ -73,7 +73,7 @@ int run(int argc, char** argv) {
     std::vector<double> amps = {amp, 10 * amp, 100 * amp};
     std::vector<double> e;
     for (double A : amps) {
-      e.push_back(wp::nonlinear_rel_error(sz, A, 0.1));
+      e.push_back(wp::nonlinear_rel_error(a, sz, A, 0.1));
       tn.row().add(A).add("symplectic_euler").add(0.1).add("double").add("LinearReference kind scheme (dt 0.1)")
           .add(e.back()).add(e.back() / (A * A));
       exp::progress(kName, "  A " + fmt(A) + ": nonlinear rel L2 " + fmt(e.back()));
@@ -88,7 +88,7 @@ int run(int argc, char** argv) {
   check(nl_ratio > 50 && nl_ratio < 200, "(a) nonlinear error scales as A^2 (ratio per decade " + fmt(nl_ratio) + ")");
 
   std::vector<wp::Problem> probs;
-  probs.push_back(wp::make_lattice_problem(sz, amp));
+  probs.push_back(wp::make_lattice_problem(a, sz, amp));
   probs.back().floor_rel_l2 = nl_floor;
   probs.back().floor_time_max = nl_floor;
   probs.back().floor_how = "model nonlinearity: symplectic Euler vs LinearReference scheme at A = " + fmt(amp);
@@ -96,12 +96,12 @@ int run(int argc, char** argv) {
   const std::string n_s = std::to_string(sz.n) + "x" + std::to_string(sz.n);
   probs.push_back(wp::make_tight_problem(
       "paper", n_s + " fixed edges, s = 1, Table 1 (m 4, c 7, gamma 0.05), diagonals, exact 1/l, central velocity kick 1 radius 2, t_end " + fmt(sz.t_end),
-      wp::paper_scene(sz)));
+      wp::paper_scene(a, sz)));
   if (!a.quick) {
     exp::progress(kName, "problem (c): tight reference");
     probs.push_back(wp::make_tight_problem(
         "obstacles", n_s + " vertical-only edges, fixed disc island r 1.5, sphere r 2 (dip 0.5) moving south-north, s = 1, Table 1, velocity kick 1, t_end " + fmt(sz.t_end) + "; constraints re-imposed every 0.4",
-        wp::obstacle_scene(sz)));
+        wp::obstacle_scene(a, sz)));
   }
   exp::Table tp({"problem", "description", "nodes", "state_size", "reference", "floor_rel_l2_final",
                  "floor_rel_l2_time_max", "floor_how", "y_scale_for_atol", "t_end", "snapshots"});

@@ -7,12 +7,12 @@
 
 #include "integrators/registry.hpp"
 #include "run/driver.hpp"
-#include "io/scene_io.hpp"
 
 namespace wavetank::wp {
 
 namespace {
 
+// A number in the problem descriptions (17 significant digits).
 std::string num(double v) {
   std::ostringstream o;
   o.precision(17);
@@ -22,54 +22,46 @@ std::string num(double v) {
   return s;
 }
 
-// [grid] [model] [time] [record] shared by all three scenes
-std::string common_toml(const Sizes& s, double sv) {
-  std::ostringstream t;
-  t << "[grid]\nnx = " << s.n << "\nny = " << s.n << "\nh = 1.0\ndiagonals = true\n"
-    << "[model]\nm = 4.0\nc = 7.0\ngamma = 0.05\ns = " << num(sv) << "\n"
-    << "[time]\ndt = 0.4\nt_end = " << num(s.t_end) << "\n"
-    << "[record]\npositions = false\nseries_dt = " << num(s.t_end / s.snapshots) << "\nsnapshots = [";
-  for (int k = 1; k <= s.snapshots; ++k) t << (k > 1 ? ", " : "") << num(k * s.t_end / s.snapshots);
-  t << "]\n";
-  return t.str();
+// What every problem varies: the grid size, the run length, a series row and
+// a snapshot at t_end k / n (k = 1..n).
+Overrides sized(const Sizes& s) {
+  std::vector<double> snaps;
+  for (int k = 1; k <= s.snapshots; ++k) snaps.push_back(k * s.t_end / s.snapshots);
+  return {{"grid.nx", static_cast<long long>(s.n)},
+          {"grid.ny", static_cast<long long>(s.n)},
+          {"time.t_end", s.t_end},
+          {"record.series_dt", s.t_end / s.snapshots},
+          {"record.snapshots", snaps}};
 }
 
-struct SnapSink : ResultSink {
-  std::size_t n = 0;
-  std::vector<std::vector<double>> z;
-  void series(const SeriesRow&) override {}
-  void snapshot(double, long, const double* h, const double*, const double*) override { z.emplace_back(h, h + n); }
-};
+Overrides with(Overrides a, const Overrides& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
 
 }  // namespace
 
-Scene lattice_scene(const Sizes& s, double amplitude) {
+Scene lattice_scene(const exp::Args& a, const Sizes& s, double amplitude) {
   const double c = 0.5 * s.n;
-  std::string toml = "name = \"wp_lattice\"\n" + common_toml(s, 0.8) + "[boundary]\nkind = \"periodic\"\n" +
-                     "[[disturbance]]\nkind = \"velocity\"\ncenter = [" + num(c) + ", " + num(c) +
-                     "]\nradius = 2.0\namplitude = " + num(amplitude) + "\n";
-  return parse_scene(toml, "wp_lattice");
+  return exp::own_scene(a, "lattice.toml",
+                        with(sized(s), {{"disturbance.0.center", std::vector<double>{c, c}},
+                                        {"disturbance.0.amplitude", amplitude}}));
 }
 
-Scene paper_scene(const Sizes& s) {
+Scene paper_scene(const exp::Args& a, const Sizes& s) {
   const double c = 0.5 * (s.n - 1);
-  std::string toml = "name = \"wp_paper\"\n" + common_toml(s, 1.0) + "[boundary]\nkind = \"fixed\"\n" +
-                     "[[disturbance]]\nkind = \"velocity\"\ncenter = [" + num(c) + ", " + num(c) +
-                     "]\nradius = 2.0\namplitude = 1.0\n";
-  return parse_scene(toml, "wp_paper");
+  return exp::own_scene(a, "paper.toml", with(sized(s), {{"disturbance.0.center", std::vector<double>{c, c}}}));
 }
 
-Scene obstacle_scene(const Sizes& s) {
+Scene obstacle_scene(const exp::Args& a, const Sizes& s) {
   const double n = s.n;
   // island west of centre; sphere (radius 2, dipping 0.5 below the rest
   // plane) crossing south to north east of centre; a kick north-west.
-  std::string toml = "name = \"wp_obstacles\"\n" + common_toml(s, 1.0) + "[boundary]\nkind = \"vertical\"\n" +
-                     "[[constraint]]\nkind = \"fixed\"\nshape = \"disc\"\ncenter = [" + num(0.3 * n) + ", " +
-                     num(0.5 * n) + "]\nradius = 1.5\n" + "[[object]]\nshape = \"sphere\"\nradius = 2.0\npath = [[0.0, " +
-                     num(0.65 * n) + ", " + num(0.2 * n) + ", 1.5], [" + num(s.t_end) + ", " + num(0.65 * n) + ", " +
-                     num(0.8 * n) + ", 1.5]]\n" + "[[disturbance]]\nkind = \"velocity\"\ncenter = [" + num(0.3 * n) +
-                     ", " + num(0.75 * n) + "]\nradius = 2.0\namplitude = 1.0\n";
-  return parse_scene(toml, "wp_obstacles");
+  const std::vector<std::vector<double>> path = {{0.0, 0.65 * n, 0.2 * n, 1.5}, {s.t_end, 0.65 * n, 0.8 * n, 1.5}};
+  return exp::own_scene(a, "obstacles.toml",
+                        with(sized(s), {{"constraint.0.center", std::vector<double>{0.3 * n, 0.5 * n}},
+                                        {"object.0.path", path},
+                                        {"disturbance.0.center", std::vector<double>{0.3 * n, 0.75 * n}}}));
 }
 
 std::vector<std::vector<double>> run_heights(const Scene& sc0, const std::string& integ, double dt, double rtol,
@@ -83,14 +75,13 @@ std::vector<std::vector<double>> run_heights(const Scene& sc0, const std::string
   cfg.rtol = rtol;
   cfg.atol = atol;
   cfg.max_steps = 2'000'000;
-  SnapSink sink;
-  sink.n = model->nodes();
-  const auto rep = run_scene(sc, *model, *in, cfg, &sink);
-  if (rep.status != RunStatus::completed || sink.z.size() != sc.record.snapshots.size()) {
+  SnapshotHeights<double> snaps;
+  const auto rep = run_observed<double>(sc, *model, *in, cfg, &snaps);
+  if (rep.status != RunStatus::completed || snaps.heights.size() != sc.record.snapshots.size()) {
     if (why) *why = rep.message;
     return {};
   }
-  return sink.z;
+  return snaps.heights;
 }
 
 double rel_l2(const std::vector<double>& a, const std::vector<double>& ref) {
@@ -111,10 +102,10 @@ double rel_max(const std::vector<double>& a, const std::vector<double>& ref) {
   return d / r;
 }
 
-Problem make_lattice_problem(const Sizes& s, double amplitude) {
+Problem make_lattice_problem(const exp::Args& a, const Sizes& s, double amplitude) {
   Problem p;
   p.name = "lattice";
-  p.scene = lattice_scene(s, amplitude);
+  p.scene = lattice_scene(a, s, amplitude);
   p.description = std::to_string(s.n) + "x" + std::to_string(s.n) +
                   " periodic, s = 0.8, m 4, c 7, gamma 0.05, diagonals, exact 1/l, velocity kick A = " + num(amplitude) +
                   " radius 2, t_end " + num(s.t_end);
@@ -150,8 +141,8 @@ Problem make_tight_problem(const std::string& name, const std::string& descripti
   return p;
 }
 
-double nonlinear_rel_error(const Sizes& s, double amplitude, double dt) {
-  Scene sc = lattice_scene(s, amplitude);
+double nonlinear_rel_error(const exp::Args& a, const Sizes& s, double amplitude, double dt) {
+  Scene sc = lattice_scene(a, s, amplitude);
   sc.time.dt = dt;  // the scheme reference takes the driver's steps of scene dt
   std::string why;
   const auto z = run_heights(sc, "symplectic_euler", dt, 0, 0, &why);

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "experiments/common/experiment.hpp"
 #include "models/scene.hpp"
 #include "reference/linear_reference.hpp"
 
@@ -42,22 +43,23 @@ struct Sizes {
 };
 
 // Scenes (no reference yet); integrator-independent.
-Scene lattice_scene(const Sizes& s, double amplitude);
-Scene paper_scene(const Sizes& s);
-Scene obstacle_scene(const Sizes& s);
+// scenes/lattice.toml, paper.toml, obstacles.toml at these sizes
+Scene lattice_scene(const exp::Args& a, const Sizes& s, double amplitude);
+Scene paper_scene(const exp::Args& a, const Sizes& s);
+Scene obstacle_scene(const exp::Args& a, const Sizes& s);
 
 // Heights at the scene's snapshot times from one run (empty on failure,
 // message in *why).
 std::vector<std::vector<double>> run_heights(const Scene& sc, const std::string& integ, double dt, double rtol,
                                              double atol, std::string* why);
 
-Problem make_lattice_problem(const Sizes& s, double amplitude);
+Problem make_lattice_problem(const exp::Args& a, const Sizes& s, double amplitude);
 // reference by tight adaptive runs; the second method gives the floor
 Problem make_tight_problem(const std::string& name, const std::string& description, const Scene& sc);
 
 // Relative L2 of the model's nonlinearity at amplitude A: symplectic Euler
 // at dt against the exact-for-the-scheme linear reference, final snapshot.
-double nonlinear_rel_error(const Sizes& s, double amplitude, double dt);
+double nonlinear_rel_error(const exp::Args& a, const Sizes& s, double amplitude, double dt);
 
 double rel_l2(const std::vector<double>& a, const std::vector<double>& ref);
 double rel_max(const std::vector<double>& a, const std::vector<double>& ref);

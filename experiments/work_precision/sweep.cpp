@@ -11,13 +11,6 @@ namespace wavetank::wp {
 
 namespace {
 
-struct SnapSink : ResultSink {
-  std::size_t n = 0;
-  std::vector<std::vector<double>> z;
-  void series(const SeriesRow&) override {}
-  void snapshot(double, long, const double* h, const double*, const double*) override { z.emplace_back(h, h + n); }
-};
-
 // tau minimising ||z - z_ref(T - tau)||: scan [-2, 2] then golden section
 // around the best scan point (the misfit is smooth in tau).
 void best_shift(const Problem& p, const std::vector<double>& z, double* tau_out, double* res_out) {
@@ -57,14 +50,14 @@ CaseResult run_case(const Problem& p, const std::string& integrator, const CaseC
   cfg.atol = c.atol;
   cfg.max_steps = c.max_steps;
   std::vector<double> walls;
-  SnapSink sink;
+  SnapshotHeights<double> snaps;
   for (int rep = 0; rep < c.max_reps; ++rep) {
     try {
       auto model = make_model<double>(sc);
       auto in = make_integrator<double>(integrator);
-      sink = SnapSink{};
-      sink.n = model->nodes();
-      const RunReport rr = run_scene(sc, *model, *in, cfg, &sink);
+      snaps.times.clear();
+      snaps.heights.clear();
+      const RunReport rr = run_observed<double>(sc, *model, *in, cfg, &snaps);
       if (rr.status != RunStatus::completed) {
         r.status = rr.status == RunStatus::unstable ? "unstable" : "failed";
         r.message = rr.message;
@@ -90,20 +83,20 @@ CaseResult run_case(const Problem& p, const std::string& integrator, const CaseC
     r.wall_med = walls[walls.size() / 2];
   }
   if (r.status != "ok") return r;
-  if (sink.z.size() != p.ref_z.size()) {
+  if (snaps.heights.size() != p.ref_z.size()) {
     r.status = "failed";
-    r.message = "got " + std::to_string(sink.z.size()) + " snapshots, expected " + std::to_string(p.ref_z.size());
+    r.message = "got " + std::to_string(snaps.heights.size()) + " snapshots, expected " + std::to_string(p.ref_z.size());
     return r;
   }
-  r.err_final_l2 = rel_l2(sink.z.back(), p.ref_z.back());
-  r.err_final_max = rel_max(sink.z.back(), p.ref_z.back());
-  for (std::size_t k = 0; k < sink.z.size(); ++k) r.err_time_max = std::max(r.err_time_max, rel_l2(sink.z[k], p.ref_z[k]));
+  r.err_final_l2 = rel_l2(snaps.heights.back(), p.ref_z.back());
+  r.err_final_max = rel_max(snaps.heights.back(), p.ref_z.back());
+  for (std::size_t k = 0; k < snaps.heights.size(); ++k) r.err_time_max = std::max(r.err_time_max, rel_l2(snaps.heights[k], p.ref_z[k]));
   if (!std::isfinite(r.err_final_l2) || !std::isfinite(r.err_time_max)) {
     r.status = "unstable";
     r.message = "non-finite heights at a snapshot";
     return r;
   }
-  if (p.exact) best_shift(p, sink.z.back(), &r.phase_lag_t, &r.residual_after_shift);
+  if (p.exact) best_shift(p, snaps.heights.back(), &r.phase_lag_t, &r.residual_after_shift);
   else r.phase_lag_t = r.residual_after_shift = NAN;
   return r;
 }
