@@ -4,20 +4,22 @@
 #include <cmath>
 
 #include "experiments/common/direct_run.hpp"
-#include "io/scene_io.hpp"
+#include "experiments/common/experiment.hpp"
 
 namespace wavetank::reflect {
 
 namespace {
 
-Scene strip_scene(const Setup& s, int nx, const std::string& west, const std::string& east) {
-  const std::string toml = "name = \"reflection_strip\"\n[grid]\nnx = " + std::to_string(nx) +
-                           "\nny = " + std::to_string(s.ny) +
-                           "\n[model]\nm = 4.0\nc = 7.0\n[boundary]\nsouth = \"periodic\"\nnorth = \"periodic\"\n"
-                           "west = \"" + west + "\"\neast = \"" + east + "\"\n";
-  return parse_scene(toml, "reflection", {"model.s=" + std::to_string(s.s), "model.gamma=" + std::to_string(s.gamma),
-                                          "time.dt=" + std::to_string(s.dt),
-                                          "time.t_end=" + std::to_string(s.t_end)});
+Scene strip_scene(const exp::Args& a, const Setup& s, int nx, const std::string& west, const std::string& east) {
+  return exp::own_scene(a, "strip.toml",
+                        {{"grid.nx", static_cast<long long>(nx)},
+                         {"grid.ny", static_cast<long long>(s.ny)},
+                         {"boundary.west", west},
+                         {"boundary.east", east},
+                         {"model.s", s.s},
+                         {"model.gamma", s.gamma},
+                         {"time.dt", s.dt},
+                         {"time.t_end", s.t_end}});
 }
 
 // Runs `sc` from the pulse centred at node-column coordinate xc (y at ny/2),
@@ -57,13 +59,13 @@ const char* edge_name(EdgeKind e) { return to_string(e); }
 
 }  // namespace
 
-Samples run_walled(const Setup& s, EdgeKind edge) {
-  return run_strip(s, strip_scene(s, s.nx_w, edge_name(edge), "fixed"), s.x0, 0);
+Samples run_walled(const exp::Args& a, const Setup& s, EdgeKind edge) {
+  return run_strip(s, strip_scene(a, s, s.nx_w, edge_name(edge), "fixed"), s.x0, 0);
 }
 
-Samples run_free(const Setup& s, bool mirrored, double mirror_plane) {
+Samples run_free(const exp::Args& a, const Setup& s, bool mirrored, double mirror_plane) {
   const double x = mirrored ? 2 * mirror_plane - s.x0 : s.x0;
-  return run_strip(s, strip_scene(s, s.nx_f, "periodic", "periodic"), s.off + x, s.off);
+  return run_strip(s, strip_scene(a, s, s.nx_f, "periodic", "periodic"), s.off + x, s.off);
 }
 
 Fit fit_image(const Samples& w, const Samples& f, const Samples& m) {

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "experiments/common/experiment.hpp"
 #include "models/params.hpp"
 
 namespace wavetank::reflect {
@@ -35,11 +36,11 @@ struct Samples {
   std::string status = "completed", message;
 };
 
-// edge: fixed, vertical or half_cell for the walled run.
-Samples run_walled(const Setup& s, EdgeKind edge);
+// edge: fixed, vertical or half_cell for the walled run (scenes/strip.toml).
+Samples run_walled(const exp::Args& a, const Setup& s, EdgeKind edge);
 // mirror_shift: 0 for the free run (source at x0), else the source sits at
 // 2 x_m - x0 with x_m = 0 (mirror_plane = 0) or -h/2 (mirror_plane = -0.5).
-Samples run_free(const Setup& s, bool mirrored, double mirror_plane);
+Samples run_free(const exp::Args& a, const Setup& s, bool mirrored, double mirror_plane);
 
 struct Fit {
   double r = 0;           // reflection coefficient

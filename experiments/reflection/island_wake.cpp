@@ -8,33 +8,24 @@
 
 #include "experiments/common/direct_run.hpp"
 #include "reference/dispersion.hpp"
-#include "io/scene_io.hpp"
 
 namespace wavetank::reflect {
 
-namespace {
-
-std::string base_toml(int nx, int ny, const std::string& edges_xy) {
-  return "name = \"reflection_2d\"\n[grid]\nnx = " + std::to_string(nx) + "\nny = " + std::to_string(ny) +
-         "\n[model]\nm = 4.0\nc = 7.0\ngamma = 0.0\n[boundary]\n" + edges_xy;
-}
-
-std::vector<std::string> time_overrides(double s, double dt, double t_end) {
-  return {"model.s=" + std::to_string(s), "time.dt=" + std::to_string(dt), "time.t_end=" + std::to_string(t_end)};
-}
-
-}  // namespace
-
-IslandRun run_island(const IslandSetup& s, bool with_island) {
+IslandRun run_island(const exp::Args& a, const IslandSetup& s, bool with_island) {
   IslandRun out;
-  std::string toml = base_toml(s.nx, s.ny, "kind = \"fixed\"\nsouth = \"periodic\"\nnorth = \"periodic\"\n");
-  if (with_island)
-    toml += "[[constraint]]\nkind = \"fixed\"\nshape = \"disc\"\ncenter = [" + std::to_string(s.island_x) + ", " +
-            std::to_string(0.5 * s.ny) + "]\nradius = " + std::to_string(s.island_r) + "\n";
+  Overrides ov = {{"grid.nx", static_cast<long long>(s.nx)},
+                  {"grid.ny", static_cast<long long>(s.ny)},
+                  {"model.s", s.s},
+                  {"time.dt", s.dt},
+                  {"time.t_end", s.t_end}};
+  if (with_island) {
+    ov.push_back({"constraint.0.center", std::vector<double>{s.island_x, 0.5 * s.ny}});
+    ov.push_back({"constraint.0.radius", s.island_r});
+  }
   const long steps = static_cast<long>(std::ceil(s.t_end / s.dt - 1e-9));
   std::vector<double> times;
   for (long st = 1; st <= steps; ++st) times.push_back(std::min(s.t_end, st * s.dt));
-  exp::DirectRun run(parse_scene(toml, "island", time_overrides(s.s, s.dt, s.t_end)), times);
+  exp::DirectRun run(exp::own_scene(a, with_island ? "island.toml" : "island_open.toml", ov), times);
   const double c0 = membrane_speed(run.params());
   for (int j = 0; j < s.ny; ++j)
     for (int i = 0; i < s.nx; ++i) {
@@ -64,16 +55,20 @@ IslandRun run_island(const IslandSetup& s, bool with_island) {
   return out;
 }
 
-WakeRun run_wake(const WakeSetup& s, const std::vector<double>& times) {
+WakeRun run_wake(const exp::Args& a, const WakeSetup& s, const std::vector<double>& times) {
   WakeRun out;
   const double zc = s.sphere_r - s.dip, yc = 0.5 * s.ny;
   const double x_end = s.x_start + s.speed * s.t_end;
-  std::string toml = base_toml(s.nx, s.ny, "kind = \"fixed\"\n");
-  toml += "[[object]]\nshape = \"sphere\"\nradius = " + std::to_string(s.sphere_r) + "\npath = [[0.0, " +
-          std::to_string(s.x_start) + ", " + std::to_string(yc) + ", " + std::to_string(zc) + "], [" +
-          std::to_string(s.t_end) + ", " + std::to_string(x_end) + ", " + std::to_string(yc) + ", " +
-          std::to_string(zc) + "]]\n";
-  exp::DirectRun run(parse_scene(toml, "wake", time_overrides(s.s, s.dt, s.t_end)), times);
+  const std::vector<std::vector<double>> path = {{0.0, s.x_start, yc, zc}, {s.t_end, x_end, yc, zc}};
+  exp::DirectRun run(exp::own_scene(a, "wake.toml",
+                                    {{"grid.nx", static_cast<long long>(s.nx)},
+                                     {"grid.ny", static_cast<long long>(s.ny)},
+                                     {"model.s", s.s},
+                                     {"time.dt", s.dt},
+                                     {"time.t_end", s.t_end},
+                                     {"object.0.radius", s.sphere_r},
+                                     {"object.0.path", path}}),
+                     times);
   run.start();
   std::vector<double> z;
   for (double t : times) {

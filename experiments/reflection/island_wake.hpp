@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "experiments/common/experiment.hpp"
+
 namespace wavetank::reflect {
 
 struct IslandSetup {
@@ -19,7 +21,8 @@ struct IslandRun {
   std::vector<double> snapshot_t;
   std::string status = "completed", message;
 };
-IslandRun run_island(const IslandSetup& s, bool with_island);
+// scenes/island.toml (island_open.toml without the island)
+IslandRun run_island(const exp::Args& a, const IslandSetup& s, bool with_island);
 
 struct WakeSetup {
   double s = 0.8, speed = 2.0, sphere_r = 6, dip = 0.3;  // sphere dips `dip` below rest height
@@ -32,7 +35,8 @@ struct WakeRun {
   std::vector<double> snapshot_t, object_x;
   std::string status = "completed", message;
 };
-WakeRun run_wake(const WakeSetup& s, const std::vector<double>& times);
+// scenes/wake.toml
+WakeRun run_wake(const exp::Args& a, const WakeSetup& s, const std::vector<double>& times);
 
 // Half-angle of the wake cone (degrees) in one snapshot: in every column a
 // distance 10..(x_obj - 10) behind the object, the outermost |y - y_c| where

@@ -67,12 +67,12 @@ int run(int argc, char** argv) {
     const Setup& su = g == 0 ? plane_setup : round_setup;
     const char* geom = g == 0 ? "plane" : "round";
     exp::progress("reflection", std::string("image method, ") + geom + " pulse: free and mirrored runs");
-    const Samples free_run = run_free(su, false, 0);
+    const Samples free_run = run_free(a, su, false, 0);
     std::vector<Samples> mirrors;
-    for (const auto& pl : kPlanes) mirrors.push_back(run_free(su, true, pl.x));
+    for (const auto& pl : kPlanes) mirrors.push_back(run_free(a, su, true, pl.x));
     for (EdgeKind e : kEdges) {
       exp::progress("reflection", std::string("image method, ") + geom + " pulse: " + to_string(e) + " edge");
-      const Samples w = run_walled(su, e);
+      const Samples w = run_walled(a, su, e);
       for (std::size_t pi = 0; pi < 2; ++pi) {
         const Plane& pl = kPlanes[pi];
         const bool bad = w.status != "completed" || free_run.status != "completed" || mirrors[pi].status != "completed";
@@ -115,11 +115,11 @@ int run(int argc, char** argv) {
         su.nx_w = 160, su.nx_f = 320, su.off = 120;  // margins for any front speed below ~2.5 h per time unit
       }
       exp::progress("reflection", "amplitude sweep: s = " + std::to_string(s) + ", A = " + std::to_string(A));
-      const Samples fr = run_free(su, false, 0);
+      const Samples fr = run_free(a, su, false, 0);
       std::vector<Samples> mr;
-      for (const auto& pl : kPlanes) mr.push_back(run_free(su, true, pl.x));
+      for (const auto& pl : kPlanes) mr.push_back(run_free(a, su, true, pl.x));
       for (EdgeKind e : {EdgeKind::fixed, EdgeKind::vertical}) {
-        const Samples w = run_walled(su, e);
+        const Samples w = run_walled(a, su, e);
         for (std::size_t pi = 0; pi < 2; ++pi) {
           const bool bad = w.status != "completed" || fr.status != "completed" || mr[pi].status != "completed";
           const Fit f = bad ? Fit{NAN, NAN, NAN, NAN} : fit_image(w, fr, mr[pi]);
@@ -134,9 +134,9 @@ int run(int argc, char** argv) {
   IslandSetup is;
   if (a.quick) is.nx = 96, is.ny = 48, is.island_x = 40, is.island_r = 6, is.t_end = 70;
   exp::progress("reflection", "island shadow: without island");
-  const IslandRun open = run_island(is, false);
+  const IslandRun open = run_island(a, is, false);
   exp::progress("reflection", "island shadow: with island");
-  const IslandRun isl = run_island(is, true);
+  const IslandRun isl = run_island(a, is, true);
   exp::Table shadow({"x", "y", "distance_behind", "max_height_open", "max_height_island", "ratio", "status"});
   double ratio_centre = NAN;
   const bool island_ok = open.status == "completed" && isl.status == "completed";
@@ -180,7 +180,7 @@ int run(int argc, char** argv) {
     if (a.quick) ws.nx = 120, ws.ny = 64, ws.t_end = 40;
     const std::vector<double> times = {ws.t_end / 3, 2 * ws.t_end / 3, ws.t_end};
     exp::progress("reflection", "wake: sphere at " + std::to_string(ratio) + " c0");
-    const WakeRun wr = run_wake(ws, times);
+    const WakeRun wr = run_wake(a, ws, times);
     const double m_angle = ratio > 1 ? std::asin(1 / ratio) * 180 / 3.14159265358979323846 : NAN;
     if (wr.status == "completed") {
       write_npy(out.path("wake_" + std::string(ratio > 1 ? "supersonic" : "subsonic") + ".npy"),
