@@ -14,13 +14,17 @@
 // /proc/cpuinfo's MHz), bytes_per_second of state traffic (the minimum a
 // step must move: x and v read and written, 4 x ndof values; the force
 // passes: x read and f written, 2 x ndof).
-// Grids 50^2 .. 1024^2 by default; --wavetank_big adds 2048^2.
+// Grids 50^2 .. 1024^2 by default; --wavetank_big adds 2048^2. The scene is
+// experiments/bench/scenes/grid.toml ($WAVETANK_SOURCE or the source tree
+// built from). One file for every variant, so that they share one set-up
+// and one registration list: hence its length.
 #include <benchmark/benchmark.h>
 #include <x86intrin.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <unistd.h>
@@ -29,6 +33,7 @@
 #include <thread>
 
 #include "experiments/bench/textbook.hpp"
+#include "experiments/common/source_root.hpp"
 #include "models/aligned.hpp"
 #include "models/grid.hpp"
 #include "models/kernels/approx_simd.hpp"
@@ -53,13 +58,16 @@ double measure_tsc_ghz() {
   return double(c1 - c0) / s * 1e-9;
 }
 
+// scenes/grid.toml at N x N with the kick at the centre, exact or fast 1/l,
+// stable or the paper's stretch.
 Scene grid_scene(int N, bool fast_inv, bool paper_stretch = false) {
-  const std::string toml = "[grid]\nnx = " + std::to_string(N) + "\nny = " + std::to_string(N) +
-                           "\n[[disturbance]]\nkind = \"velocity\"\nt = 0.0\ncenter = [" + std::to_string(0.5 * (N - 1)) +
-                           ", " + std::to_string(0.5 * (N - 1)) + "]\nradius = 2.0\namplitude = 1.0\n";
-  std::vector<std::string> ov = {std::string("model.inv_sqrt=\"") + (fast_inv ? "fast" : "exact") + "\""};
-  if (paper_stretch) ov.push_back("model.stretch=\"paper\"");
-  return parse_scene(toml, "bench.toml", ov);
+  const double c = 0.5 * (N - 1);
+  return load_scene_with(exp::source_root() + "/experiments/bench/scenes/grid.toml",
+                         {{"grid.nx", static_cast<long long>(N)},
+                          {"grid.ny", static_cast<long long>(N)},
+                          {"disturbance.0.center", std::vector<double>{c, c}},
+                          {"model.inv_sqrt", std::string(fast_inv ? "fast" : "exact")},
+                          {"model.stretch", std::string(paper_stretch ? "paper" : "stable")}});
 }
 
 std::size_t count_springs(const ModelParams& p) {
@@ -411,6 +419,12 @@ int main(int argc, char** argv) {
   benchmark::AddCustomContext("tsc_ghz", std::to_string(g_tsc_ghz));
   benchmark::AddCustomContext("cpuinfo_mhz", cpuinfo_mhz());
   benchmark::AddCustomContext("cycles_from", "TSC rate measured against steady_clock over 100 ms");
+  try {  // the scene, before any benchmark: a missing or bad scene file is a message, not an abort
+    grid_scene(16, false);
+  } catch (const SceneError& e) {
+    std::fprintf(stderr, "wavetank_bench: scene error: %s (scenes under %s)\n", e.what(), exp::source_root().c_str());
+    return 2;
+  }
   register_all(big);
   benchmark::Initialize(&n, args.data());
   benchmark::RunSpecifiedBenchmarks();

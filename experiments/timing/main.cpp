@@ -57,8 +57,9 @@ int run(int argc, char** argv) {
   const std::string sizes = a.quick ? "16,50" : "25,50,100,256,512";
   const std::string tb_json = out.path("timing_bench.json"), kb_json = out.path("kernel_bench.json");
   // single thread for every row (SUNDIALS and GSL are serial; the fused kernel
-  // would take both cores at >= 2^16 nodes); OMP passive so idle threads sleep
-  const std::string env = "OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive ";
+  // would take both cores at >= 2^16 nodes); OMP passive so idle threads sleep;
+  // their scenes from this run's repository (--root or the default)
+  const std::string env = "OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive WAVETANK_SOURCE='" + a.root + "' ";
   const int rc = run_command(env + "'" WAVETANK_TIMING_BENCH "' --timing_sizes=" + sizes + (a.quick ? " --timing_quick" : "") +
                      " --benchmark_format=console --benchmark_out_format=json --benchmark_out='" + tb_json + "'");
   check(rc == 0, "timing_bench exits 0");

@@ -11,7 +11,8 @@
 //     components, update = v += a dt, x += v dt, finite = the fixed-step
 //     methods' non-finite check, project = constraints, normals, heights,
 //     energy).
-// Scenes: "spring_mass" is the paper's (Table 1, fixed edges, central kick of
+// Scenes (experiments/timing/scenes/, found through $WAVETANK_SOURCE or the
+// source tree built from): "spring_mass" is the paper's (Table 1, fixed edges, central kick of
 // radius 2, full 3-component model); "height" is the paper's Fig. 6 setting
 // (every node vertical-only) on the height-only model.
 // Runs are single-threaded when OMP_NUM_THREADS=1 (the experiment sets it).
@@ -19,11 +20,13 @@
 // --timing_adaptive_max=N (adaptive methods only up to N x N; default 256)
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
 #include <cstring>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "experiments/common/source_root.hpp"
 #include "integrators/registry.hpp"
 #include "run/driver.hpp"
 #include "models/aligned.hpp"
@@ -34,17 +37,14 @@ namespace {
 
 using namespace wavetank;
 
+// scenes/grid.toml ("spring_mass") or grid_all_vertical.toml ("height") at N x N.
 Scene grid_scene(const std::string& model, int N) {
-  std::ostringstream t;
-  t << "[grid]\nnx = " << N << "\nny = " << N << "\n[boundary]\nkind = \"fixed\"\n"
-    << "[[disturbance]]\nkind = \"velocity\"\nt = 0.0\ncenter = [" << 0.5 * (N - 1) << ", " << 0.5 * (N - 1)
-    << "]\nradius = 2.0\namplitude = 1.0\n";
-  std::vector<std::string> ov;
-  if (model == "height") {
-    t << "[[constraint]]\nkind = \"vertical\"\nshape = \"all\"\n";
-    ov.push_back("model.kind=\"height\"");
-  }
-  return parse_scene(t.str(), "timing.toml", ov);
+  const double c = 0.5 * (N - 1);
+  return load_scene_with(exp::source_root() + "/experiments/timing/scenes/" +
+                             (model == "height" ? "grid_all_vertical.toml" : "grid.toml"),
+                         {{"grid.nx", static_cast<long long>(N)},
+                          {"grid.ny", static_cast<long long>(N)},
+                          {"disturbance.0.center", std::vector<double>{c, c}}});
 }
 
 struct Method {
@@ -255,6 +255,13 @@ int main(int argc, char** argv) {
   int n = static_cast<int>(args.size());
   benchmark::AddCustomContext("rtol", "1e-6");
   benchmark::AddCustomContext("atol", "1e-9");
+  try {  // the scenes, before any benchmark: a missing or bad scene file is a message, not an abort
+    grid_scene("spring_mass", 16);
+    grid_scene("height", 16);
+  } catch (const SceneError& e) {
+    std::fprintf(stderr, "timing_bench: scene error: %s (scenes under %s)\n", e.what(), exp::source_root().c_str());
+    return 2;
+  }
   register_all(sizes, min_time, adaptive_max);
   benchmark::Initialize(&n, args.data());
   benchmark::RunSpecifiedBenchmarks();
