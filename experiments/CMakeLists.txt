@@ -46,6 +46,8 @@ add_test(NAME experiments.command_line COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_F
   -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${PROJECT_BINARY_DIR}/command_line_work
   -P ${CMAKE_CURRENT_SOURCE_DIR}/common/cli_check.cmake)
 set_tests_properties(experiments.command_line PROPERTIES LABELS experiment)
+add_test(NAME experiments.scenes COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:wavetank-cli> -DSRC=${PROJECT_SOURCE_DIR}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/common/validate_scenes.cmake)
 
 # README.md's experiment table holds exactly the names and questions of experiments.json.
 if(Python3_Interpreter_FOUND)

@@ -56,7 +56,8 @@ Args parse_args(int argc, char** argv, const std::string& name, const std::strin
       ->type_name("DIR")
       ->default_str("REPO/results/" + name);
   app.add_flag("--force", a.force, "replace an existing wavetank result at DIR (swapped in atomically at the end)");
-  app.add_option("--root", a.root, "repository root: scenes, plot scripts, results/ ($WAVETANK_SOURCE, else the source tree)")
+  app.add_option("--root", a.root,
+                 "repository root: scenes, plot scripts, results/ ($WAVETANK_SOURCE, else the source tree)")
       ->type_name("REPO")
       ->capture_default_str();
   app.add_option("--set", a.set,
