@@ -14,7 +14,8 @@
 // /proc/cpuinfo's MHz), bytes_per_second of state traffic (the minimum a
 // step must move: x and v read and written, 4 x ndof values; the force
 // passes: x read and f written, 2 x ndof).
-// Grids 50^2 .. 1024^2 by default; --wavetank_big adds 2048^2. The scene is
+// Grids 50^2 .. 1024^2 by default; --wavetank_big adds 2048^2;
+// --scene_set=KEY=VALUE (repeatable) overrides a scene key. The scene is
 // experiments/bench/scenes/grid.toml ($WAVETANK_SOURCE or the source tree
 // built from). One file for every variant, so that they share one set-up
 // and one registration list: hence its length.
@@ -60,6 +61,8 @@ double measure_tsc_ghz() {
 
 // scenes/grid.toml at N x N with the kick at the centre, exact or fast 1/l,
 // stable or the paper's stretch.
+// (--scene_set=KEY=VALUE, the timing experiment's --set, applied first.)
+std::vector<std::string> g_scene_set;
 Scene grid_scene(int N, bool fast_inv, bool paper_stretch = false) {
   const double c = 0.5 * (N - 1);
   return load_scene_with(exp::source_root() + "/experiments/bench/scenes/grid.toml",
@@ -67,7 +70,8 @@ Scene grid_scene(int N, bool fast_inv, bool paper_stretch = false) {
                           {"grid.ny", static_cast<long long>(N)},
                           {"disturbance.0.center", std::vector<double>{c, c}},
                           {"model.inv_sqrt", std::string(fast_inv ? "fast" : "exact")},
-                          {"model.stretch", std::string(paper_stretch ? "paper" : "stable")}});
+                          {"model.stretch", std::string(paper_stretch ? "paper" : "stable")}},
+                         g_scene_set);
 }
 
 std::size_t count_springs(const ModelParams& p) {
@@ -404,6 +408,7 @@ int main(int argc, char** argv) {
   std::vector<char*> args;
   for (int i = 0; i < argc; ++i) {
     if (std::strcmp(argv[i], "--wavetank_big") == 0) big = true;
+    else if (std::strncmp(argv[i], "--scene_set=", 12) == 0) g_scene_set.emplace_back(argv[i] + 12);
     else args.push_back(argv[i]);
   }
   int n = static_cast<int>(args.size());

@@ -37,6 +37,13 @@ double to_seconds(const nlohmann::json& b, const char* key) {
   return b.value(key, 0.0) * f;
 }
 
+// s in single quotes for the shell
+std::string quoted(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
 int run_command(const std::string& cmd) {
   exp::progress(kName, "running: " + cmd);
   return std::system(cmd.c_str());
@@ -54,14 +61,24 @@ int run(int argc, char** argv) {
                                  "the cost of each part of a step, beside the paper's 4.8 ms per 50x50 step");
   exp::Output out(a);
   exp::Checks check(kName);
+  // the benchmarks' scenes, read here too: a bad --set is a scene error before
+  // any benchmark runs, and meta.json lists the files
+  exp::own_scene(a, "grid.toml");
+  exp::own_scene(a, "grid_all_vertical.toml");
+  exp::scene_at(a, a.root + "/experiments/bench/scenes/grid.toml");
   const std::string sizes = a.quick ? "16,50" : "25,50,100,256,512";
   const std::string tb_json = out.path("timing_bench.json"), kb_json = out.path("kernel_bench.json");
   // single thread for every row (SUNDIALS and GSL are serial; the fused kernel
   // would take both cores at >= 2^16 nodes); OMP passive so idle threads sleep;
   // their scenes from this run's repository (--root or the default)
-  const std::string env = "OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive WAVETANK_SOURCE='" + a.root + "' ";
-  const int rc = run_command(env + "'" WAVETANK_TIMING_BENCH "' --timing_sizes=" + sizes + (a.quick ? " --timing_quick" : "") +
-                     " --benchmark_format=console --benchmark_out_format=json --benchmark_out='" + tb_json + "'");
+  const std::string root_env = "WAVETANK_SOURCE=" + quoted(a.root) + " ";
+  const std::string env = "OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive " + root_env;
+  std::string scene_set;  // --set reaches the benchmarks' scenes
+  for (const auto& kv : a.set) scene_set += " --scene_set=" + quoted(kv);
+  const int rc = run_command(env + "'" WAVETANK_TIMING_BENCH "' --timing_sizes=" + sizes +
+                             (a.quick ? " --timing_quick" : "") + scene_set +
+                             " --benchmark_format=console --benchmark_out_format=json --benchmark_out='" + tb_json +
+                             "'");
   check(rc == 0, "timing_bench exits 0");
   // wavetank_bench: its 50 x 50 rows and the machine limits (stream triad,
   // in-cache multiply-add), and the errors of the fast arithmetic
@@ -70,10 +87,11 @@ int run(int argc, char** argv) {
   // its own (rows name them)
   // and its 1024^2 rows (the bandwidth target); the default run takes the
   // medians of 5 randomly interleaved repetitions (the VM's clock drifts)
-  const int rk = run_command(std::string("'" WAVETANK_KERNEL_BENCH "' '--benchmark_filter=") +
+  const int rk = run_command(root_env + "'" WAVETANK_KERNEL_BENCH "' '--benchmark_filter=" +
                      (a.quick ? "(/50/|/50$|StreamTriad|InCacheMulAdd|FastInvSqrtError)' --benchmark_min_time=0.002"
                               : "(/50/|/50$|/1024/|StreamTriad|InCacheMulAdd|FastInvSqrtError)' --benchmark_repetitions=5 "
                                 "--benchmark_enable_random_interleaving=true") +
+                     scene_set +
                      " --benchmark_format=console --benchmark_out_format=json --benchmark_out='" + kb_json + "'");
   check(rk == 0, "wavetank_bench exits 0");
 

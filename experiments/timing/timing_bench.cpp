@@ -18,6 +18,7 @@
 // Runs are single-threaded when OMP_NUM_THREADS=1 (the experiment sets it).
 // Flags (before Google Benchmark's): --timing_sizes=25,50,... --timing_quick
 // --timing_adaptive_max=N (adaptive methods only up to N x N; default 256)
+// --scene_set=KEY=VALUE (repeatable: a scene key overridden in every scene)
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -37,6 +38,9 @@ namespace {
 
 using namespace wavetank;
 
+// --scene_set=KEY=VALUE overrides (the timing experiment's --set), applied first.
+std::vector<std::string> g_scene_set;
+
 // scenes/grid.toml ("spring_mass") or grid_all_vertical.toml ("height") at N x N.
 Scene grid_scene(const std::string& model, int N) {
   const double c = 0.5 * (N - 1);
@@ -44,7 +48,8 @@ Scene grid_scene(const std::string& model, int N) {
                              (model == "height" ? "grid_all_vertical.toml" : "grid.toml"),
                          {{"grid.nx", static_cast<long long>(N)},
                           {"grid.ny", static_cast<long long>(N)},
-                          {"disturbance.0.center", std::vector<double>{c, c}}});
+                          {"disturbance.0.center", std::vector<double>{c, c}}},
+                         g_scene_set);
 }
 
 struct Method {
@@ -248,6 +253,8 @@ int main(int argc, char** argv) {
       adaptive_max = std::stoi(argv[i] + 22);
     } else if (std::strcmp(argv[i], "--timing_quick") == 0) {
       min_time = 0.002;
+    } else if (std::strncmp(argv[i], "--scene_set=", 12) == 0) {
+      g_scene_set.emplace_back(argv[i] + 12);
     } else {
       args.push_back(argv[i]);
     }
