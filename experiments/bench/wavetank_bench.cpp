@@ -14,13 +14,18 @@
 // /proc/cpuinfo's MHz), bytes_per_second of state traffic (the minimum a
 // step must move: x and v read and written, 4 x ndof values; the force
 // passes: x read and f written, 2 x ndof).
-// Grids 50^2 .. 1024^2 by default; --wavetank_big adds 2048^2.
+// Grids 50^2 .. 1024^2 by default; --wavetank_big adds 2048^2;
+// --scene_set=KEY=VALUE (repeatable) overrides a scene key. The scene is
+// experiments/bench/scenes/grid.toml ($WAVETANK_SOURCE or the source tree
+// built from). One file for every variant, so that they share one set-up
+// and one registration list: hence its length.
 #include <benchmark/benchmark.h>
 #include <x86intrin.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <unistd.h>
@@ -29,6 +34,7 @@
 #include <thread>
 
 #include "experiments/bench/textbook.hpp"
+#include "experiments/common/source_root.hpp"
 #include "models/aligned.hpp"
 #include "models/grid.hpp"
 #include "models/kernels/approx_simd.hpp"
@@ -53,13 +59,19 @@ double measure_tsc_ghz() {
   return double(c1 - c0) / s * 1e-9;
 }
 
+// scenes/grid.toml at N x N with the kick at the centre, exact or fast 1/l,
+// stable or the paper's stretch.
+// (--scene_set=KEY=VALUE, the timing experiment's --set, applied first.)
+std::vector<std::string> g_scene_set;
 Scene grid_scene(int N, bool fast_inv, bool paper_stretch = false) {
-  const std::string toml = "[grid]\nnx = " + std::to_string(N) + "\nny = " + std::to_string(N) +
-                           "\n[[disturbance]]\nkind = \"velocity\"\nt = 0.0\ncenter = [" + std::to_string(0.5 * (N - 1)) +
-                           ", " + std::to_string(0.5 * (N - 1)) + "]\nradius = 2.0\namplitude = 1.0\n";
-  std::vector<std::string> ov = {std::string("model.inv_sqrt=\"") + (fast_inv ? "fast" : "exact") + "\""};
-  if (paper_stretch) ov.push_back("model.stretch=\"paper\"");
-  return parse_scene(toml, "bench.toml", ov);
+  const double c = 0.5 * (N - 1);
+  return load_scene_with(exp::source_root() + "/experiments/bench/scenes/grid.toml",
+                         {{"grid.nx", static_cast<long long>(N)},
+                          {"grid.ny", static_cast<long long>(N)},
+                          {"disturbance.0.center", std::vector<double>{c, c}},
+                          {"model.inv_sqrt", std::string(fast_inv ? "fast" : "exact")},
+                          {"model.stretch", std::string(paper_stretch ? "paper" : "stable")}},
+                         g_scene_set);
 }
 
 std::size_t count_springs(const ModelParams& p) {
@@ -396,6 +408,7 @@ int main(int argc, char** argv) {
   std::vector<char*> args;
   for (int i = 0; i < argc; ++i) {
     if (std::strcmp(argv[i], "--wavetank_big") == 0) big = true;
+    else if (std::strncmp(argv[i], "--scene_set=", 12) == 0) g_scene_set.emplace_back(argv[i] + 12);
     else args.push_back(argv[i]);
   }
   int n = static_cast<int>(args.size());
@@ -411,6 +424,12 @@ int main(int argc, char** argv) {
   benchmark::AddCustomContext("tsc_ghz", std::to_string(g_tsc_ghz));
   benchmark::AddCustomContext("cpuinfo_mhz", cpuinfo_mhz());
   benchmark::AddCustomContext("cycles_from", "TSC rate measured against steady_clock over 100 ms");
+  try {  // the scene, before any benchmark: a missing or bad scene file is a message, not an abort
+    grid_scene(16, false);
+  } catch (const SceneError& e) {
+    std::fprintf(stderr, "wavetank_bench: scene error: %s (scenes under %s)\n", e.what(), exp::source_root().c_str());
+    return 2;
+  }
   register_all(big);
   benchmark::Initialize(&n, args.data());
   benchmark::RunSpecifiedBenchmarks();

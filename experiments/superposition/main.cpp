@@ -45,20 +45,27 @@ struct Setup {
   int samples = 200;
 };
 
-std::string scene_toml(const Setup& S, const Case& c, double amp, double gamma, double t_end, int which) {
-  std::ostringstream t;
+// Run A (which = 1: the kick west of the centre), B (2: east) or A+B (3):
+// the kick files of the case's shape with its grid, model, end and kicks.
+Scene kick_scene(const exp::Args& a, const Setup& S, const Case& c, double amp, double gamma, double t_end,
+                 int which) {
   const double mid = 0.5 * (S.n - 1);
-  t << "name = \"" << kName << "_" << c.name << "\"\n[grid]\nnx = " << S.n << "\nny = " << S.n << "\n"
-    << "[model]\nkind = \"" << (c.all_vertical ? "height" : "spring_mass") << "\"\ns = " << c.s
-    << "\ngamma = " << gamma << "\n[boundary]\nkind = \"" << (c.all_vertical ? "vertical" : "fixed") << "\"\n"
-    << "[time]\ndt = 0.4\nt_end = " << t_end << "\n";
-  if (c.all_vertical) t << "[[constraint]]\nkind = \"vertical\"\nshape = \"all\"\n";
+  Overrides ov = {{"name", std::string(kName) + "_" + c.name},
+                  {"grid.nx", static_cast<long long>(S.n)},
+                  {"grid.ny", static_cast<long long>(S.n)},
+                  {"model.s", c.s},
+                  {"model.gamma", gamma},
+                  {"time.t_end", t_end}};
+  int k = 0;
   for (int src = 0; src < 2; ++src) {
     if (!(which & (1 << src))) continue;
-    t << "[[disturbance]]\nkind = \"velocity\"\ncenter = [" << (mid + (src ? 1 : -1) * S.half_sep) << ", " << mid
-      << "]\nradius = " << S.sigma << "\namplitude = " << amp << "\n";
+    const std::string d = "disturbance." + std::to_string(k++) + ".";
+    ov.push_back({d + "center", std::vector<double>{mid + (src ? 1 : -1) * S.half_sep, mid}});
+    ov.push_back({d + "radius", S.sigma});
+    ov.push_back({d + "amplitude", amp});
   }
-  return t.str();
+  const std::string file = std::string(which == 3 ? "kicks_2" : "kicks_1") + (c.all_vertical ? "_all_vertical" : "");
+  return exp::own_scene(a, file + ".toml", ov);
 }
 
 using Frames = std::vector<std::vector<double>>;
@@ -74,9 +81,7 @@ exp::FieldRunResult run_one(const Scene& sc, double sample_dt, double t_end, Fra
   });
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   const auto a = exp::parse_args(argc, argv, kName,
                                  "linearity residual ||z_AB - z_A - z_B|| / ||z_A + z_B|| of two crossing kicks "
                                  "against time and amplitude: s = 1 full, s = 1 all vertical-only (Fig. 6), s = 0.9");
@@ -121,13 +126,13 @@ int main(int argc, char** argv) {
         const double t_end = c.scale_time ? S.tau_end / std::sqrt(amp) : S.t_lin;
         const double sdt = 0.4 * std::max(1.0, std::round(t_end / S.samples / 0.4));  // on the step grid
         Frames fa, fb, fab;
-        const auto ra = run_one(parse_scene(scene_toml(S, c, amp, g, t_end, 1), c.name), sdt, t_end, fa);
-        const auto rb = run_one(parse_scene(scene_toml(S, c, amp, g, t_end, 2), c.name), sdt, t_end, fb);
+        const auto ra = run_one(kick_scene(a, S, c, amp, g, t_end, 1), sdt, t_end, fa);
+        const auto rb = run_one(kick_scene(a, S, c, amp, g, t_end, 2), sdt, t_end, fb);
         double r_end = NAN, r_max = 0, t_max = NAN;
         std::vector<std::size_t> snap_k;
         const bool snaps = g == 0 && amp == c.amps[c.amps.size() / 2];
         const auto rab = run_one(
-            parse_scene(scene_toml(S, c, amp, g, t_end, 3), c.name), sdt, t_end, fab,
+            kick_scene(a, S, c, amp, g, t_end, 3), sdt, t_end, fab,
             [&](std::size_t k, const std::vector<double>& z) {
               if (k >= fa.size() || k >= fb.size() || k == 0) return;  // k = 0: heights still zero
               double num = 0, den = 0;
@@ -207,12 +212,16 @@ int main(int argc, char** argv) {
          << " >= 0.1 (does not vanish)";
     check(std::isfinite(r_small) && r_small >= 0.1, what.str());
   }
-  exp::write_meta(out, kName, a.quick,
+  exp::write_meta(a, out,
                   {{"checks", check.json()},
                    {"setup",
                     {{"grid", S.n}, {"half_separation", S.half_sep}, {"sigma", S.sigma}, {"tau_end", S.tau_end},
                      {"t_end_linear", S.t_lin}, {"integrator", "symplectic_euler"}, {"dt", 0.4}, {"m", 4.0},
                      {"c", 7.0}, {"h", 1.0}, {"norm", "L2 over all node heights"},
                      {"disturbance", "two Gaussian velocity kicks of equal amplitude"}}}});
-  return exp::finish(a, out, kName, check);
+  return exp::finish(a, out, check);
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return exp::guarded_main(kName, argc, argv, run); }

@@ -39,16 +39,14 @@ double loglog_slope(const std::vector<double>& x, const std::vector<double>& y) 
   return (n * sxy - sx * sy) / (n * sxx - sx * sx);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  const auto a = exp::parse_args(argc, argv, kName,
-                                 "error against wall time and RHS evaluations for every integrator on three problems",
-                                 {"--with-dense"});
+int run(int argc, char** argv) {
   // dense-Jacobian methods (dense LU of the 6n unknowns every Jacobian update)
   // take 15-25 s for ONE loose run on 12x12: by default they run once, on
   // (a), and are recorded as skipped elsewhere; --with-dense runs them all.
-  const bool with_dense = std::find(a.extra.begin(), a.extra.end(), "--with-dense") != a.extra.end();
+  bool with_dense = false;
+  const auto a = exp::parse_args(
+      argc, argv, kName, "error against wall time and RHS evaluations for every integrator on three problems",
+      exp::Options().flag("--with-dense", with_dense, "run the dense-Jacobian methods on every problem, not only (a)"));
   auto is_dense = [](const IntegratorInfo& i) { return i.summary.find("dense") != std::string::npos; };
   exp::Output out(a);
   exp::Checks check(kName, /*print_passes=*/true);
@@ -75,7 +73,7 @@ int main(int argc, char** argv) {
     std::vector<double> amps = {amp, 10 * amp, 100 * amp};
     std::vector<double> e;
     for (double A : amps) {
-      e.push_back(wp::nonlinear_rel_error(sz, A, 0.1));
+      e.push_back(wp::nonlinear_rel_error(a, sz, A, 0.1));
       tn.row().add(A).add("symplectic_euler").add(0.1).add("double").add("LinearReference kind scheme (dt 0.1)")
           .add(e.back()).add(e.back() / (A * A));
       exp::progress(kName, "  A " + fmt(A) + ": nonlinear rel L2 " + fmt(e.back()));
@@ -90,7 +88,7 @@ int main(int argc, char** argv) {
   check(nl_ratio > 50 && nl_ratio < 200, "(a) nonlinear error scales as A^2 (ratio per decade " + fmt(nl_ratio) + ")");
 
   std::vector<wp::Problem> probs;
-  probs.push_back(wp::make_lattice_problem(sz, amp));
+  probs.push_back(wp::make_lattice_problem(a, sz, amp));
   probs.back().floor_rel_l2 = nl_floor;
   probs.back().floor_time_max = nl_floor;
   probs.back().floor_how = "model nonlinearity: symplectic Euler vs LinearReference scheme at A = " + fmt(amp);
@@ -98,12 +96,12 @@ int main(int argc, char** argv) {
   const std::string n_s = std::to_string(sz.n) + "x" + std::to_string(sz.n);
   probs.push_back(wp::make_tight_problem(
       "paper", n_s + " fixed edges, s = 1, Table 1 (m 4, c 7, gamma 0.05), diagonals, exact 1/l, central velocity kick 1 radius 2, t_end " + fmt(sz.t_end),
-      wp::paper_scene(sz)));
+      wp::paper_scene(a, sz)));
   if (!a.quick) {
     exp::progress(kName, "problem (c): tight reference");
     probs.push_back(wp::make_tight_problem(
         "obstacles", n_s + " vertical-only edges, fixed disc island r 1.5, sphere r 2 (dip 0.5) moving south-north, s = 1, Table 1, velocity kick 1, t_end " + fmt(sz.t_end) + "; constraints re-imposed every 0.4",
-        wp::obstacle_scene(sz)));
+        wp::obstacle_scene(a, sz)));
   }
   exp::Table tp({"problem", "description", "nodes", "state_size", "reference", "floor_rel_l2_final",
                  "floor_rel_l2_time_max", "floor_how", "y_scale_for_atol", "t_end", "snapshots"});
@@ -244,12 +242,16 @@ int main(int argc, char** argv) {
   for (const auto& p : probs)
     jp.push_back({{"name", p.name}, {"description", p.description}, {"reference", p.reference},
                   {"floor_rel_l2", p.floor_rel_l2}, {"floor_how", p.floor_how}, {"y_scale", p.y_scale}});
-  exp::write_meta(out, kName, a.quick,
+  exp::write_meta(a, out,
                   {{"checks", check.json()}, {"problems", jp}, {"dt_ladder", dts}, {"rtol_ladder", rtols},
                    {"atol", "rtol * y_scale (y_scale = kick amplitude: the peak of |y0|)"},
                    {"adaptive_dt_hint", 0.4}, {"max_steps", max_steps}, {"budget_s_per_point", budget_s},
                    {"dense_jacobian_methods", with_dense ? "all problems" : "problem (a) only (--with-dense for all)"},
                    {"timing", "wall_s = driver time inside advance_to; up to 3 repetitions for runs under 0.25 s, else 1"},
                    {"precision", "double"}, {"model", "spring_mass (full 3-D), diagonals, exact 1/l, stable stretch"}});
-  return exp::finish(a, out, kName, check);
+  return exp::finish(a, out, check);
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return exp::guarded_main(kName, argc, argv, run); }
