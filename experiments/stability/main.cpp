@@ -84,8 +84,8 @@ int run(int argc, char** argv) {
   for (const auto& p : sweep) {
     const Scene sc = exp::own_scene(a, "probe.toml", {{"model.c", p.c}, {"model.m", p.m}, {"model.gamma", p.gamma}});
     auto model = make_second_order_model<double>(sc);
-    const double w2 = exp::omega_max_squared(*model);
-    const double bound = exp::symplectic_euler_dt_bound(w2, p.gamma / p.m);
+    const double w2 = omega_max_squared(*model);
+    const double bound = symplectic_euler_dt_bound(w2, p.gamma / p.m);
     int trials = 0;
     const double meas = largest_stable_dt(sc, "symplectic_euler", 0.5 * bound, 1.5 * bound, steps, rel, &trials);
     worst_dev = std::max(worst_dev, std::abs(meas / bound - 1));
@@ -107,7 +107,7 @@ int run(int argc, char** argv) {
   {
     const Scene sc = exp::own_scene(a, "probe.toml");
     auto model = make_second_order_model<double>(sc);
-    const double bound = exp::symplectic_euler_dt_bound(exp::omega_max_squared(*model), 0.05 / 4.0);
+    const double bound = symplectic_euler_dt_bound(omega_max_squared(*model), 0.05 / 4.0);
     const double limit = 20.0;
     for (const auto& info : integrator_registry()) {
       if (info.adaptive) continue;  // they choose their own steps (work_precision measures them)

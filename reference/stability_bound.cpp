@@ -1,0 +1,30 @@
+#include "reference/stability_bound.hpp"
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCore>
+#include <vector>
+
+#include "models/aligned.hpp"
+
+namespace wavetank {
+
+double omega_max_squared(const SecondOrderModel<double>& m) {
+  AlignedVector<double> x(m.ndof(), 0.0);
+  Eigen::SparseMatrix<double> J;
+  m.accel_jacobian(x.data(), J);
+  std::vector<int> free_idx(m.ndof(), -1);
+  int nf = 0;
+  for (std::size_t d = 0; d < m.ndof(); ++d)
+    if (m.is_free(d)) free_idx[d] = nf++;
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(nf, nf);
+  for (int k = 0; k < J.outerSize(); ++k)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(J, k); it; ++it) {
+      const int r = free_idx[it.row()], c = free_idx[it.col()];
+      if (r >= 0 && c >= 0) A(r, c) = -it.value();
+    }
+  A = 0.5 * (A + A.transpose());
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(A, Eigen::EigenvaluesOnly);
+  return es.eigenvalues().maxCoeff();
+}
+
+}  // namespace wavetank
