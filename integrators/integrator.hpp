@@ -25,6 +25,27 @@ struct IntegratorConfig {
   double rtol = 0;        // adaptive methods
   double atol = 0;
   long max_steps = std::numeric_limits<long>::max();  // over the whole run (scenes set their own)
+  Options options;        // the scene's [integrator] table (keys declared by the method's registry row)
+  // An option's value, or `fallback` when absent.
+  double number(const std::string& key, double fallback) const {
+    const auto it = options.find(key);
+    if (it == options.end()) return fallback;
+    if (const auto* d = std::get_if<double>(&it->second)) return *d;
+    if (const auto* i = std::get_if<long long>(&it->second)) return static_cast<double>(*i);
+    return fallback;
+  }
+  long long integer(const std::string& key, long long fallback) const {
+    const auto it = options.find(key);
+    if (it == options.end()) return fallback;
+    if (const auto* i = std::get_if<long long>(&it->second)) return *i;
+    return fallback;
+  }
+  std::string text(const std::string& key, const std::string& fallback) const {
+    const auto it = options.find(key);
+    if (it == options.end()) return fallback;
+    if (const auto* v = std::get_if<std::string>(&it->second)) return *v;
+    return fallback;
+  }
 };
 
 // The largest first-order system the dense-Jacobian methods (SUNDIALS dense

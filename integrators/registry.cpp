@@ -37,7 +37,7 @@ template <template <class> class M>
 IntegratorInfo own(std::string name, int order, bool implicit, bool symplectic, bool second_order, std::string summary,
                    bool with_float = true) {
   IntegratorInfo info{std::move(name), order, implicit, false, symplectic, second_order, "wavetank", std::move(summary),
-                      [] { return std::unique_ptr<Integrator<double>>(new M<double>()); }, {}};
+                      [] { return std::unique_ptr<Integrator<double>>(new M<double>()); }, {}, 0, {}};
   if (with_float) info.make_float = [] { return std::unique_ptr<Integrator<float>>(new M<float>()); };
   return info;
 }
@@ -46,7 +46,7 @@ IntegratorInfo sundials(std::string name, int order, bool implicit, bool adaptiv
   spec.name = name;
   const std::size_t max_n = spec.linsol == SundialsLinSol::dense ? kDenseMaxUnknowns : 0;
   return {std::move(name), order, implicit, adaptive, false, false, "sundials", std::move(summary),
-          [spec] { return make_sundials(spec); }, {}, max_n};
+          [spec] { return make_sundials(spec); }, {}, max_n, {}};
 }
 
 // ERKStep with a named table: adaptive (embedded pair) and fixed-step variants
@@ -101,7 +101,7 @@ std::vector<IntegratorInfo> build_table() {
                  summary + (jac ? "; dense Jacobian: small grids only (<= " + std::to_string(kDenseMaxUnknowns) +
                                       " unknowns)"
                                 : ""),
-                 [spec] { return make_gsl(spec); }, {}, jac ? kDenseMaxUnknowns : 0});
+                 [spec] { return make_gsl(spec); }, {}, jac ? kDenseMaxUnknowns : 0, {}});
   };
   gsl("rk4", GslStepper::rk4, 4, false, false, true, "GSL odeiv2 classic RK4, fixed step dt");
   gsl("rkf45", GslStepper::rkf45, 5, false, false, false, "GSL odeiv2 Runge-Kutta-Fehlberg 4(5), adaptive");

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "integrators/integrator.hpp"
+#include "models/keys.hpp"
 
 namespace wavetank {
 
@@ -23,6 +24,10 @@ struct IntegratorInfo {
   std::function<std::unique_ptr<Integrator<float>>()> make_float;  // empty when double only
   // Largest first-order system it accepts (a dense Jacobian); 0 = no limit.
   std::size_t max_unknowns = 0;
+  // Its options: the keys of the scene's [integrator] table (an unknown key
+  // there is refused naming it), stored in Scene::integrator_options and
+  // handed to init() in IntegratorConfig::options.
+  std::vector<Key<Scene>> keys;
 };
 
 // Refuses, before any work, a scene this method cannot run (unknown name,

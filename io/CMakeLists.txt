@@ -10,5 +10,5 @@ add_dependencies(wavetank_io wavetank_build_info)
 set_source_files_properties(${WAVETANK_BUILD_INFO_CPP} PROPERTIES GENERATED TRUE)
 add_library(wavetank::io ALIAS wavetank_io)
 target_link_libraries(wavetank_io
-  PUBLIC wavetank::models nlohmann_json::nlohmann_json
+  PUBLIC wavetank::models wavetank::integrators nlohmann_json::nlohmann_json
   PRIVATE tomlplusplus::tomlplusplus)

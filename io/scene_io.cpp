@@ -13,6 +13,7 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "integrators/registry.hpp"
 #include "io/pgm.hpp"
 #include "io/scene_keys.hpp"
 #include "models/constraints.hpp"
@@ -291,6 +292,13 @@ Scene build(const toml::table& root, const std::string& source) {
     std::set<std::string> used;
     read_keys(t, table.table, table.keys, sc, sc, used);
     if (table.table == "model") read_keys(t, "model", require_model(sc).keys, sc, sc, used);
+    if (table.table == "integrator") {
+      const IntegratorInfo* info = find_integrator(sc.time.integrator);
+      if (!info && !t.empty())
+        throw SceneError("time.integrator", "unknown integrator '" + sc.time.integrator + "'; known: " +
+                                                integrator_names());
+      if (info) read_keys(t, "integrator", info->keys, sc, sc, used);
+    }
     reject_unknown(t, table.table, used);
     if (table.table == "grid") {  // the grid first: later keys (centres, probes) are checked against it
       need(static_cast<long long>(sc.params.nx) * sc.params.ny <= (1LL << 26), "grid.nx",
@@ -367,6 +375,7 @@ void validate_scene(const Scene& sc) {
   const ModelInfo& model = require_model(sc);
   for (const auto& table : scene_tables()) check_values(table.keys, sc, table.table);
   check_values(model.keys, sc, "model");
+  if (const IntegratorInfo* info = find_integrator(sc.time.integrator)) check_values(info->keys, sc, "integrator");
   for (std::size_t q = 0; q < sc.disturbances.size(); ++q)
     check_values(disturbance_table().keys, sc.disturbances[q], "disturbance[" + std::to_string(q) + "]");
   const auto& p = sc.params;
@@ -466,6 +475,8 @@ nlohmann::json scene_to_json(const Scene& sc) {
     nlohmann::json t = nlohmann::json::object();
     keys_json(t, table.keys, sc);
     if (table.table == "model") keys_json(t, require_model(sc).keys, sc);
+    if (table.table == "integrator")
+      if (const IntegratorInfo* info = find_integrator(sc.time.integrator)) keys_json(t, info->keys, sc);
     j[table.table] = t;
   }
   j["source"] = sc.source;

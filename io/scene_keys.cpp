@@ -2,6 +2,8 @@
 // the paper's Table 1 and its Fig. 4 setting.
 #include "io/scene_keys.hpp"
 
+#include "integrators/registry.hpp"
+
 #include <sstream>
 
 namespace wavetank {
@@ -92,6 +94,10 @@ std::vector<KeyTable<S>> build_scene_tables() {
                               positive(),
                               "moving constraints (objects) are imposed every constraint_dt, for every method alike"),
                 [](const S& s, const S&) -> KeyValue { return s.time.dt; }, "time.dt")}},
+      {"integrator",
+       false,
+       "the options of time.integrator (the keys depend on the method: `wavetank integrators`)",
+       {}},
       {"record",
        false,
        "what the result holds",
@@ -259,6 +265,12 @@ std::string scene_keys_markdown() {
         if (m.keys.empty()) continue;
         o << "| *kind = " << m.name << "* | | | | " << cell(m.summary) << " |\n";
         rows_md(o, prefix, m.keys);
+      }
+    if (t.table == "integrator")
+      for (const auto& i : integrator_registry()) {
+        if (i.keys.empty()) continue;
+        o << "| *time.integrator = " << i.name << "* | | | | " << cell(i.summary) << " |\n";
+        rows_md(o, prefix, i.keys);
       }
   }
   array_md(o, constraint_table());

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <map>
 #include <string>
 #include <utility>
 #include <variant>
@@ -27,6 +28,8 @@ const char* to_string(KeyType t);
 // A value as the scene reader sees it (integers are kept apart from numbers so
 // that 3.5 is refused for an integer key).
 using KeyValue = std::variant<double, long long, bool, std::string, std::vector<double>, std::vector<std::vector<double>>>;
+// Values by key name (a method's options).
+using Options = std::map<std::string, KeyValue>;
 
 // Closed or open bounds of a number or integer key.
 struct KeyRange {
@@ -179,6 +182,21 @@ struct KeyTable {
   std::string doc;
   std::vector<Key<Target>> keys;
 };
+
+// Keys stored by name in an options map (e.g. an integrator's [integrator]
+// table): acc returns the map, the key's value lives at map[name].
+template <class Target, class Acc>
+Key<Target> option_key(std::string name, KeyType type, Acc acc, KeyValue def, KeyRange range, std::string doc,
+                       std::vector<std::string> choices = {}) {
+  Key<Target> k{name, type, std::move(doc), std::move(def), {}, {}, range, std::move(choices), 0, {}, {}};
+  k.set = [acc, name](Target& t, const KeyValue& v) { acc(t)[name] = v; };
+  k.get = [acc, name](const Target& t) {
+    const auto& m = acc(const_cast<Target&>(t));
+    const auto it = m.find(name);
+    return it == m.end() ? KeyValue{} : it->second;
+  };
+  return k;
+}
 
 // A typed override "table.key" (arrays of tables by index: "disturbance.0.amplitude").
 struct Override {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "models/keys.hpp"
 #include "models/params.hpp"
 
 namespace wavetank {
@@ -101,6 +102,9 @@ struct Scene {
   std::vector<ObjectSpec> objects;
   std::vector<DisturbanceSpec> disturbances;
   TimeSpec time;
+  // The [integrator] table: the options of time.integrator, by the keys its
+  // registry row declares (defaults filled in).
+  Options integrator_options;
   RecordSpec record;
 };
 

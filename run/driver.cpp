@@ -22,6 +22,7 @@ IntegratorConfig integrator_config(const Scene& scene) {
   c.rtol = scene.time.rtol;
   c.atol = scene.time.atol;
   c.max_steps = scene.time.max_steps;
+  c.options = scene.integrator_options;
   return c;
 }
 
