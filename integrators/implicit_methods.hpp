@@ -42,7 +42,10 @@ class NewtonVelocity {
     for (std::size_t d = 0; d < nd; ++d) {
       free_[d] = m.is_free(d);
       mass_[d] = m.node_mass(static_cast<int>(d % m.nodes()));
-      gamma_free_[d] = free_[d] ? m.params().gamma : 0.0;
+      // the Newton matrix's damping: gamma, plus the sponge's rate times the mass
+      gamma_free_[d] = free_[d] ? (m.has_sponge() ? m.params().gamma + mass_[d] * m.sponge_rate(d % m.nodes())
+                                                  : m.params().gamma)
+                                : 0.0;
     }
     // The sparsity pattern is fixed by the springs: build it once, map every
     // triplet of spring_jacobian (same order each call) to its slot in the

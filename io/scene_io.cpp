@@ -27,6 +27,7 @@ const char* to_string(EdgeKind k) {
     case EdgeKind::vertical: return "vertical";
     case EdgeKind::periodic: return "periodic";
     case EdgeKind::half_cell: return "half_cell";
+    case EdgeKind::absorbing: return "absorbing";
   }
   return "?";
 }
@@ -36,6 +37,7 @@ bool parse_edge_kind(const std::string& s, EdgeKind& out) {
   else if (s == "vertical") out = EdgeKind::vertical;
   else if (s == "periodic") out = EdgeKind::periodic;
   else if (s == "half_cell") out = EdgeKind::half_cell;
+  else if (s == "absorbing") out = EdgeKind::absorbing;
   else return false;
   return true;
 }
@@ -306,7 +308,7 @@ Scene build(const toml::table& root, const std::string& source) {
                " > 2^26)");
     }
   }
-  for (const char* a : {"constraint", "object", "disturbance"}) top_used.insert(a);
+  for (const char* a : {"constraint", "object", "disturbance", "wavemaker"}) top_used.insert(a);
   reject_unknown(root, "", top_used);
 
   const double X = (sc.params.nx - 1) * sc.params.h, Y = (sc.params.ny - 1) * sc.params.h;
@@ -344,6 +346,28 @@ Scene build(const toml::table& root, const std::string& source) {
              fmt(Y) + "]");
     if (s.kind == DisturbanceKind::force) need(s.duration > 0, p + ".duration", "a force needs duration > 0");
   });
+  sc.wavemakers = read_array<WavemakerSpec>(root, wavemaker_table(), sc, [&](WavemakerSpec& w, const std::string& p) {
+    need(sc.params.edges[static_cast<std::size_t>(w.edge)] != EdgeKind::periodic, p + ".edge",
+         "a wave maker needs a wall: the " + std::string(to_string(sc.params.edges[static_cast<std::size_t>(w.edge)])) +
+             " edge it names is periodic");
+  });
+  if (sc.bathymetry.kind == BathymetryKind::map) {
+    auto& b = sc.bathymetry;
+    need(!b.file.empty(), "bathymetry.file", "a map needs file = \"depth.pgm\"");
+    if (b.file[0] != '/' && source.find('/') != std::string::npos)
+      b.file = source.substr(0, source.rfind('/') + 1) + b.file;
+    GrayImage img;
+    try {
+      img = read_pgm(b.file, sc.params.nx, sc.params.ny);
+    } catch (const std::runtime_error& e) {
+      throw SceneError("bathymetry.file", e.what());
+    }
+    b.map.assign(img.pixels.size(), 0.0);  // row j = 0 south; image row 0 is the north edge
+    for (int j = 0; j < sc.params.ny; ++j)
+      for (int i = 0; i < sc.params.nx; ++i)
+        b.map[static_cast<std::size_t>(j) * sc.params.nx + i] =
+            double(img.pixels[static_cast<std::size_t>(sc.params.ny - 1 - j) * img.width + i]) / img.maxval;
+  }
   validate_scene(sc);
   return sc;
 }
@@ -389,6 +413,16 @@ void validate_scene(const Scene& sc) {
     need(q[0] >= 0 && q[0] <= X && q[1] >= 0 && q[1] <= Y, "record.probes[" + std::to_string(k) + "]",
          "is outside the grid");
   }
+  bool absorbing = false;
+  for (auto e : p.edges) absorbing = absorbing || e == EdgeKind::absorbing;
+  if (absorbing)
+    need(sc.sponge.width < 0.5 * std::min(X, Y), "boundary.sponge_width",
+         "the sponge layer (" + fmt(sc.sponge.width) + ") must be narrower than half the grid (" +
+             fmt(0.5 * std::min(X, Y)) + ")");
+  if (sc.bathymetry.kind == BathymetryKind::slope)
+    need(sc.bathymetry.x_end > sc.bathymetry.x_start, "bathymetry.x_end", "a slope needs x_end > x_start");
+  for (std::size_t q = 0; q < sc.wavemakers.size(); ++q)
+    check_values(wavemaker_table().keys, sc.wavemakers[q], "wavemaker[" + std::to_string(q) + "]");
   for (int axis = 0; axis < 2; ++axis) {
     const bool a = p.edges[2 * axis] == EdgeKind::periodic, b = p.edges[2 * axis + 1] == EdgeKind::periodic;
     need(a == b, axis == 0 ? "boundary.west" : "boundary.south",
@@ -483,6 +517,7 @@ nlohmann::json scene_to_json(const Scene& sc) {
   j["constraint"] = array_json(constraint_table(), sc.constraints);
   j["object"] = array_json(object_table(), sc.objects);
   j["disturbance"] = array_json(disturbance_table(), sc.disturbances);
+  j["wavemaker"] = array_json(wavemaker_table(), sc.wavemakers);
   return j;
 }
 

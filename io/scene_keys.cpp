@@ -18,8 +18,9 @@ KeyValue grid_centre(const Scene& sc) {
 }
 
 std::vector<std::pair<std::string, EdgeKind>> edge_kinds() {
-  return {{"fixed", EdgeKind::fixed}, {"vertical", EdgeKind::vertical}, {"periodic", EdgeKind::periodic},
-          {"half_cell", EdgeKind::half_cell}};
+  return {{"fixed", EdgeKind::fixed},         {"vertical", EdgeKind::vertical},
+          {"periodic", EdgeKind::periodic},   {"half_cell", EdgeKind::half_cell},
+          {"absorbing", EdgeKind::absorbing}};
 }
 
 Key<S> edge_key(const char* side, int q, const char* doc) {
@@ -72,7 +73,42 @@ std::vector<KeyTable<S>> build_scene_tables() {
        false,
        "what each edge does",
        {all_edges, edge_key("west", 0, "edge i = 0"), edge_key("east", 1, "edge i = nx - 1"),
-        edge_key("south", 2, "edge j = 0"), edge_key("north", 3, "edge j = ny - 1 (periodic must pair)")}},
+        edge_key("south", 2, "edge j = 0"), edge_key("north", 3, "edge j = ny - 1 (periodic must pair)"),
+        derived(number_key<S>("sponge_width", [](S& s) -> double& { return s.sponge.width; }, 0.0, positive(),
+                              "absorbing edges: width of the sponge layer (length units)"),
+                [](const S& s, const S&) -> KeyValue { return 10 * s.params.h; }, "10 grid steps"),
+        number_key<S>("sponge_rate", [](S& s) -> double& { return s.sponge.rate; }, 1.0, positive(),
+                      "absorbing edges: the sponge's damping rate at the wall (per time unit; a few times the "
+                      "waves' angular frequency absorbs them within the layer)")}},
+      {"water",
+       false,
+       "physical constants of the water models and references (SI for a scene in metres and seconds)",
+       {number_key<S>("g", [](S& s) -> double& { return s.water.g; }, 9.81, positive(), "gravity"),
+        number_key<S>("sigma_over_rho", [](S& s) -> double& { return s.water.sigma_over_rho; }, 7.28e-5,
+                      non_negative(), "surface tension / density (0.0728 N/m / 1000 kg/m^3; 0 = gravity only)")}},
+      {"bathymetry",
+       false,
+       "the still-water depth below each node (models that use depth)",
+       {choice_key<S, BathymetryKind>("kind", [](S& s) -> BathymetryKind& { return s.bathymetry.kind; },
+                                      {{"flat", BathymetryKind::flat},
+                                       {"slope", BathymetryKind::slope},
+                                       {"bar", BathymetryKind::bar},
+                                       {"map", BathymetryKind::map}},
+                                      "flat", "flat, slope (along x), bar (along x) or map (a PGM image)"),
+        number_key<S>("depth", [](S& s) -> double& { return s.bathymetry.depth; }, 0.5, positive(),
+                      "the depth (flat), the deep side (slope, bar), black pixels (map)"),
+        number_key<S>("shallow", [](S& s) -> double& { return s.bathymetry.shallow; }, 0.05, any_value(),
+                      "the shallow end (slope), the bar's crest (bar), white pixels (map); < 0 is dry land"),
+        number_key<S>("x_start", [](S& s) -> double& { return s.bathymetry.x_start; }, 0.0, any_value(),
+                      "slope: where it starts (depth before)"),
+        number_key<S>("x_end", [](S& s) -> double& { return s.bathymetry.x_end; }, 0.0, any_value(),
+                      "slope: where it ends (shallow after); x_end > x_start"),
+        number_key<S>("center", [](S& s) -> double& { return s.bathymetry.center; }, 0.0, any_value(),
+                      "bar: x of its crest"),
+        number_key<S>("width", [](S& s) -> double& { return s.bathymetry.width; }, 1.0, positive(),
+                      "bar: half-width of the raised cosine"),
+        text_key<S>("file", [](S& s) -> std::string& { return s.bathymetry.file; }, "",
+                    "map: PGM P2/P5 of nx x ny pixels, image row 0 = the north edge; relative to the scene file")}},
       {"time",
        false,
        "the integrator and its steps",
@@ -223,6 +259,28 @@ const KeyTable<ObjectSpec>& object_table() {
   return t;
 }
 
+const KeyTable<WavemakerSpec>& wavemaker_table() {
+  using W = WavemakerSpec;
+  static const KeyTable<W> t{
+      "wavemaker",
+      true,
+      "a plane incident wave train entering from one edge: the edge's elevation is prescribed as amplitude "
+      "r(t) sin(2 pi (t - t_start) / period - k_s s), k_s from the model's dispersion, r a half-cosine ramp",
+      {choice_key<W, Side>("edge", [](W& w) -> Side& { return w.edge; },
+                           {{"west", Side::west}, {"east", Side::east}, {"south", Side::south}, {"north", Side::north}},
+                           "west", "the edge the waves enter from"),
+       number_key<W>("amplitude", [](W& w) -> double& { return w.amplitude; }, 0.01, positive(),
+                     "wave amplitude (length units)"),
+       number_key<W>("period", [](W& w) -> double& { return w.period; }, 1.0, positive(), "wave period (time units)"),
+       number_key<W>("angle", [](W& w) -> double& { return w.angle_deg; }, 0.0, closed(-80, 80),
+                     "direction, degrees from the edge's inward normal"),
+       number_key<W>("t_start", [](W& w) -> double& { return w.t_start; }, 0.0, non_negative(), "when it starts"),
+       derived(number_key<W>("ramp", [](W& w) -> double& { return w.ramp; }, 1.0, non_negative(),
+                             "how long the amplitude ramps up"),
+               [](const Scene&, const W& w) -> KeyValue { return w.period; }, "one period")}};
+  return t;
+}
+
 const KeyTable<DisturbanceSpec>& disturbance_table() {
   using D = DisturbanceSpec;
   static const KeyTable<D> t{
@@ -276,6 +334,7 @@ std::string scene_keys_markdown() {
   array_md(o, constraint_table());
   array_md(o, object_table());
   array_md(o, disturbance_table());
+  array_md(o, wavemaker_table());
   return o.str();
 }
 

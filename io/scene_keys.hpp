@@ -15,11 +15,13 @@
 namespace wavetank {
 
 // The scene's own tables in reading order: "" (top level), grid, model
-// (common keys only), boundary, time, record.
+// (common keys only), boundary, water, bathymetry, time, integrator (the
+// method's keys), record.
 const std::vector<KeyTable<Scene>>& scene_tables();
 const KeyTable<ConstraintSpec>& constraint_table();
 const KeyTable<ObjectSpec>& object_table();
 const KeyTable<DisturbanceSpec>& disturbance_table();
+const KeyTable<WavemakerSpec>& wavemaker_table();
 
 // The README's key table (Markdown), generated from the declarations above
 // and every model's keys.

@@ -73,6 +73,15 @@ Constraints::Constraints(const ModelParams& p, const Scene& scene) {
       if (j == 0 && p.edge(Side::south) != EdgeKind::periodic) raise(k, edge_kind(p.edge(Side::south)));
       if (j == p.ny - 1 && p.edge(Side::north) != EdgeKind::periodic) raise(k, edge_kind(p.edge(Side::north)));
     }
+  // a wave maker's edge is driven: its nodes follow the prescribed elevation
+  // (imposed with the moving constraints), so they are held
+  for (const auto& w : scene.wavemakers)
+    for (int q = 0; q < (w.edge == Side::west || w.edge == Side::east ? p.ny : p.nx); ++q) {
+      const bool col = w.edge == Side::west || w.edge == Side::east;
+      const int i = col ? (w.edge == Side::west ? 0 : p.nx - 1) : q;
+      const int j = col ? q : (w.edge == Side::south ? 0 : p.ny - 1);
+      raise(node_index(p, i, j), NodeKind::fixed);
+    }
   std::vector<std::int8_t> claimed(n, -1);  // kind of the explicit constraint that took a node
   for (std::size_t ci = 0; ci < scene.constraints.size(); ++ci) {
     const auto& c = scene.constraints[ci];

@@ -4,15 +4,39 @@
 #include "models/model.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "models/registry.hpp"
 #include "models/second_order_model.hpp"
 
 namespace wavetank {
 
+namespace {
+// The wavenumber of angular frequency omega along x by the model's own
+// dispersion relation (bisection: omega(k) increases on [0, pi / h]); NaN
+// when the model has no linear waves there.
+double k_of_omega(const Scene& sc, const ModelInfo& info, double omega) {
+  if (!info.omega) return std::numeric_limits<double>::quiet_NaN();
+  const double kmax = 3.141592653589793 / sc.params.h;
+  double lo = 0, hi = kmax;
+  const double top = info.omega(sc, hi, 0);
+  if (!std::isfinite(top) || top < omega) return std::numeric_limits<double>::quiet_NaN();
+  for (int it = 0; it < 100; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (info.omega(sc, mid, 0) < omega ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+}  // namespace
+
 template <class T>
 Model<T>::Model(const Scene& scene)
-    : params_(scene.params), constraints_(scene.params, scene), forcing_(scene.params, scene) {}
+    : params_(scene.params), constraints_(scene.params, scene), forcing_(scene.params, scene) {
+  if (scene.wavemakers.empty()) return;
+  const ModelInfo& info = require_model(scene);
+  for (const auto& w : scene.wavemakers)
+    wavemakers_.emplace_back(params_, w, [&](double omega) { return k_of_omega(scene, info, omega); });
+}
 
 template <class T>
 void Model<T>::normals(const T* y, double* n3) const {

@@ -23,6 +23,7 @@
 #include "models/forcing.hpp"
 #include "models/params.hpp"
 #include "models/scene.hpp"
+#include "models/water.hpp"
 
 namespace wavetank {
 
@@ -70,8 +71,11 @@ class Model {
   // ---- events (the driver calls these at the scene's event times)
   // Re-imposes held nodes and rigid objects on a state at time t.
   virtual void project(double t, T* y) const = 0;
-  // Whether project() can change what rhs() already keeps (moving objects).
-  bool has_objects() const { return !constraints_.objects().empty(); }
+  // Whether project() can change what rhs() already keeps: moving
+  // constraints (rigid objects, wave makers), imposed by the driver every
+  // time.constraint_dt.
+  bool has_objects() const { return !constraints_.objects().empty() || !wavemakers_.empty(); }
+  const std::vector<Wavemaker>& wavemakers() const { return wavemakers_; }
   // Applies velocity/position disturbance `idx` of forcing().impulses.
   virtual void apply_impulse(std::size_t idx, T* y) const = 0;
 
@@ -89,6 +93,7 @@ class Model {
   ModelParams params_;
   Constraints constraints_;
   Forcing forcing_;
+  std::vector<Wavemaker> wavemakers_;  // built with the model's own dispersion relation
 };
 
 // Builds the scene's model (scene.model, a registry name); throws SceneError

@@ -13,7 +13,9 @@ namespace wavetank {
 // What an edge does. half_cell is the vertical-only edge with a mirror plane
 // through the edge nodes: edge nodes carry half mass (corners a quarter) and
 // edge-parallel springs half stiffness, which makes DCT-I exact (physics.md s.3).
-enum class EdgeKind { fixed, vertical, periodic, half_cell };
+// absorbing is a reflecting (vertical-only) wall behind a sponge layer of
+// width boundary.sponge_width in which waves are damped (models/water.hpp).
+enum class EdgeKind { fixed, vertical, periodic, half_cell, absorbing };
 
 enum class Side { west = 0, east = 1, south = 2, north = 3 };  // i=0, i=nx-1, j=0, j=ny-1
 

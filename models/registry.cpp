@@ -86,6 +86,14 @@ void check_model_features(const Scene& sc, const ModelInfo& info) {
     if (!f.in_plane_disturbances && (d.direction[0] != 0 || d.direction[1] != 0))
       throw SceneError(key + ".direction", who + " moves nodes vertically only: the direction must be (0, 0, z)");
   }
+  if (sc.bathymetry.kind != BathymetryKind::flat && !f.bathymetry)
+    throw SceneError("bathymetry.kind", who + " has no depth: it cannot use a '" +
+                                            std::string(sc.bathymetry.kind == BathymetryKind::slope ? "slope"
+                                                        : sc.bathymetry.kind == BathymetryKind::bar ? "bar"
+                                                                                                    : "map") +
+                                            "' bathymetry (models with depth: `wavetank models`)");
+  if (!sc.wavemakers.empty() && !f.wavemakers)
+    throw SceneError("wavemaker[0]", who + " does not support wave makers");
   if (sc.precision == Precision::float32 && !(f.float32 && info.make_float))
     throw SceneError("model.precision", who + " runs in double precision only");
   if (sc.precision == Precision::float64 && !f.float64)

@@ -22,6 +22,8 @@ struct ModelFeatures {
   bool objects = true;                        // [[object]] (rigid bodies on a path)
   std::vector<DisturbanceKind> disturbances;  // [[disturbance]] kinds
   bool in_plane_disturbances = true;          // disturbance directions with x, y parts
+  bool bathymetry = false;                    // uses a [bathymetry] other than flat
+  bool wavemakers = false;                    // [[wavemaker]] edges
   bool float32 = true, float64 = true;        // model.precision
 };
 
@@ -34,6 +36,10 @@ struct ModelInfo {
   std::vector<Key<Scene>> keys;
   // Consistency checks of a whole scene beyond the features (throw SceneError).
   std::function<void(const Scene&)> check;
+  // Its linear dispersion relation omega(kx, ky) for the scene's parameters
+  // (per time unit; NaN where it has no linear waves), for the wave maker's
+  // wavenumber and for predicting a model's dispersion error without running.
+  std::function<double(const Scene&, double kx, double ky)> omega;
   std::function<std::unique_ptr<Model<double>>(const Scene&)> make_double;
   std::function<std::unique_ptr<Model<float>>(const Scene&)> make_float;  // empty: double only
 };

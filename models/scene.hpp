@@ -80,6 +80,52 @@ struct RecordSpec {
 
 enum class Precision { float32, float64 };
 
+// Physical constants of water for the water models and references, in the
+// scene's units (SI for a scene in metres and seconds).
+struct WaterSpec {
+  double g = 0;               // gravity
+  double sigma_over_rho = 0;  // surface tension / density (0: gravity waves only)
+};
+
+// The still-water depth below each node (models/water.hpp depth_field):
+// flat: depth everywhere; slope: depth for x <= x_start, linear to shallow at
+// x >= x_end (shallow < 0 is dry land above the still water); bar: depth with
+// a bar of crest depth shallow, a raised cosine of half-width width centred at
+// x = center; map: a PGM, black = depth, white = shallow (read with the scene
+// into `map`, ny x nx, row j = 0 south, values 0..1).
+enum class BathymetryKind { flat, slope, bar, map };
+struct BathymetrySpec {
+  BathymetryKind kind = BathymetryKind::flat;
+  double depth = 0;
+  double shallow = 0;
+  double x_start = 0, x_end = 0;
+  double center = 0, width = 0;
+  std::string file;
+  std::vector<double> map;
+};
+
+// Absorbing edges: a sponge layer of `width` (length units) along every
+// absorbing edge, in which an extra damping rate rises smoothly from 0 to
+// `rate` (per time unit) at the wall (models/water.hpp sponge_rate_field).
+struct SpongeSpec {
+  double width = 0;
+  double rate = 0;
+};
+
+// A wave maker: a plane incident wave train entering from one edge, the
+// edge's surface elevation prescribed as
+//   eta(s, t) = amplitude r(t) sin(omega (t - t_start) - k_s s),
+// omega = 2 pi / period, k_s = k sin(angle) along the edge with k from the
+// model's own dispersion relation, r(t) a half-cosine ramp over `ramp`.
+struct WavemakerSpec {
+  Side edge = Side::west;
+  double amplitude = 0;
+  double period = 0;
+  double angle_deg = 0;  // from the edge normal, towards +s
+  double t_start = 0;
+  double ramp = 0;
+};
+
 // A scene that cannot run: names the offending key and what it allows.
 class SceneError : public std::runtime_error {
  public:
@@ -101,6 +147,10 @@ struct Scene {
   std::vector<ConstraintSpec> constraints;
   std::vector<ObjectSpec> objects;
   std::vector<DisturbanceSpec> disturbances;
+  WaterSpec water;
+  BathymetrySpec bathymetry;
+  SpongeSpec sponge;
+  std::vector<WavemakerSpec> wavemakers;
   TimeSpec time;
   // The [integrator] table: the options of time.integrator, by the keys its
   // registry row declares (defaults filled in).

@@ -17,6 +17,7 @@ SecondOrderModel<T>::SecondOrderModel(const Scene& scene) : Model<T>(scene) {
     for (int j = 0; j < p.ny; ++j)
       for (int i = 0; i < p.nx; ++i) mass_factor_[node_index(p, i, j)] = wavetank::mass_factor(p, i, j);
   }
+  sponge_ = sponge_rate_field(scene);
 }
 
 template <class T>
@@ -37,7 +38,9 @@ bool SecondOrderModel<T>::is_free(std::size_t d) const {
 template <class T>
 double SecondOrderModel<T>::damping_rate(std::size_t d) const {
   if (!is_free(d)) return 0.0;
-  return params_.gamma / params_.m;  // half-cell nodes carry half mass AND half damping
+  // half-cell nodes carry half mass AND half damping; the sponge adds its rate
+  const double r = params_.gamma / params_.m;
+  return sponge_.empty() ? r : r + sponge_[d % nodes()];
 }
 
 template <class T>
@@ -82,6 +85,9 @@ void SecondOrderModel<T>::accel(double t, const T* x, const T* v, T* a) const {
         a[d] = (a[d] - static_cast<T>(params_.gamma * mass_factor(kk)) * v[d]) / static_cast<T>(node_mass(kk));
       }
   }
+  if (!sponge_.empty())  // absorbing edges: the sponge layer's extra damping
+    for (int c = 0; c < nc; ++c)
+      for (std::size_t k = 0; k < n; ++k) a[c * n + k] -= static_cast<T>(sponge_[k]) * v[c * n + k];
   for (int k : constraints_.fixed_nodes())
     for (int c = 0; c < nc; ++c) a[c * n + k] = T(0);
   if (nc == 3)
@@ -155,8 +161,14 @@ void SecondOrderModel<T>::project(double t, T* x, T* v) const {
     for (int c = 0; c < nc; ++c) x[c * n + k] = v[c * n + k] = T(0);
   if (nc == 3)
     for (int k : constraints_.vertical_nodes()) x[k] = x[n + k] = v[k] = v[n + k] = T(0);
-  if (constraints_.objects().empty()) return;
   const std::size_t zoff = nc == 3 ? 2 * n : 0;
+  for (const auto& w : this->wavemakers_)  // driven edges: the prescribed elevation and its rate
+    for (std::size_t q = 0; q < w.nodes().size(); ++q) {
+      const auto k = static_cast<std::size_t>(w.nodes()[q]);
+      x[zoff + k] = static_cast<T>(w.eta(t, q));
+      v[zoff + k] = static_cast<T>(w.eta_dot(t, q));
+    }
+  if (constraints_.objects().empty()) return;
   const double h = params_.h;
   for (const auto& obj : constraints_.objects()) {
     const double vz = obj.velocity(t)[2];

@@ -68,6 +68,10 @@ class SecondOrderModel : public Model<T> {
   void positions(const T* x, double* p3) const override;  // absolute (X + u), 3 per node
 
   double node_mass(int k) const { return this->params_.m * mass_factor(k); }
+  // The absorbing edges' extra damping rate at node k (models/water.hpp);
+  // 0 without absorbing edges.
+  double sponge_rate(std::size_t k) const { return sponge_.empty() ? 0.0 : sponge_[k]; }
+  bool has_sponge() const { return !sponge_.empty(); }
   double mass_factor(int k) const { return mass_factor_.empty() ? 1.0 : mass_factor_[k]; }
 
  protected:
@@ -79,6 +83,7 @@ class SecondOrderModel : public Model<T> {
   bool comp_free(int comp, int k) const;
 
   std::vector<double> mass_factor_;  // empty unless a half-cell edge exists (then per node)
+  std::vector<double> sponge_;       // empty unless an edge is absorbing (then per node)
 };
 
 }  // namespace wavetank

@@ -9,8 +9,10 @@
 // The paper's own rewrite c (1 - L/l) r is available (params.paper_stretch).
 // Stiffness of one spring: d f_a / d r = c [ (1 - L/l) I + (L/l) e e^T ], e = r / l.
 #include <cmath>
+#include <limits>
 
 #include "models/grid.hpp"
+#include "models/lattice_dispersion.hpp"
 #include "models/kernels/fast_forces.hpp"
 #include "models/spring_mass.hpp"
 
@@ -239,9 +241,16 @@ std::vector<Key<Scene>> spring_mass_keys() {
 
 ModelFeatures spring_mass_features() {
   ModelFeatures f;
-  f.edges = {EdgeKind::fixed, EdgeKind::vertical, EdgeKind::periodic, EdgeKind::half_cell};
+  f.edges = {EdgeKind::fixed, EdgeKind::vertical, EdgeKind::periodic, EdgeKind::half_cell, EdgeKind::absorbing};
   f.disturbances = {DisturbanceKind::velocity, DisturbanceKind::position, DisturbanceKind::force};
+  f.wavemakers = true;
   return f;
+}
+
+// The pre-tensioned lattice's linear vertical dispersion; no linear waves at s >= 1.
+double spring_mass_omega(const Scene& sc, double kx, double ky) {
+  if (sc.params.s >= 1) return std::numeric_limits<double>::quiet_NaN();
+  return lattice_omega(sc.params, kx, ky);
 }
 
 }  // namespace
@@ -252,6 +261,7 @@ ModelInfo spring_mass_model_info() {
   m.summary = "the paper's grid: point masses, Hooke springs on cell sides and diagonals, 3-D motion";
   m.features = spring_mass_features();
   m.keys = spring_mass_keys();
+  m.omega = spring_mass_omega;
   m.make_double = [](const Scene& s) { return std::unique_ptr<Model<double>>(new SpringMassModel<double>(s)); };
   m.make_float = [](const Scene& s) { return std::unique_ptr<Model<float>>(new SpringMassModel<float>(s)); };
   return m;
@@ -265,6 +275,7 @@ ModelInfo height_model_info() {
   m.features.in_plane_disturbances = false;
   m.keys = spring_mass_keys();
   m.check = [](const Scene& s) { require_all_in_plane_held(Constraints(s.params, s)); };
+  m.omega = spring_mass_omega;
   m.make_double = [](const Scene& s) { return std::unique_ptr<Model<double>>(new HeightModel<double>(s)); };
   m.make_float = [](const Scene& s) { return std::unique_ptr<Model<float>>(new HeightModel<float>(s)); };
   return m;

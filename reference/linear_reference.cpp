@@ -75,6 +75,13 @@ void check_linear_scene(const Scene& sc, ReferenceKind kind) {
   if (!sc.objects.empty())
     throw SceneError("object[0]", "rigid objects act through contact (a nonlinear constraint); no linear reference "
                                   "represents them");
+  if (!sc.wavemakers.empty())
+    throw SceneError("wavemaker[0]", "a driven edge is not one of the lattice references' transforms' boundary "
+                                     "conditions");
+  for (int q = 0; q < 4; ++q)
+    if (p.edges[static_cast<std::size_t>(q)] == EdgeKind::absorbing)
+      throw SceneError(side_key[q], "an absorbing edge's sponge (a damping that varies in space) is not diagonal in "
+                                    "any of the lattice references' transforms");
   const Constraints cons(p, sc);
   for (std::size_t k = 0; k < sc.disturbances.size(); ++k) {
     const auto& d = sc.disturbances[k];

@@ -12,7 +12,8 @@ wavetank_test(io_test io/output_dir_test.cpp io/pgm_test.cpp)
 wavetank_test(models_test
   models/spring_mass_test.cpp
   models/scene_test.cpp
-  models/model_physics_test.cpp)
+  models/model_physics_test.cpp
+  models/water_features_test.cpp)
 
 # The command-line program end to end: bad input exits 2 and writes nothing.
 add_test(NAME cli.bad_input COMMAND ${CMAKE_COMMAND}

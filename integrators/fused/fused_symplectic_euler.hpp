@@ -30,7 +30,8 @@ class FusedSymplecticEulerIntegrator final : public Integrator<T> {
     refused_.clear();
     const SecondOrderModel<T>* so = model.second_order();
     std::string why = "it is first-order";
-    if (!so || !kernels::FusedSymplecticEuler<T>::supports(*so, &why)) {
+    if (so && (so->has_sponge() || !so->wavemakers().empty())) why = "absorbing edges and wave makers are not in its pass";
+    if (!so || so->has_sponge() || !so->wavemakers().empty() || !kernels::FusedSymplecticEuler<T>::supports(*so, &why)) {
       refused_ = "symplectic_euler_fused does not support this scene: " + why + " (use symplectic_euler)";
       return;
     }
