@@ -2,7 +2,8 @@
 // arithmetic of the clear reference (models/spring_mass.cpp), operation for
 // operation, so that fast and clear results are equal as values:
 //   r = D + d,  l^2 = r.r,  il = 1/l (exact, or the paper's bit-trick seed +
-//   k Newton steps y <- y (1.5 - 0.5 x y^2), models/inv_sqrt.hpp),
+//   k Newton steps y <- y (1.5 - 0.5 x y^2): models/inv_sqrt.hpp, the one
+//   place of its constants and step),
 //   stable:  coef = c [ (2 D.d + |d|^2) / (l + |D|) + (1 - s)|D| ] / l
 //   paper:   coef = c (1 - s |D| / l)
 //   g = coef r  (force on the spring's start node a; -g on its end b).
@@ -10,39 +11,20 @@
 // these into FMAs; vector sqrt and division are correctly rounded, so a SIMD
 // lane computes the same bits as the scalar reference.
 #pragma once
-#include <bit>
 #include <cmath>
-#include <cstdint>
 
+#include "models/inv_sqrt.hpp"
 #include "models/params.hpp"
 
 namespace wavetank::kernels {
 
-// INV = 0: exact 1/sqrt; INV = k >= 1: fast_inv_sqrt(x, k) of inv_sqrt.hpp;
+// INV = 0: exact 1/sqrt; INV = k >= 1: the fast 1/l of inv_sqrt.hpp with k
+// Newton steps (the same seed and step as the clear model's);
 // INV = -1 (approximate arithmetic, approx_simd.hpp) falls back to exact here.
-template <int INV>
-inline float isqrt(float x) {
-  if constexpr (INV <= 0) {
-    return 1.0f / std::sqrt(x);
-  } else {
-    const std::uint32_t i = 0x5f3759dfu - (std::bit_cast<std::uint32_t>(x) >> 1);
-    float y = std::bit_cast<float>(i);
-    const float hx = 0.5f * x;
-    for (int k = 0; k < INV; ++k) y = y * (1.5f - hx * y * y);
-    return y;
-  }
-}
-template <int INV>
-inline double isqrt(double x) {
-  if constexpr (INV <= 0) {
-    return 1.0 / std::sqrt(x);
-  } else {
-    const std::uint64_t i = 0x5fe6eb50c7b537a9ull - (std::bit_cast<std::uint64_t>(x) >> 1);
-    double y = std::bit_cast<double>(i);
-    const double hx = 0.5 * x;
-    for (int k = 0; k < INV; ++k) y = y * (1.5 - hx * y * y);
-    return y;
-  }
+template <int INV, class T>
+inline T isqrt(T x) {
+  if constexpr (INV <= 0) return exact_inv_sqrt(x);
+  else return fast_inv_sqrt<INV>(x);
 }
 
 // Constants of one spring family, rounded to T exactly as the reference does.
