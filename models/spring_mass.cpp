@@ -1,67 +1,38 @@
 // The paper's spring-mass forces, clear reference implementation
 // (reference_spring_forces; spring_forces hands off to the fast kernels of
 // models/kernels/ where they cover the parameters, with equal values).
-// Spring a->b, rest bond D (in the plane), displacement difference d = u_b - u_a,
-// r = D + d, l = |r|, rest length L = s |D|. Force on a (Hooke, eq. 1):
-//   f_a = c (l - L) r / l,     f_b = -f_a,
-// with the stretch formed without cancellation (physics.md s.5):
-//   l - L = (2 D.d + |d|^2) / (l + |D|) + (1 - s) |D|.
-// The paper's own rewrite c (1 - L/l) r is available (params.paper_stretch).
-// Stiffness of one spring: d f_a / d r = c [ (1 - L/l) I + (L/l) e e^T ], e = r / l.
+// One spring's force, stiffness and energy are the formulas of
+// models/kernels/spring_formula.hpp, shared with the kernels (written once);
+// here they are applied spring by spring, in for_each_spring's order, with
+// the model's run-time choices (model.inv_sqrt, newton_iterations, stretch).
 #include <cmath>
 
 #include "models/grid.hpp"
 #include "models/kernels/fast_forces.hpp"
+#include "models/kernels/spring_formula.hpp"
 #include "models/spring_mass.hpp"
 
 namespace wavetank {
 
 namespace {
 
-template <class T>
-struct Bond {
-  T rx, ry, rz;  // r = D + d
-  T coef;        // c * factor * (l - L) / l
-};
+using kernels::BondK;
+using kernels::Bonds;
 
+// coef = c (l - L) / l of one spring (force on a: coef r), 1/l and the
+// stretch form as the model's keys say; rx, ry out (rz = dz)
 template <class T>
-inline Bond<T> bond_force(const ModelParams& p, const Spring& sp, T dx, T dy, T dz) {
-  const T Dx = static_cast<T>(sp.dx), Dy = static_cast<T>(sp.dy);
-  const T Dn = static_cast<T>(std::sqrt(sp.dx * sp.dx + sp.dy * sp.dy));
-  const T c = static_cast<T>(p.c * sp.factor);
-  Bond<T> b{Dx + dx, Dy + dy, dz, T(0)};
-  const T l2 = b.rx * b.rx + b.ry * b.ry + b.rz * b.rz;
-  const T il = inv_sqrt(l2, p.inv_sqrt, p.newton_iterations);
-  if (p.paper_stretch) {
-    b.coef = c * (T(1) - static_cast<T>(p.s) * Dn * il);
-  } else {
-    const T l = l2 * il;
-    const T stretch = (T(2) * (Dx * dx + Dy * dy) + (dx * dx + dy * dy + dz * dz)) / (l + Dn) +
-                      static_cast<T>(1.0 - p.s) * Dn;
-    b.coef = c * stretch * il;
-  }
-  return b;
+T spring_coef(const ModelParams& p, const BondK<T>& K, T dx, T dy, T dz, T& rx, T& ry) {
+  auto il = [&p](T l2) { return inv_sqrt(l2, p.inv_sqrt, p.newton_iterations); };
+  if (p.paper_stretch) return kernels::bond_coef<kernels::Stretch::paper>(K, dx, dy, dz, rx, ry, il);
+  return kernels::bond_coef<kernels::Stretch::stable>(K, dx, dy, dz, rx, ry, il);
 }
 
-// exact stiffness block K = c [ (1 - L/l) I + (L/l) e e^T ] in double
-inline void bond_stiffness(const ModelParams& p, const Spring& sp, double dx, double dy, double dz, double K[3][3]) {
-  const double r[3] = {sp.dx + dx, sp.dy + dy, dz};
-  const double l = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
-  const double Dn = std::sqrt(sp.dx * sp.dx + sp.dy * sp.dy);
-  const double L = p.s * Dn;
-  const double c = p.c * sp.factor;
-  const double stretch = (2 * (sp.dx * dx + sp.dy * dy) + (dx * dx + dy * dy + dz * dz)) / (l + Dn) + (1 - p.s) * Dn;
-  const double a = c * stretch / l, b = c * L / (l * l * l);
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) K[i][j] = (i == j ? a : 0.0) + b * r[i] * r[j];
-}
-
-inline double bond_energy(const ModelParams& p, const Spring& sp, double dx, double dy, double dz) {
-  const double r[3] = {sp.dx + dx, sp.dy + dy, dz};
-  const double l = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
-  const double Dn = std::sqrt(sp.dx * sp.dx + sp.dy * sp.dy);
-  const double stretch = (2 * (sp.dx * dx + sp.dy * dy) + (dx * dx + dy * dy + dz * dz)) / (l + Dn) + (1 - p.s) * Dn;
-  return 0.5 * p.c * sp.factor * stretch * stretch;
+// x_b - x_a of component c (n values a component) in double: the stiffness
+// and the energy are formed in double
+template <class T>
+double diff(const T* x, std::size_t n, int c, const Spring& sp) {
+  return double(x[c * n + sp.b]) - double(x[c * n + sp.a]);
 }
 
 }  // namespace
@@ -82,9 +53,12 @@ void SpringMassModel<T>::reference_spring_forces(const T* x, T* f) const {
   const T *ux = x, *uy = x + n, *uz = x + 2 * n;
   T *fx = f, *fy = f + n, *fz = f + 2 * n;
   for (std::size_t d = 0; d < 3 * n; ++d) f[d] = T(0);
+  const Bonds<T> fam(this->params_);  // the families' constants, once a pass
   for_each_spring(this->params_, [&](const Spring& sp) {
-    const auto b = bond_force<T>(this->params_, sp, ux[sp.b] - ux[sp.a], uy[sp.b] - uy[sp.a], uz[sp.b] - uz[sp.a]);
-    const T gx = b.coef * b.rx, gy = b.coef * b.ry, gz = b.coef * b.rz;
+    const T dz = uz[sp.b] - uz[sp.a];
+    T rx, ry;
+    const T cf = spring_coef(this->params_, fam.of(sp), ux[sp.b] - ux[sp.a], uy[sp.b] - uy[sp.a], dz, rx, ry);
+    const T gx = cf * rx, gy = cf * ry, gz = cf * dz;
     fx[sp.a] += gx; fy[sp.a] += gy; fz[sp.a] += gz;
     fx[sp.b] -= gx; fy[sp.b] -= gy; fz[sp.b] -= gz;
   });
@@ -94,12 +68,12 @@ template <class T>
 void SpringMassModel<T>::spring_jac_vec(const T* x, const T* w, T* out) const {
   const std::size_t n = this->nodes();
   for (std::size_t d = 0; d < 3 * n; ++d) out[d] = T(0);
+  const Bonds<double> fam(this->params_);
   for_each_spring(this->params_, [&](const Spring& sp) {
     double K[3][3];
-    bond_stiffness(this->params_, sp, double(x[sp.b]) - double(x[sp.a]), double(x[n + sp.b]) - double(x[n + sp.a]),
-                   double(x[2 * n + sp.b]) - double(x[2 * n + sp.a]), K);
+    kernels::bond_stiffness(fam.of(sp), diff(x, n, 0, sp), diff(x, n, 1, sp), diff(x, n, 2, sp), K);
     double wr[3];
-    for (int c = 0; c < 3; ++c) wr[c] = double(w[c * n + sp.b]) - double(w[c * n + sp.a]);
+    for (int c = 0; c < 3; ++c) wr[c] = diff(w, n, c, sp);
     for (int c = 0; c < 3; ++c) {
       const double g = K[c][0] * wr[0] + K[c][1] * wr[1] + K[c][2] * wr[2];
       out[c * n + sp.a] += static_cast<T>(g);
@@ -111,10 +85,10 @@ void SpringMassModel<T>::spring_jac_vec(const T* x, const T* w, T* out) const {
 template <class T>
 void SpringMassModel<T>::spring_jacobian(const T* x, std::vector<Eigen::Triplet<double>>& trip) const {
   const std::size_t n = this->nodes();
+  const Bonds<double> fam(this->params_);
   for_each_spring(this->params_, [&](const Spring& sp) {
     double K[3][3];
-    bond_stiffness(this->params_, sp, double(x[sp.b]) - double(x[sp.a]), double(x[n + sp.b]) - double(x[n + sp.a]),
-                   double(x[2 * n + sp.b]) - double(x[2 * n + sp.a]), K);
+    kernels::bond_stiffness(fam.of(sp), diff(x, n, 0, sp), diff(x, n, 1, sp), diff(x, n, 2, sp), K);
     // f_a = F(r), r = x_b - x_a: df_a/dx_b = K, df_a/dx_a = -K; f_b = -f_a.
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) {
@@ -132,9 +106,9 @@ template <class T>
 double SpringMassModel<T>::potential_energy(const T* x) const {
   const std::size_t n = this->nodes();
   double e = 0;
+  const Bonds<double> fam(this->params_);
   for_each_spring(this->params_, [&](const Spring& sp) {
-    e += bond_energy(this->params_, sp, double(x[sp.b]) - double(x[sp.a]), double(x[n + sp.b]) - double(x[n + sp.a]),
-                     double(x[2 * n + sp.b]) - double(x[2 * n + sp.a]));
+    e += kernels::bond_energy(fam.of(sp), diff(x, n, 0, sp), diff(x, n, 1, sp), diff(x, n, 2, sp));
   });
   return e;
 }
@@ -165,9 +139,11 @@ template <class T>
 void HeightModel<T>::reference_spring_forces(const T* x, T* f) const {
   const std::size_t n = this->nodes();
   for (std::size_t d = 0; d < n; ++d) f[d] = T(0);
+  const Bonds<T> fam(this->params_);
   for_each_spring(this->params_, [&](const Spring& sp) {
-    const auto b = bond_force<T>(this->params_, sp, T(0), T(0), x[sp.b] - x[sp.a]);
-    const T gz = b.coef * b.rz;
+    const T dz = x[sp.b] - x[sp.a];
+    T rx, ry;  // the full model's spring with d = (0, 0, dz)
+    const T gz = spring_coef(this->params_, fam.of(sp), T(0), T(0), dz, rx, ry) * dz;
     f[sp.a] += gz;
     f[sp.b] -= gz;
   });
@@ -175,12 +151,12 @@ void HeightModel<T>::reference_spring_forces(const T* x, T* f) const {
 
 template <class T>
 void HeightModel<T>::spring_jac_vec(const T* x, const T* w, T* out) const {
-  const std::size_t n = this->nodes();
-  for (std::size_t d = 0; d < n; ++d) out[d] = T(0);
+  for (std::size_t d = 0; d < this->nodes(); ++d) out[d] = T(0);
+  const Bonds<double> fam(this->params_);
   for_each_spring(this->params_, [&](const Spring& sp) {
     double K[3][3];
-    bond_stiffness(this->params_, sp, 0.0, 0.0, double(x[sp.b]) - double(x[sp.a]), K);
-    const double g = K[2][2] * (double(w[sp.b]) - double(w[sp.a]));
+    kernels::bond_stiffness(fam.of(sp), 0.0, 0.0, diff(x, 0, 0, sp), K);
+    const double g = K[2][2] * diff(w, 0, 0, sp);
     out[sp.a] += static_cast<T>(g);
     out[sp.b] -= static_cast<T>(g);
   });
@@ -188,9 +164,10 @@ void HeightModel<T>::spring_jac_vec(const T* x, const T* w, T* out) const {
 
 template <class T>
 void HeightModel<T>::spring_jacobian(const T* x, std::vector<Eigen::Triplet<double>>& trip) const {
+  const Bonds<double> fam(this->params_);
   for_each_spring(this->params_, [&](const Spring& sp) {
     double K[3][3];
-    bond_stiffness(this->params_, sp, 0.0, 0.0, double(x[sp.b]) - double(x[sp.a]), K);
+    kernels::bond_stiffness(fam.of(sp), 0.0, 0.0, diff(x, 0, 0, sp), K);
     trip.emplace_back(sp.a, sp.b, K[2][2]);
     trip.emplace_back(sp.a, sp.a, -K[2][2]);
     trip.emplace_back(sp.b, sp.a, K[2][2]);
@@ -201,8 +178,8 @@ void HeightModel<T>::spring_jacobian(const T* x, std::vector<Eigen::Triplet<doub
 template <class T>
 double HeightModel<T>::potential_energy(const T* x) const {
   double e = 0;
-  for_each_spring(this->params_,
-                  [&](const Spring& sp) { e += bond_energy(this->params_, sp, 0.0, 0.0, double(x[sp.b]) - double(x[sp.a])); });
+  const Bonds<double> fam(this->params_);
+  for_each_spring(this->params_, [&](const Spring& sp) { e += kernels::bond_energy(fam.of(sp), 0.0, 0.0, diff(x, 0, 0, sp)); });
   return e;
 }
 

@@ -23,9 +23,9 @@ inline bool approx_pass_applies(const ModelParams& p) {
 
 // Approximate arithmetic, float, full model, flat grids at least 2 W wide:
 // the single-pass loop of approx_step.hpp, blocks of about kBlockNodes nodes.
-template <bool PAPER, bool EST>
+template <Stretch S, InvSqrt A>
 struct ApproxFlatImpl final : FusedSymplecticEuler<float>::Impl {
-  ApproxStep<PAPER, EST> st;
+  ApproxStep<S, A> st;
   int nx, ny;
   float gamma, inv_m, c;
   HeldRows<3> held;  // re-imposed after each block unless kHoldInPass
@@ -38,7 +38,7 @@ struct ApproxFlatImpl final : FusedSymplecticEuler<float>::Impl {
     const ModelParams& p = m.params();
     const Bonds<float> b(p);
     nx = p.nx, ny = p.ny;
-    st = ApproxStep<PAPER, EST>(nx, p.diagonals, b.E, b.N, b.NE, b.NW);
+    st = ApproxStep<S, A>(nx, p.diagonals, b.E, b.N, b.NE, b.NW);
     gamma = static_cast<float>(p.gamma);
     inv_m = static_cast<float>(1.0 / p.m);
     c = b.E.c;  // the same c for E, N, NE, NW (no half-cell edges here)

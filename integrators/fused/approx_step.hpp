@@ -40,16 +40,18 @@
 
 #include "integrators/fused/approx_work.hpp"
 #include "models/kernels/approx_simd.hpp"
-#include "models/kernels/bond_simd.hpp"
+#include "models/kernels/spring_formula.hpp"
 
 namespace wavetank::kernels {
 
 #if defined(__AVX512F__) || defined(__AVX2__)
 inline constexpr bool kApproxStepAvailable = true;
 
-// EST: the hardware estimates without Newton steps (Arithmetic::estimate).
-template <bool PAPER, bool EST = false>
+// A: InvSqrt::approximate (the hardware estimates + one Newton step) or
+// InvSqrt::estimate (the estimates alone, Arithmetic::estimate); S: the stretch form.
+template <Stretch S, InvSqrt A = InvSqrt::approximate>
 struct ApproxStep {
+  static_assert(uses_hardware_estimates(A), "the single pass is the hardware-estimate arithmetic");
   int nx = 0;
   bool diag = true;
   ApproxFam E{}, N{}, NE{}, NW{};
@@ -57,7 +59,7 @@ struct ApproxStep {
   ApproxStep() = default;
   ApproxStep(int nx_, bool diag_, const BondK<float>& e, const BondK<float>& n, const BondK<float>& ne,
              const BondK<float>& nw)
-      : nx(nx_), diag(diag_), E(approx_fam(e)), N(approx_fam(n)), NE(approx_fam(ne)), NW(approx_fam(nw)) {}
+      : nx(nx_), diag(diag_), E(approx_fam(e, S)), N(approx_fam(n, S)), NE(approx_fam(ne, S)), NW(approx_fam(nw, S)) {}
 
   // up-springs of the W nodes at t (rows of a, neighbours one row up)
   template <bool DIAG, bool MASKED>
@@ -67,20 +69,20 @@ struct ApproxStep {
     {
       const VF dx = vsub(ld(a[0] + t + nx, m), x0), dy = vsub(ld(a[1] + t + nx, m), y0);
       const VF dz = vsub(ld(a[2] + t + nx, m), z0);
-      approx_spring<false, true, PAPER, EST>(N, dx, dy, dz, g[0][0], g[0][1], g[0][2]);
+      approx_spring<false, true, S, A>(N, dx, dy, dz, g[0][0], g[0][1], g[0][2]);
     }
     if constexpr (DIAG) {
       {
         const int o = nx + 1;
         const VF dx = vsub(ld(a[0] + t + o, mne), x0), dy = vsub(ld(a[1] + t + o, mne), y0);
         const VF dz = vsub(ld(a[2] + t + o, mne), z0);
-        approx_spring<true, true, PAPER, EST, true>(NE, dx, dy, dz, g[1][0], g[1][1], g[1][2], vload(mE + t));
+        approx_spring<true, true, S, A, true>(NE, dx, dy, dz, g[1][0], g[1][1], g[1][2], vload(mE + t));
       }
       {
         const int o = nx - 1;
         const VF dx = vsub(ld(a[0] + t + o, m), x0), dy = vsub(ld(a[1] + t + o, m), y0);
         const VF dz = vsub(ld(a[2] + t + o, m), z0);
-        approx_spring<true, true, PAPER, EST, true>(NW, dx, dy, dz, g[2][0], g[2][1], g[2][2], vload(mW + t));
+        approx_spring<true, true, S, A, true>(NW, dx, dy, dz, g[2][0], g[2][1], g[2][2], vload(mW + t));
       }
     } else {
       for (int c = 0; c < 3; ++c) g[1][c] = g[2][c] = vzero();
@@ -192,7 +194,7 @@ struct ApproxStep {
       const VF dx = vsub(ld(x[0] + t + 1, m1), x0), dy = vsub(ld(x[1] + t + 1, m1), y0);
       const VF dz = vsub(ld(x[2] + t + 1, m1), z0);
       VF gE[3];
-      approx_spring<true, false, PAPER, EST, true>(E, dx, dy, dz, gE[0], gE[1], gE[2], vload(w.mE + t));
+      approx_spring<true, false, S, A, true>(E, dx, dy, dz, gE[0], gE[1], gE[2], vload(w.mE + t));
       for3([&](auto ci) {
         constexpr int c = ci;
         acc[c] = vsub(gE[c], vadd(vshift_in(cr.template E<c>(), gE[c]), vload(w.dn[c] + t)));
@@ -204,7 +206,7 @@ struct ApproxStep {
       {
         const VF dx = vsub(ld(x[0] + t + nx, m), x0), dy = vsub(ld(x[1] + t + nx, m), y0);
         const VF dz = vsub(ld(x[2] + t + nx, m), z0);
-        approx_spring<false, true, PAPER, EST>(N, dx, dy, dz, g[0], g[1], g[2]);
+        approx_spring<false, true, S, A>(N, dx, dy, dz, g[0], g[1], g[2]);
         for3([&](auto ci) {
           constexpr int c = ci;
           acc[c] = vadd(acc[c], g[c]);
@@ -217,7 +219,7 @@ struct ApproxStep {
           const int o = nx + 1;
           const VF dx = vsub(ld(x[0] + t + o, m1), x0), dy = vsub(ld(x[1] + t + o, m1), y0);
           const VF dz = vsub(ld(x[2] + t + o, m1), z0);
-          approx_spring<true, true, PAPER, EST, true>(NE, dx, dy, dz, g[0], g[1], g[2], vload(w.mE + t));
+          approx_spring<true, true, S, A, true>(NE, dx, dy, dz, g[0], g[1], g[2], vload(w.mE + t));
           for3([&](auto ci) {
             constexpr int c = ci;
             acc[c] = vadd(acc[c], g[c]);
@@ -229,7 +231,7 @@ struct ApproxStep {
           const int o = nx - 1;
           const VF dx = vsub(ld(x[0] + t + o, m), x0), dy = vsub(ld(x[1] + t + o, m), y0);
           const VF dz = vsub(ld(x[2] + t + o, m), z0);
-          approx_spring<true, true, PAPER, EST, true>(NW, dx, dy, dz, g[0], g[1], g[2], vload(w.mW + t));
+          approx_spring<true, true, S, A, true>(NW, dx, dy, dz, g[0], g[1], g[2], vload(w.mW + t));
           for (int c = 0; c < 3; ++c) {
             acc[c] = vadd(acc[c], g[c]);
             q[c] = vadd(q[c], g[c]);

@@ -14,23 +14,23 @@
 
 namespace wavetank::kernels::fused {
 
-template <class T, int NC, int INV, bool PAPER>
+template <class T, int NC, InvSqrt I, Stretch S>
 struct FusedImpl final : FusedSymplecticEuler<T>::Impl {
-  Sweep<T, NC, INV, PAPER> sw;
+  Sweep<T, NC, I, S> sw;
   std::size_t n;
   T gamma, inv_m;
   AlignedVector<T> mass, damp;      // per node, only with half-cell edges (then a = (f - g_k v) / m_k)
   HeldRows<NC> held;
   std::vector<Work<T, NC>> works;
-  FlatSweep<T, NC, INV, PAPER> fl;
+  FlatSweep<T, NC, I, S> fl;
   bool flat;
   std::vector<FlatWork<T, NC>> fworks;
-  static constexpr bool kFlush = INV == -1;  // the approximate arithmetic flushes subnormals (FlushSubnormals)
+  static constexpr bool kFlush = I == InvSqrt::approximate;  // the approximate arithmetic flushes subnormals (FlushSubnormals)
 
   explicit FusedImpl(const SecondOrderModel<T>& m) : sw{Geom(m.params()), Bonds<T>(m.params())} {
     const ModelParams& p = m.params();
     n = static_cast<std::size_t>(p.nodes());
-    fl = FlatSweep<T, NC, INV, PAPER>{sw.g, sw.b, n};
+    fl = FlatSweep<T, NC, I, S>{sw.g, sw.b, n};
     flat = flat_supports(sw.g) && !has_half_cell(p);
     gamma = static_cast<T>(p.gamma);
     inv_m = static_cast<T>(1.0 / p.m);

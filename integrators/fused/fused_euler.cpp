@@ -1,6 +1,6 @@
 // The fused symplectic Euler stepper (see fused_euler.hpp): picks the pass
 // for the model and the arithmetic, and instantiates it for the model's
-// spring formula.
+// spring formula through the one dispatch helper (models/kernels/dispatch.hpp).
 // The passes: exact_pass.hpp (row sweep / flat blocks, exact arithmetic and
 // the approximate arithmetic on narrow grids), approx_pass.hpp (the single
 // pass of the approximate and estimate arithmetic); their shared step loop
@@ -14,42 +14,39 @@
 
 #include "integrators/fused/approx_pass.hpp"
 #include "integrators/fused/exact_pass.hpp"
+#include "models/kernels/dispatch.hpp"
 #include "models/kernels/fast_forces.hpp"
 
 namespace wavetank::kernels {
 
 namespace {
 
+// The pass for model m and arithmetic arith (fused_euler.hpp): the
+// hardware-estimate arithmetic only for float full models with exact 1/l,
+// the single pass where its grid applies (narrow grids: the two-pass sweep
+// with Newton-refined estimates, for estimate too); else the exact pass for
+// the model's own 1/l and stretch.
 template <class T, int NC>
 std::unique_ptr<typename FusedSymplecticEuler<T>::Impl> make_impl(const SecondOrderModel<T>& m, Arithmetic arith) {
-  const ModelParams& p = m.params();
-  const int inv = p.inv_sqrt == InvSqrtKind::exact ? 0 : p.newton_iterations;
   using U = std::unique_ptr<typename FusedSymplecticEuler<T>::Impl>;
+  const ModelParams& p = m.params();
+  FormulaChoice f = formula_of(p);
+  auto sweep_pass = [&](auto fm) { return U(new fused::FusedImpl<T, NC, decltype(fm)::inv, decltype(fm)::stretch>(m)); };
   if constexpr (NC == 3 && std::is_same_v<T, float>) {
-    if (arith != Arithmetic::exact && inv == 0) {
+    if (arith != Arithmetic::exact && f.inv == InvSqrt::exact) {
 #if defined(__AVX512F__) || defined(__AVX2__)
       if (fused::approx_pass_applies(p)) {
-        if (arith == Arithmetic::estimate) {
-          if (p.paper_stretch) return U(new fused::ApproxFlatImpl<true, true>(m));
-          return U(new fused::ApproxFlatImpl<false, true>(m));
-        }
-        if (p.paper_stretch) return U(new fused::ApproxFlatImpl<true, false>(m));
-        return U(new fused::ApproxFlatImpl<false, false>(m));
+        f.inv = arith == Arithmetic::estimate ? InvSqrt::estimate : InvSqrt::approximate;
+        return with_formula<InvSqrt::approximate, InvSqrt::estimate>(f, [&](auto fm) {
+          return U(new fused::ApproxFlatImpl<decltype(fm)::stretch, decltype(fm)::inv>(m));
+        });
       }
 #endif
-      // narrow grids: the two-pass sweep with Newton-refined estimates (also for estimate)
-      if (p.paper_stretch) return U(new fused::FusedImpl<T, NC, -1, true>(m));
-      return U(new fused::FusedImpl<T, NC, -1, false>(m));
+      f.inv = InvSqrt::approximate;
+      return with_formula<InvSqrt::approximate>(f, sweep_pass);
     }
   }
-  if (p.paper_stretch) {
-    if (inv == 0) return U(new fused::FusedImpl<T, NC, 0, true>(m));
-    if (inv == 1) return U(new fused::FusedImpl<T, NC, 1, true>(m));
-    return U(new fused::FusedImpl<T, NC, 2, true>(m));
-  }
-  if (inv == 0) return U(new fused::FusedImpl<T, NC, 0, false>(m));
-  if (inv == 1) return U(new fused::FusedImpl<T, NC, 1, false>(m));
-  return U(new fused::FusedImpl<T, NC, 2, false>(m));
+  return with_formula<InvSqrt::exact, InvSqrt::fast1, InvSqrt::fast2>(f, sweep_pass);
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 // Approximate-arithmetic springs (float, full model) for the fused stepper's
 // "approximate" and "estimate" modes (approx_spring; the two-pass sweep's
 // approx_run and the single pass of approx_step.hpp both use it): the same
-// formulas as bond_simd.hpp's coef3 with exact 1/l, but
+// formulas as spring_formula.hpp's coef3 with exact 1/l, but
 //   il   = rsqrt(l^2) refined by one Newton step  y (1.5 - 0.5 x y^2)
 //   1/(l + |D|) = rcp(l + |D|) refined by one Newton step  r (2 - d r)
 // (with the factors 0.5 / 2 folded into the constants), or for "estimate"
@@ -19,7 +19,7 @@
 #include <cstdint>
 #include <cstring>
 
-#include "models/kernels/bond_simd.hpp"
+#include "models/kernels/spring_formula.hpp"
 
 namespace wavetank::kernels {
 
@@ -134,11 +134,11 @@ inline VM bits16(const unsigned char*, std::size_t) { return vmask_first(kVW); }
 // Constants of one spring family for approx_spring (halved / doubled so the
 // Newton steps need no 0.5 factors: powers of two, exact).
 struct ApproxFam {
-  float Dx, Dy, Dn2, hk2;  // Dn2 = 2|D|, hk2 = k2 / 2 (k2 of BondK)
+  float Dx, Dy, Dn2, hk2;  // Dn2 = 2|D|, hk2 = k2 / 2 (k2 of BondK: s|D| paper, (1 - s)|D| stable)
   float Dn, k2;            // unscaled, for the estimate-only form (u = il)
 };
-inline ApproxFam approx_fam(const BondK<float>& K) {
-  return {K.Dx, K.Dy, 2.0f * K.Dn, 0.5f * K.k2, K.Dn, K.k2};
+inline ApproxFam approx_fam(const BondK<float>& K, Stretch s) {
+  return {K.Dx, K.Dy, 2.0f * K.Dn, 0.5f * K.k2(s), K.Dn, K.k2(s)};
 }
 
 // One SIMD vector of springs with displacement difference d = u_b - u_a:
@@ -150,13 +150,15 @@ inline ApproxFam approx_fam(const BondK<float>& K) {
 //   stable: num = dx (rx + Dx) + dy (ry + Dy) + dz^2   (= 2 D.d + |d|^2)
 //           den2 = l^2 u + 2|D| (= 2 (l + |D|)),  q = rcp(den2) (2 - den2 rcp)
 //           coef/c = (num q + k2/2) u
-// EST: the hardware estimates alone, no Newton step (u = y0 = il, q = rcp(l + |D|)):
-// the modern form of the paper's fast inverse square root, relative error
-// < e0 (approx_estimate_rel_err). MASK: coef and-ed with keep (absent springs
-// become exact zeros).
-template <bool AX, bool AY, bool PAPER, bool EST = false, bool MASK = false>
+// A = InvSqrt::estimate: the hardware estimates alone, no Newton step (u = y0 = il,
+// q = rcp(l + |D|)): the modern form of the paper's fast inverse square root,
+// relative error < e0 (approx_estimate_rel_err). MASK: coef and-ed with keep
+// (absent springs become exact zeros).
+template <bool AX, bool AY, Stretch S, InvSqrt A = InvSqrt::approximate, bool MASK = false>
 [[gnu::always_inline]] inline void approx_spring(const ApproxFam& K, VF dx, VF dy, VF dz, VF& gx, VF& gy, VF& gz,
                                                  VF keep = VF{}) {
+  static_assert(uses_hardware_estimates(A), "approx_spring is the hardware-estimate arithmetic");
+  constexpr bool PAPER = S == Stretch::paper, EST = A == InvSqrt::estimate;
   const VF rx = AX ? vadd(vset(K.Dx), dx) : dx;
   const VF ry = AY ? vadd(vset(K.Dy), dy) : dy;
   const VF dz2 = vmul(dz, dz);
@@ -189,15 +191,15 @@ template <bool AX, bool AY, bool PAPER, bool EST = false, bool MASK = false>
 }
 
 // force of springs a = ra[i] -> b = rb[i + boff] for the lanes m of [i, i + kVW)
-template <bool PAPER, bool MASKED>
-[[gnu::always_inline]] inline void approx_block(const BondK<float>& K, const float* const* ra, const float* const* rb,
-                                                int boff, int i, VM m, float* const* out) {
+template <Stretch S, bool MASKED>
+[[gnu::always_inline]] inline void approx_block(const BondK<float>& K, const ApproxFam& F, const float* const* ra,
+                                                const float* const* rb, int boff, int i, VM m, float* const* out) {
   auto ld = [&](const float* p) { return MASKED ? vload_m(p, m) : vload(p); };
   const VF dx = vsub(ld(rb[0] + boff + i), ld(ra[0] + i));
   const VF dy = vsub(ld(rb[1] + boff + i), ld(ra[1] + i));
   const VF dz = vsub(ld(rb[2] + boff + i), ld(ra[2] + i));
   VF gx, gy, gz;
-  approx_spring<true, true, PAPER>(approx_fam(K), dx, dy, dz, gx, gy, gz);
+  approx_spring<true, true, S>(F, dx, dy, dz, gx, gy, gz);
   const VF c = vset(K.c);
   if constexpr (MASKED) {
     vstore_m(out[0] + i, m, vmul(c, gx));
@@ -212,19 +214,20 @@ template <bool PAPER, bool MASKED>
 #endif
 
 // springs a = ra[i] -> b = rb[i + boff], i in [i0, i1), into out[c][i]
-template <bool PAPER>
+template <Stretch S>
 inline void approx_run(const BondK<float>& K, const float* const* ra, const float* const* rb, int boff, int i0,
                        int i1, float* const* out) {
   int i = i0;
 #if defined(__AVX512F__) || defined(__AVX2__)
-  for (; i + kVW <= i1; i += kVW) approx_block<PAPER, false>(K, ra, rb, boff, i, vmask_first(kVW), out);
-  if (i < i1) approx_block<PAPER, true>(K, ra, rb, boff, i, vmask_first(i1 - i), out);  // masked tail
+  const ApproxFam F = approx_fam(K, S);  // the scaled constants, once a run
+  for (; i + kVW <= i1; i += kVW) approx_block<S, false>(K, F, ra, rb, boff, i, vmask_first(kVW), out);
+  if (i < i1) approx_block<S, true>(K, F, ra, rb, boff, i, vmask_first(i1 - i), out);  // masked tail
   i = i1;
 #endif
   for (; i < i1; ++i) {  // the portable fallback: exact formula
     const float dx = rb[0][i + boff] - ra[0][i], dy = rb[1][i + boff] - ra[1][i], dz = rb[2][i + boff] - ra[2][i];
     float rx, ry;
-    const float cf = coef3<float, 0, PAPER>(K, dx, dy, dz, rx, ry);
+    const float cf = coef3<float, InvSqrt::exact, S>(K, dx, dy, dz, rx, ry);
     out[0][i] = cf * rx;
     out[1][i] = cf * ry;
     out[2][i] = cf * dz;

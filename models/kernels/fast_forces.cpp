@@ -5,15 +5,13 @@
 
 #include <omp.h>
 
+#include "models/kernels/dispatch.hpp"
 #include "models/kernels/flat_block.hpp"
 #include "models/kernels/sweep.hpp"
 
 namespace wavetank::kernels {
 
-bool fast_supported(const ModelParams& p) {
-  if (!sweep_supports(p)) return false;
-  return p.inv_sqrt == InvSqrtKind::exact || p.newton_iterations == 1 || p.newton_iterations == 2;
-}
+bool fast_supported(const ModelParams& p) { return sweep_supports(p) && has_kernel_formula(p); }
 
 int default_threads(const ModelParams& p, int threads) {
   if (threads > 0) return threads;
@@ -40,12 +38,12 @@ FlatWork<T, NC>& flat_work() {
 }
 constexpr int kFlatBlockNodes = 512;  // as the fused stepper
 
-template <class T, int NC, int INV, bool PAPER>
-bool flat_forces(const Sweep<T, NC, INV, PAPER>& sw, const T* const* xc, T* const* fc) {
+template <class T, int NC, InvSqrt I, Stretch S>
+bool flat_forces(const Sweep<T, NC, I, S>& sw, const T* const* xc, T* const* fc) {
   const Geom& g = sw.g;
   const int rpb = std::min(g.ny, kFlatBlockNodes / g.nx);
   if (!flat_supports(g) || rpb < 2) return false;
-  const FlatSweep<T, NC, INV, PAPER> fl{g, sw.b, static_cast<std::size_t>(g.nx) * g.ny};
+  const FlatSweep<T, NC, I, S> fl{g, sw.b, static_cast<std::size_t>(g.nx) * g.ny};
   FlatWork<T, NC>& w = flat_work<T, NC>();
   w.resize(g.nx, rpb * g.nx);
   fl.prepare(w, xc, 0, g.ny);
@@ -63,9 +61,9 @@ bool flat_forces(const Sweep<T, NC, INV, PAPER>& sw, const T* const* xc, T* cons
   return true;
 }
 
-template <class T, int NC, int INV, bool PAPER>
+template <class T, int NC, InvSqrt I, Stretch S>
 void forces(const ModelParams& p, const T* x, T* f, int threads) {
-  const Sweep<T, NC, INV, PAPER> sw{Geom(p), Bonds<T>(p)};
+  const Sweep<T, NC, I, S> sw{Geom(p), Bonds<T>(p)};
   const std::size_t n = static_cast<std::size_t>(p.nodes());
   const T* xc[NC];
   T* fc[NC];
@@ -97,16 +95,9 @@ void forces(const ModelParams& p, const T* x, T* f, int threads) {
 
 template <class T, int NC>
 void dispatch(const ModelParams& p, const T* x, T* f, int threads) {
-  const int inv = p.inv_sqrt == InvSqrtKind::exact ? 0 : p.newton_iterations;
-  if (p.paper_stretch) {
-    if (inv == 0) forces<T, NC, 0, true>(p, x, f, threads);
-    else if (inv == 1) forces<T, NC, 1, true>(p, x, f, threads);
-    else forces<T, NC, 2, true>(p, x, f, threads);
-  } else {
-    if (inv == 0) forces<T, NC, 0, false>(p, x, f, threads);
-    else if (inv == 1) forces<T, NC, 1, false>(p, x, f, threads);
-    else forces<T, NC, 2, false>(p, x, f, threads);
-  }
+  with_formula<InvSqrt::exact, InvSqrt::fast1, InvSqrt::fast2>(formula_of(p), [&](auto fm) {
+    forces<T, NC, decltype(fm)::inv, decltype(fm)::stretch>(p, x, f, threads);
+  });
 }
 
 }  // namespace
@@ -121,9 +112,27 @@ void fast_height_forces(const ModelParams& p, const T* x, T* f, int threads) {
   dispatch<T, 1>(p, x, f, threads);
 }
 
+template <class T>
+void family_springs(const ModelParams& p, Family fam, int nc, int n, const T* const* a, const T* const* b,
+                    T* const* g) {
+  const Bonds<T> bonds(p);
+  const BondK<T>* of[] = {&bonds.E, &bonds.Eh, &bonds.N, &bonds.Nh, &bonds.NE, &bonds.NW};
+  const BondK<T>& K = *of[static_cast<int>(fam)];
+  with_formula<InvSqrt::exact, InvSqrt::fast1, InvSqrt::fast2>(formula_of(p), [&](auto fm) {
+    constexpr InvSqrt I = decltype(fm)::inv;
+    constexpr Stretch S = decltype(fm)::stretch;
+    if (nc == 3) Sweep<T, 3, I, S>::run(K, a, b, 0, 0, n, g);
+    else Sweep<T, 1, I, S>::run(K, a, b, 0, 0, n, g);
+  });
+}
+
 template void fast_spring_forces<float>(const ModelParams&, const float*, float*, int);
 template void fast_spring_forces<double>(const ModelParams&, const double*, double*, int);
 template void fast_height_forces<float>(const ModelParams&, const float*, float*, int);
 template void fast_height_forces<double>(const ModelParams&, const double*, double*, int);
+template void family_springs<float>(const ModelParams&, Family, int, int, const float* const*, const float* const*,
+                                    float* const*);
+template void family_springs<double>(const ModelParams&, Family, int, int, const double* const*,
+                                     const double* const*, double* const*);
 
 }  // namespace wavetank::kernels

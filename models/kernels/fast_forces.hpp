@@ -28,6 +28,19 @@ void fast_spring_forces(const ModelParams& p, const T* x, T* f, int threads = 0)
 template <class T>
 void fast_height_forces(const ModelParams& p, const T* x, T* f, int threads = 0);
 
+// The grid's spring families (spring_formula.hpp's Bonds): E and N with
+// stiffness factor 1 or 1/2 (h: on a half-cell edge), the diagonals NE, NW.
+enum class Family { E, Eh, N, Nh, NE, NW };
+
+// n springs of family fam from a[c][i] to b[c][i], through the force passes'
+// own SIMD loop (sweep.hpp's Sweep::run, compiled as for them) with p's
+// spring formula: g[c][i] = coef r_c (full model, nc = 3), or coef dz
+// (height model, nc = 1: z only). The per-spring values the passes sum, for
+// the bitwise tests (tests/kernels/kernels_test.cpp). Requires fast_supported(p).
+template <class T>
+void family_springs(const ModelParams& p, Family fam, int nc, int n, const T* const* a, const T* const* b,
+                    T* const* g);
+
 // Benchmark variant: node-centric (each node evaluates its own eight springs,
 // so every spring is computed twice, no buffers), full model, one thread.
 // Non-periodic edges only (returns false and does nothing otherwise).

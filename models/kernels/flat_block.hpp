@@ -48,9 +48,9 @@ struct FlatWork {
   }
 };
 
-template <class T, int NC, int INV, bool PAPER>
+template <class T, int NC, InvSqrt I, Stretch S>
 struct FlatSweep {
-  using S = Sweep<T, NC, INV, PAPER>;
+  using Rows = Sweep<T, NC, I, S>;
   Geom g;
   Bonds<T> b;
   std::size_t n;
@@ -71,12 +71,12 @@ struct FlatSweep {
     const int nx = g.nx;
     const T* a[NC];
     shift(x, k0, a);
-    S::run(b.N, a, a, nx, 0, len, o[0]);
+    Rows::run(b.N, a, a, nx, 0, len, o[0]);
     if (!g.diag) return;
     // NE of the last node and NW of the first would read past a row: computed
     // only inside [0, len - 1) / [1, len), then zeroed with the row ends
-    S::run(b.NE, a, a, nx + 1, 0, len - 1, o[1]);
-    S::run(b.NW, a, a, nx - 1, 1, len, o[2]);
+    Rows::run(b.NE, a, a, nx + 1, 0, len - 1, o[1]);
+    Rows::run(b.NW, a, a, nx - 1, 1, len, o[2]);
     for (int t = 0; t < len; t += nx) {
       zero_at(o[1], t + nx - 1);
       zero_at(o[2], t);
@@ -105,7 +105,7 @@ struct FlatSweep {
     const int len = (j1 - j0) * nx;
     const T* a[NC];
     shift(x, k0, a);
-    S::run(b.E, a, a, 1, 0, len - 1, w.fam[0]);
+    Rows::run(b.E, a, a, 1, 0, len - 1, w.fam[0]);
     for (int t = nx - 1; t < len; t += nx) zero_at(w.fam[0], t);
     // rows whose up-springs are computed here: all but the grid's top row and
     // (threads > 1) the chunk's last row, which prepare() computed

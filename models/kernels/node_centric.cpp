@@ -5,6 +5,7 @@
 // nodes run SIMD over the row; the boundary ring runs a scalar loop.
 #include <cstddef>
 
+#include "models/kernels/dispatch.hpp"
 #include "models/kernels/fast_forces.hpp"
 #include "models/kernels/sweep.hpp"
 
@@ -12,7 +13,7 @@ namespace wavetank::kernels {
 
 namespace {
 
-template <class T, int INV, bool PAPER, bool DIAG>
+template <class T, InvSqrt I, Stretch S, bool DIAG>
 void nc_impl(const ModelParams& p, const T* x, T* f) {
   const Geom g(p);
   const Bonds<T> b(p);
@@ -24,7 +25,7 @@ void nc_impl(const ModelParams& p, const T* x, T* f) {
   auto add = [&](const BondK<T>& K, std::size_t a, std::size_t bb, bool plus, T& sx, T& sy, T& sz) {
     const T dx = ux[bb] - ux[a], dy = uy[bb] - uy[a], dz = uz[bb] - uz[a];
     T rx, ry;
-    const T cf = coef3<T, INV, PAPER>(K, dx, dy, dz, rx, ry);
+    const T cf = coef3<T, I, S>(K, dx, dy, dz, rx, ry);
     if (plus) {
       sx = sx + cf * rx, sy = sy + cf * ry, sz = sz + cf * dz;
     } else {
@@ -76,10 +77,10 @@ void nc_impl(const ModelParams& p, const T* x, T* f) {
   for (int j = 1; j + 1 < ny; ++j) ring(0, j), ring(nx - 1, j);
 }
 
-template <class T, int INV, bool PAPER>
+template <class T, InvSqrt I, Stretch S>
 void nc_diag(const ModelParams& p, const T* x, T* f) {
-  if (p.diagonals) nc_impl<T, INV, PAPER, true>(p, x, f);
-  else nc_impl<T, INV, PAPER, false>(p, x, f);
+  if (p.diagonals) nc_impl<T, I, S, true>(p, x, f);
+  else nc_impl<T, I, S, false>(p, x, f);
 }
 
 }  // namespace
@@ -87,16 +88,8 @@ void nc_diag(const ModelParams& p, const T* x, T* f) {
 template <class T>
 bool node_centric_spring_forces(const ModelParams& p, const T* x, T* f) {
   if (!fast_supported(p) || p.periodic_x() || p.periodic_y()) return false;
-  const int inv = p.inv_sqrt == InvSqrtKind::exact ? 0 : p.newton_iterations;
-  if (p.paper_stretch) {
-    if (inv == 0) nc_diag<T, 0, true>(p, x, f);
-    else if (inv == 1) nc_diag<T, 1, true>(p, x, f);
-    else nc_diag<T, 2, true>(p, x, f);
-  } else {
-    if (inv == 0) nc_diag<T, 0, false>(p, x, f);
-    else if (inv == 1) nc_diag<T, 1, false>(p, x, f);
-    else nc_diag<T, 2, false>(p, x, f);
-  }
+  with_formula<InvSqrt::exact, InvSqrt::fast1, InvSqrt::fast2>(
+      formula_of(p), [&](auto fm) { nc_diag<T, decltype(fm)::inv, decltype(fm)::stretch>(p, x, f); });
   return true;
 }
 

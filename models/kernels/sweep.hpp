@@ -20,7 +20,7 @@
 
 #include "models/aligned.hpp"
 #include "models/kernels/approx_simd.hpp"
-#include "models/kernels/bond_simd.hpp"
+#include "models/kernels/spring_formula.hpp"
 
 namespace wavetank::kernels {
 
@@ -38,15 +38,6 @@ struct Geom {
 // The sweep handles grids of at least 3 x 3 nodes (smaller ones go to the
 // clear implementation).
 inline bool sweep_supports(const ModelParams& p) { return p.nx >= 3 && p.ny >= 3; }
-
-template <class T>
-struct Bonds {
-  BondK<T> E, Eh, N, Nh, NE, NW;  // h: half stiffness on a half-cell edge
-  Bonds() = default;
-  explicit Bonds(const ModelParams& p)
-      : E(make_bond<T>(p, p.h, 0, 1)), Eh(make_bond<T>(p, p.h, 0, 0.5)), N(make_bond<T>(p, 0, p.h, 1)),
-        Nh(make_bond<T>(p, 0, p.h, 0.5)), NE(make_bond<T>(p, p.h, p.h, 1)), NW(make_bond<T>(p, -p.h, p.h, 1)) {}
-};
 
 // Row buffers of one worker. Each buffer has one zero pad on either side.
 template <class T, int NC>
@@ -76,7 +67,9 @@ struct Work {
   }
 };
 
-template <class T, int NC, int INV, bool PAPER>
+// I: the 1/l (exact, fast1, fast2, or approximate: float full model only,
+// approx_simd.hpp's two-pass form); S: the stretch form.
+template <class T, int NC, InvSqrt I, Stretch S>
 struct Sweep {
   Geom g;
   Bonds<T> b;
@@ -85,8 +78,9 @@ struct Sweep {
   static void run(const BondK<T>& K0, const T* const* ra, const T* const* rb, int boff, int i0, int i1,
                   T* const* out) {
     const BondK<T> K = K0;
-    if constexpr (INV < 0 && NC == 3 && std::is_same_v<T, float>) {
-      approx_run<PAPER>(K, ra, rb, boff, i0, i1, out);  // approximate mode: rsqrt/rcp + Newton
+    if constexpr (I == InvSqrt::approximate) {
+      static_assert(NC == 3 && std::is_same_v<T, float>, "the approximate arithmetic is float, full model");
+      approx_run<S>(K, ra, rb, boff, i0, i1, out);  // rsqrt/rcp + Newton
     } else if constexpr (NC == 3) {
       const T *__restrict ax = ra[0], *__restrict ay = ra[1], *__restrict az = ra[2];
       const T *__restrict bx = rb[0] + boff, *__restrict by = rb[1] + boff, *__restrict bz = rb[2] + boff;
@@ -95,7 +89,7 @@ struct Sweep {
       for (int i = i0; i < i1; ++i) {
         const T dx = bx[i] - ax[i], dy = by[i] - ay[i], dz = bz[i] - az[i];
         T rx, ry;
-        const T cf = coef3<T, INV, PAPER>(K, dx, dy, dz, rx, ry);
+        const T cf = coef3<T, I, S>(K, dx, dy, dz, rx, ry);
         ox[i] = cf * rx;
         oy[i] = cf * ry;
         oz[i] = cf * dz;
@@ -106,7 +100,7 @@ struct Sweep {
 #pragma omp simd
       for (int i = i0; i < i1; ++i) {
         const T dz = bz[i] - az[i];
-        oz[i] = coef1<T, INV, PAPER>(K, dz) * dz;
+        oz[i] = coef1<T, I, S>(K, dz) * dz;
       }
     }
   }

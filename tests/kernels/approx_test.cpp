@@ -41,14 +41,15 @@ const double kEst = 3 * kernels::approx_estimate_rel_err() + 24 * kU;
 double coef_true(const kernels::BondK<float>& K, bool paper, double dx, double dy, double dz, double& M) {
   const double rx = double(K.Dx) + dx, ry = double(K.Dy) + dy;
   const double l = std::sqrt(rx * rx + ry * ry + dz * dz), il = 1.0 / l;
+  const double k2 = paper ? K.L : K.slack;
   if (paper) {
-    M = std::abs(double(K.c)) * (1.0 + std::abs(double(K.k2)) * il);
-    return double(K.c) * (1.0 - double(K.k2) * il);
+    M = std::abs(double(K.c)) * (1.0 + std::abs(k2) * il);
+    return double(K.c) * (1.0 - k2 * il);
   }
   const double dd = dx * dx + dy * dy + dz * dz, dD = 2.0 * (double(K.Dx) * dx + double(K.Dy) * dy);
   const double den = l + double(K.Dn);
-  M = std::abs(double(K.c)) * il * ((std::abs(dD) + dd) / den + std::abs(double(K.k2)));
-  return double(K.c) * ((dD + dd) / den + double(K.k2)) * il;
+  M = std::abs(double(K.c)) * il * ((std::abs(dD) + dd) / den + std::abs(k2));
+  return double(K.c) * ((dD + dd) / den + k2) * il;
 }
 
 TEST(ApproxArithmetic, SpringCoefficientsWithinTheNewtonBound) {
@@ -65,16 +66,18 @@ TEST(ApproxArithmetic, SpringCoefficientsWithinTheNewtonBound) {
     float* o[3] = {out.data(), out.data() + n, out.data() + 2 * n};
     int differ = 0;
     for (const kernels::BondK<float>* K : {&bonds.E, &bonds.N, &bonds.NE, &bonds.NW}) {
-      if (p.paper_stretch) kernels::approx_run<true>(*K, ra, rb, 0, 0, n, o);
-      else kernels::approx_run<false>(*K, ra, rb, 0, 0, n, o);
+      if (p.paper_stretch) kernels::approx_run<kernels::Stretch::paper>(*K, ra, rb, 0, 0, n, o);
+      else kernels::approx_run<kernels::Stretch::stable>(*K, ra, rb, 0, 0, n, o);
       for (int i = 0; i < n; ++i) {
         const double dx = d[i], dy = d[n + i], dz = d[2 * n + i];
         double M;
         const double cf = coef_true(*K, p.paper_stretch, dx, dy, dz, M);
         const double r[3] = {double(K->Dx) + dx, double(K->Dy) + dy, dz};
         float rx, ry;
-        const float cfe = p.paper_stretch ? kernels::coef3<float, 0, true>(*K, d[i], d[n + i], d[2 * n + i], rx, ry)
-                                          : kernels::coef3<float, 0, false>(*K, d[i], d[n + i], d[2 * n + i], rx, ry);
+        using kernels::InvSqrt, kernels::Stretch;
+        const float cfe = p.paper_stretch
+                              ? kernels::coef3<float, InvSqrt::exact, Stretch::paper>(*K, d[i], d[n + i], d[2 * n + i], rx, ry)
+                              : kernels::coef3<float, InvSqrt::exact, Stretch::stable>(*K, d[i], d[n + i], d[2 * n + i], rx, ry);
         for (int c = 0; c < 3; ++c) {
           // force component = cf r_c: one more rounding (u) on top of cf's error
           const double bound = (kE + kU) * M * std::abs(r[c]) + 1e-30;
@@ -182,13 +185,14 @@ TEST(ApproxArithmetic, EstimateSpringsWithinTheEstimateBound) {
     const auto d = test::random_vector<float>(3 * n, 0.3 * sc.params.h, 9);
     double worst = 0;
     for (const kernels::BondK<float>* K : {&bonds.E, &bonds.N, &bonds.NE, &bonds.NW}) {
-      const kernels::ApproxFam F = kernels::approx_fam(*K);
+      const kernels::ApproxFam F = kernels::approx_fam(*K, paper ? kernels::Stretch::paper : kernels::Stretch::stable);
       for (int i = 0; i + kernels::kVW <= n; i += kernels::kVW) {
         kernels::VF g[3];
         const kernels::VF dx = kernels::vload(d.data() + i), dy = kernels::vload(d.data() + n + i),
                           dz = kernels::vload(d.data() + 2 * n + i);
-        if (paper) kernels::approx_spring<true, true, true, true>(F, dx, dy, dz, g[0], g[1], g[2]);
-        else kernels::approx_spring<true, true, false, true>(F, dx, dy, dz, g[0], g[1], g[2]);
+        using kernels::InvSqrt, kernels::Stretch;
+        if (paper) kernels::approx_spring<true, true, Stretch::paper, InvSqrt::estimate>(F, dx, dy, dz, g[0], g[1], g[2]);
+        else kernels::approx_spring<true, true, Stretch::stable, InvSqrt::estimate>(F, dx, dy, dz, g[0], g[1], g[2]);
         alignas(64) float out[3][kernels::kVW];
         for (int c = 0; c < 3; ++c) kernels::vstore(out[c], g[c]);
         for (int l = 0; l < kernels::kVW; ++l) {

@@ -1,15 +1,18 @@
 // A frozen copy of one spring's formulas as the clear model computed them at
 // commit db42304 (models/spring_mass.cpp's bond_force / bond_stiffness /
-// bond_energy and models/inv_sqrt.hpp's fast_inv_sqrt), kept here on purpose
+// bond_energy and models/inv_sqrt.hpp's fast_inv_sqrt; ClearModel below
+// assembles them as the model's passes did), kept here on purpose
 // as the oracle of the bitwise tests: the clear model and the kernels now
 // share one header (models/kernels/spring_formula.hpp), so comparing them with
 // each other cannot notice a change made to that one place; comparing either
 // with this copy can. Do not "deduplicate" it into the code it checks, and do
 // not edit it: a change of the model's values must show up as a failing test.
 #pragma once
+#include <Eigen/SparseCore>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <vector>
 
 #include "models/grid.hpp"
 #include "models/params.hpp"
@@ -88,5 +91,74 @@ inline double bond_energy(const ModelParams& p, const Spring& sp, double dx, dou
   const double stretch = (2 * (sp.dx * dx + sp.dy * dy) + (dx * dx + dy * dy + dz * dz)) / (l + Dn) + (1 - p.s) * Dn;
   return 0.5 * p.c * sp.factor * stretch * stretch;
 }
+
+// The clear model's passes as it assembled them from the functions above
+// (for_each_spring's order, each spring added to both ends): forces,
+// Jacobian-vector product, sparse Jacobian and potential, nc = 3 (full model) or 1 (height
+// model: z only, d = (0, 0, dz)).
+template <class T>
+struct ClearModel {
+  const ModelParams& p;
+  std::size_t n;
+  int nc;
+  void d(const T* x, const Spring& sp, double out[3]) const {
+    for (int c = 0; c < 3; ++c) out[c] = 0.0;
+    for (int c = 0; c < nc; ++c) out[3 - nc + c] = double(x[c * n + sp.b]) - double(x[c * n + sp.a]);
+  }
+  void forces(const T* x, T* f) const {
+    for (std::size_t q = 0; q < nc * n; ++q) f[q] = T(0);
+    for_each_spring(p, [&](const Spring& sp) {
+      const T* u = x;
+      const auto b = nc == 3 ? bond_force<T>(p, sp, u[sp.b] - u[sp.a], u[n + sp.b] - u[n + sp.a],
+                                             u[2 * n + sp.b] - u[2 * n + sp.a])
+                             : bond_force<T>(p, sp, T(0), T(0), u[sp.b] - u[sp.a]);
+      const T g[3] = {b.coef * b.rx, b.coef * b.ry, b.coef * b.rz};
+      for (int c = 0; c < nc; ++c) {
+        f[c * n + sp.a] += g[3 - nc + c];
+        f[c * n + sp.b] -= g[3 - nc + c];
+      }
+    });
+  }
+  void jac_vec(const T* x, const T* w, T* out) const {
+    for (std::size_t q = 0; q < nc * n; ++q) out[q] = T(0);
+    for_each_spring(p, [&](const Spring& sp) {
+      double r[3], K[3][3], wr[3];
+      d(x, sp, r);
+      d(w, sp, wr);
+      bond_stiffness(p, sp, r[0], r[1], r[2], K);
+      for (int c = 3 - nc; c < 3; ++c) {
+        const double g = nc == 3 ? K[c][0] * wr[0] + K[c][1] * wr[1] + K[c][2] * wr[2] : K[2][2] * wr[2];
+        out[(c - 3 + nc) * n + sp.a] += static_cast<T>(g);
+        out[(c - 3 + nc) * n + sp.b] -= static_cast<T>(g);
+      }
+    });
+  }
+  // K of each spring as triplets of its (a, b) blocks: df_a/dx_b = K, df_a/dx_a = -K, f_b = -f_a
+  void jacobian(const T* x, std::vector<Eigen::Triplet<double>>& trip) const {
+    for_each_spring(p, [&](const Spring& sp) {
+      double r[3], K[3][3];
+      d(x, sp, r);
+      bond_stiffness(p, sp, r[0], r[1], r[2], K);
+      for (int rr = 3 - nc; rr < 3; ++rr)
+        for (int cc = 3 - nc; cc < 3; ++cc) {
+          const int ra = static_cast<int>((rr - 3 + nc) * n + sp.a), rb = static_cast<int>((rr - 3 + nc) * n + sp.b);
+          const int ca = static_cast<int>((cc - 3 + nc) * n + sp.a), cb = static_cast<int>((cc - 3 + nc) * n + sp.b);
+          trip.emplace_back(ra, cb, K[rr][cc]);
+          trip.emplace_back(ra, ca, -K[rr][cc]);
+          trip.emplace_back(rb, ca, K[rr][cc]);
+          trip.emplace_back(rb, cb, -K[rr][cc]);
+        }
+    });
+  }
+  double energy(const T* x) const {
+    double e = 0;
+    for_each_spring(p, [&](const Spring& sp) {
+      double r[3];
+      d(x, sp, r);
+      e += bond_energy(p, sp, r[0], r[1], r[2]);
+    });
+    return e;
+  }
+};
 
 }  // namespace wavetank::test::db42304

@@ -6,10 +6,15 @@
 // kind and mixes, s = 1 and s < 1, diagonals on/off, both stretch forms,
 // exact and fast 1/l (1 and 2 Newton steps), float and double, full and
 // height model, 1 and 2 threads, odd grid sizes (SIMD remainders).
+// SpringFormula.*: one spring at a time, bit for bit, the vectorised loop
+// against the formulas of commit db42304 (tests/kernels/frozen_formulas.hpp).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 
@@ -17,13 +22,17 @@
 #include "integrators/registry.hpp"
 #include "models/grid.hpp"
 #include "models/kernels/fast_forces.hpp"
+#include "models/kernels/spring_formula.hpp"
 #include "integrators/fused/fused_euler.hpp"
 #include "models/spring_mass.hpp"
+#include "tests/kernels/frozen_formulas.hpp"
+#include "tests/kernels/options.hpp"
 #include "tests/models/test_util.hpp"
 
 namespace wavetank {
 namespace {
 
+using test::describe;
 using test::random_vector;
 using test::scene_from;
 
@@ -31,44 +40,13 @@ const char* kGrid = "[grid]\nnx = 13\nny = 9\n";
 const char* kGridOdd = "[grid]\nnx = 37\nny = 11\n";
 const char* kAllVertical = "\n[[constraint]]\nkind = \"vertical\"\nshape = \"all\"\n";
 
-struct Case {
-  std::string boundary;  // overrides for the boundary
-  std::vector<std::string> extra;
-};
-
-std::vector<std::vector<std::string>> option_sets() {
-  std::vector<std::vector<std::string>> out;
-  const std::vector<std::string> bounds[] = {
-      {"boundary.kind=\"fixed\""},
-      {"boundary.kind=\"vertical\""},
-      {"boundary.kind=\"periodic\""},
-      {"boundary.kind=\"half_cell\""},
-      {"boundary.west=\"periodic\"", "boundary.east=\"periodic\"", "boundary.south=\"fixed\"",
-       "boundary.north=\"half_cell\""},
-      {"boundary.west=\"half_cell\"", "boundary.east=\"vertical\"", "boundary.south=\"periodic\"",
-       "boundary.north=\"periodic\""}};
-  const std::vector<std::string> invs[] = {{"model.inv_sqrt=\"exact\""},
-                                           {"model.inv_sqrt=\"fast\"", "model.newton_iterations=1"},
-                                           {"model.inv_sqrt=\"fast\"", "model.newton_iterations=2"}};
-  for (const auto& b : bounds)
-    for (const char* s : {"model.s=1.0", "model.s=0.8"})
-      for (const char* d : {"grid.diagonals=true", "grid.diagonals=false"})
-        for (const auto& inv : invs)
-          for (const char* st : {"model.stretch=\"stable\"", "model.stretch=\"paper\""}) {
-            std::vector<std::string> o = b;
-            o.insert(o.end(), inv.begin(), inv.end());
-            o.push_back(s);
-            o.push_back(d);
-            o.push_back(st);
-            out.push_back(o);
-          }
-  return out;
-}
-
-std::string describe(const std::vector<std::string>& o) {
-  std::string s;
-  for (const auto& e : o) s += e + " ";
-  return s;
+// every edge kind and mix, s = 1 and 0.8, diagonals on and off, exact and
+// fast 1/l (1 and 2 Newton steps), both stretch forms; the last two entries
+// of each are the diagonals and the stretch form
+std::vector<test::Options> option_sets() {
+  return test::every_combination({test::edge_kinds(), test::inv_sqrt_kinds({1, 2}),
+                                  {{"model.s=1.0"}, {"model.s=0.8"}},
+                                  {{"grid.diagonals=true"}, {"grid.diagonals=false"}}, test::stretch_forms()});
 }
 
 template <class T, class M>
@@ -136,6 +114,132 @@ TEST(FastForces, SmallGridsAndUncoveredOptionsUseTheReference) {
   m.spring_forces(x.data(), a.data());
   m.reference_spring_forces(x.data(), b.data());
   for (std::size_t d = 0; d < m.ndof(); ++d) EXPECT_EQ(a[d], b[d]);
+}
+
+// ---- one spring at a time, bit for bit ---------------------------------------
+// The clear model and the kernels share spring_formula.hpp, so comparing them
+// with each other cannot notice a change there: these tests compare with the
+// frozen formulas of db42304 instead. The kernels' loop (Sweep::run as the
+// force passes compile it, vectorised) over many random springs of each
+// family -- side and diagonal, the half-cell factor -- for both stretch forms,
+// exact and fast 1/l (1 and 2 Newton steps), float and double, full model and
+// the height model's form (coef1, d = (0, 0, dz) with its exact zeros
+// dropped), must give each lane's bits as the frozen scalar formula does.
+
+template <class T>
+bool same_bits(T a, T b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+// displacement differences of mixed size: strongly nonlinear (up to 0.9 h),
+// typical (0.3 h), small (1e-3 h) and nearly linear (1e-9 h) springs
+template <class T>
+std::vector<T> mixed_offsets(int n, double h, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double scale[] = {0.9, 0.3, 1e-3, 1e-9};
+  std::vector<T> d(n);
+  for (int i = 0; i < n; ++i) d[i] = static_cast<T>(scale[i % 4] * h * u(rng));
+  return d;
+}
+
+template <class T>
+void expect_springs_equal_frozen(const std::vector<std::string>& o, unsigned seed) {
+  const Scene sc = scene_from(kGrid, o);
+  const ModelParams& p = sc.params;
+  ASSERT_TRUE(kernels::fast_supported(p));
+  const int n = 1031;  // odd: vector body and remainder
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> pos(-2.0, 2.0);
+  std::vector<T> a[3], b[3], g[3];
+  for (int c = 0; c < 3; ++c) {
+    const std::vector<T> d = mixed_offsets<T>(n, p.h, rng);
+    a[c].resize(n), b[c].resize(n), g[c].resize(n);
+    for (int i = 0; i < n; ++i) a[c][i] = static_cast<T>(pos(rng)), b[c][i] = a[c][i] + d[i];
+  }
+  const double h = p.h;
+  using F = kernels::Family;
+  const struct {
+    F fam;
+    Spring sp;
+  } families[] = {{F::E, {0, 1, h, 0.0, 1.0}}, {F::Eh, {0, 1, h, 0.0, 0.5}}, {F::N, {0, 1, 0.0, h, 1.0}},
+                  {F::Nh, {0, 1, 0.0, h, 0.5}}, {F::NE, {0, 1, h, h, 1.0}},  {F::NW, {0, 1, -h, h, 1.0}}};
+  int bad = 0;
+  for (const auto& f : families)
+    for (const int nc : {3, 1}) {
+      const T* pa[3] = {a[0].data(), a[1].data(), a[2].data()};
+      const T* pb[3] = {b[0].data(), b[1].data(), b[2].data()};
+      T* pg[3] = {g[0].data(), g[1].data(), g[2].data()};
+      if (nc == 1) pa[0] = a[2].data(), pb[0] = b[2].data();  // the height model: z only
+      kernels::family_springs(p, f.fam, nc, n, pa, pb, pg);
+      for (int i = 0; i < n; ++i) {
+        const T dz = b[2][i] - a[2][i];
+        const auto bo = nc == 3 ? test::db42304::bond_force<T>(p, f.sp, b[0][i] - a[0][i], b[1][i] - a[1][i], dz)
+                                : test::db42304::bond_force<T>(p, f.sp, T(0), T(0), dz);
+        const T want[3] = {bo.coef * bo.rx, bo.coef * bo.ry, bo.coef * bo.rz};
+        for (int c = 0; c < nc; ++c)
+          if (!same_bits(pg[c][i], want[3 - nc + c]) && bad++ < 5)
+            ADD_FAILURE() << describe(o) << "family " << int(f.fam) << " nc " << nc << " spring " << i << " comp "
+                          << c << ": " << pg[c][i] << " vs " << want[3 - nc + c];
+      }
+    }
+  EXPECT_EQ(bad, 0) << describe(o);
+}
+
+TEST(SpringFormula, VectorisedSpringsGiveTheBitsOfDb42304) {
+  unsigned seed = 1;
+  for (const auto& o : test::every_combination({test::inv_sqrt_kinds({1, 2}), test::stretch_forms(),
+                                                {{"model.s=1.0"}, {"model.s=0.8"}, {"model.s=1.3"}},
+                                                {{"grid.h=1.0", "model.c=7.0"}, {"grid.h=0.37", "model.c=2.9"}}})) {
+    expect_springs_equal_frozen<float>(o, seed++);
+    expect_springs_equal_frozen<double>(o, seed++);
+  }
+}
+
+// The fast 1/l of models/inv_sqrt.hpp, with the step count known at run time
+// (the clear model) or at compile time (the kernels), is the frozen one, over
+// arguments from 1e-30 to 1e30.
+TEST(SpringFormula, FastInvSqrtGivesTheBitsOfDb42304) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> e(-30.0, 30.0);
+  int bad = 0;
+  for (int q = 0; q < 200000; ++q) {
+    const double x = std::pow(10.0, e(rng));
+    const float xf = static_cast<float>(x);
+    for (int k = 0; k <= 4; ++k) {
+      bad += !same_bits(fast_inv_sqrt(x, k), test::db42304::fast_inv_sqrt(x, k));
+      bad += !same_bits(fast_inv_sqrt(xf, k), test::db42304::fast_inv_sqrt(xf, k));
+    }
+    bad += !same_bits(fast_inv_sqrt<1>(x), test::db42304::fast_inv_sqrt(x, 1));
+    bad += !same_bits(fast_inv_sqrt<2>(x), test::db42304::fast_inv_sqrt(x, 2));
+    bad += !same_bits(fast_inv_sqrt<1>(xf), test::db42304::fast_inv_sqrt(xf, 1));
+    bad += !same_bits(fast_inv_sqrt<2>(xf), test::db42304::fast_inv_sqrt(xf, 2));
+  }
+  EXPECT_EQ(bad, 0);
+}
+
+// Bonds::of, which the clear model uses to find a spring's family constants
+// (derived once a pass instead of once a spring), gives for every spring of
+// for_each_spring the constants make_bond derives from the spring itself.
+template <class T>
+int family_mismatches(const ModelParams& p) {
+  const kernels::Bonds<T> bonds(p);
+  int bad = 0;
+  for_each_spring(p, [&](const Spring& sp) {
+    const kernels::BondK<T>& K = bonds.of(sp);
+    const kernels::BondK<T> W = kernels::make_bond<T>(p, sp.dx, sp.dy, sp.factor);
+    bad += !(same_bits(K.Dx, W.Dx) && same_bits(K.Dy, W.Dy) && same_bits(K.Dn, W.Dn) && same_bits(K.D2, W.D2) &&
+             same_bits(K.c, W.c) && same_bits(K.L, W.L) && same_bits(K.slack, W.slack));
+  });
+  return bad;
+}
+
+TEST(SpringFormula, EverySpringHasItsFamily) {
+  for (const auto& o : option_sets()) {
+    if (o.back() == "model.stretch=\"paper\"") continue;  // the families do not depend on the form
+    const Scene sc = scene_from(kGrid, o);
+    EXPECT_EQ(family_mismatches<float>(sc.params), 0) << describe(o);
+    EXPECT_EQ(family_mismatches<double>(sc.params), 0) << describe(o);
+  }
 }
 
 // ---- trajectories: fused stepper against the clear path --------------------

@@ -11,6 +11,7 @@
 #include "models/grid.hpp"
 #include "models/spring_mass.hpp"
 #include "tests/kernels/frozen_formulas.hpp"
+#include "tests/kernels/options.hpp"
 #include "tests/models/test_util.hpp"
 
 namespace wavetank {
@@ -280,88 +281,13 @@ bool same_bits(T a, T b) {
   return std::memcmp(&a, &b, sizeof a) == 0;
 }
 
-std::vector<std::vector<std::string>> formula_option_sets() {
-  std::vector<std::vector<std::string>> out;
-  const std::vector<std::string> bounds[] = {
-      {"boundary.kind=\"fixed\""}, {"boundary.kind=\"vertical\""}, {"boundary.kind=\"periodic\""},
-      {"boundary.kind=\"half_cell\""},
-      {"boundary.west=\"periodic\"", "boundary.east=\"periodic\"", "boundary.south=\"half_cell\"",
-       "boundary.north=\"fixed\""}};
-  const std::vector<std::string> invs[] = {{"model.inv_sqrt=\"exact\""},
-                                           {"model.inv_sqrt=\"fast\"", "model.newton_iterations=0"},
-                                           {"model.inv_sqrt=\"fast\"", "model.newton_iterations=1"},
-                                           {"model.inv_sqrt=\"fast\"", "model.newton_iterations=2"},
-                                           {"model.inv_sqrt=\"fast\"", "model.newton_iterations=3"}};
-  for (const auto& b : bounds)
-    for (const char* s : {"model.s=1.0", "model.s=0.8"})
-      for (const char* d : {"grid.diagonals=true", "grid.diagonals=false"})
-        for (const auto& inv : invs)
-          for (const char* st : {"model.stretch=\"stable\"", "model.stretch=\"paper\""}) {
-            std::vector<std::string> o = b;
-            o.insert(o.end(), inv.begin(), inv.end());
-            o.insert(o.end(), {s, d, st});
-            out.push_back(o);
-          }
-  return out;
-}
-
-// the old clear model's four passes, NC = 3 (full) or 1 (height: z only)
-template <class T>
-struct OldClearModel {
-  const ModelParams& p;
-  std::size_t n;
-  int nc;
-  void d(const T* x, const Spring& sp, double out[3]) const {
-    for (int c = 0; c < 3; ++c) out[c] = 0.0;
-    for (int c = 0; c < nc; ++c) out[3 - nc + c] = double(x[c * n + sp.b]) - double(x[c * n + sp.a]);
-  }
-  void forces(const T* x, T* f) const {
-    for (std::size_t q = 0; q < nc * n; ++q) f[q] = T(0);
-    for_each_spring(p, [&](const Spring& sp) {
-      const T* u = x;
-      const auto b = nc == 3 ? test::db42304::bond_force<T>(p, sp, u[sp.b] - u[sp.a], u[n + sp.b] - u[n + sp.a],
-                                                      u[2 * n + sp.b] - u[2 * n + sp.a])
-                             : test::db42304::bond_force<T>(p, sp, T(0), T(0), u[sp.b] - u[sp.a]);
-      const T g[3] = {b.coef * b.rx, b.coef * b.ry, b.coef * b.rz};
-      for (int c = 0; c < nc; ++c) {
-        f[c * n + sp.a] += g[3 - nc + c];
-        f[c * n + sp.b] -= g[3 - nc + c];
-      }
-    });
-  }
-  void jac_vec(const T* x, const T* w, T* out) const {
-    for (std::size_t q = 0; q < nc * n; ++q) out[q] = T(0);
-    for_each_spring(p, [&](const Spring& sp) {
-      double r[3], K[3][3], wr[3];
-      d(x, sp, r);
-      d(w, sp, wr);
-      test::db42304::bond_stiffness(p, sp, r[0], r[1], r[2], K);
-      for (int c = 3 - nc; c < 3; ++c) {
-        const double g = nc == 3 ? K[c][0] * wr[0] + K[c][1] * wr[1] + K[c][2] * wr[2] : K[2][2] * wr[2];
-        out[(c - 3 + nc) * n + sp.a] += static_cast<T>(g);
-        out[(c - 3 + nc) * n + sp.b] -= static_cast<T>(g);
-      }
-    });
-  }
-  double energy(const T* x) const {
-    double e = 0;
-    for_each_spring(p, [&](const Spring& sp) {
-      double r[3];
-      d(x, sp, r);
-      e += test::db42304::bond_energy(p, sp, r[0], r[1], r[2]);
-    });
-    return e;
-  }
-};
-
 template <class T, class M>
 void expect_clear_model_unchanged(const std::string& toml, const std::vector<std::string>& o, unsigned seed) {
   const Scene sc = scene_from(toml, o);
   const M m(sc);
-  const OldClearModel<T> old{m.params(), static_cast<std::size_t>(m.nodes()), m.components()};
+  const test::db42304::ClearModel<T> old{m.params(), static_cast<std::size_t>(m.nodes()), m.components()};
   const std::size_t nd = m.ndof();
-  std::string what;
-  for (const std::string& e : o) what += e + " ";
+  const std::string what = test::describe(o);
   for (const double scale : {0.02, 0.45}) {  // nearly linear springs, and strongly stretched / compressed ones
     const auto x = random_vector<T>(nd, scale, seed), w = random_vector<T>(nd, 1.0, seed + 1);
     AlignedVector<T> a(nd), b(nd);
@@ -376,24 +302,7 @@ void expect_clear_model_unchanged(const std::string& toml, const std::vector<std
       if (!same_bits(a[q], b[q]) && bad++ < 3) ADD_FAILURE() << what << "jac_vec " << q;
     std::vector<Eigen::Triplet<double>> tn, to;
     m.spring_jacobian(x.data(), tn);
-    {  // the old triplets: K of each spring at (a, b) blocks, in the model's order
-      for_each_spring(m.params(), [&](const Spring& sp) {
-        double r[3], K[3][3];
-        old.d(x.data(), sp, r);
-        test::db42304::bond_stiffness(m.params(), sp, r[0], r[1], r[2], K);
-        const std::size_t n = m.nodes();
-        const int nc = m.components();
-        for (int rr = 3 - nc; rr < 3; ++rr)
-          for (int cc = 3 - nc; cc < 3; ++cc) {
-            const int ra = static_cast<int>((rr - 3 + nc) * n + sp.a), rb = static_cast<int>((rr - 3 + nc) * n + sp.b);
-            const int ca = static_cast<int>((cc - 3 + nc) * n + sp.a), cb = static_cast<int>((cc - 3 + nc) * n + sp.b);
-            to.emplace_back(ra, cb, K[rr][cc]);
-            to.emplace_back(ra, ca, -K[rr][cc]);
-            to.emplace_back(rb, ca, K[rr][cc]);
-            to.emplace_back(rb, cb, -K[rr][cc]);
-          }
-      });
-    }
+    old.jacobian(x.data(), to);
     ASSERT_EQ(tn.size(), to.size()) << what;
     for (std::size_t q = 0; q < tn.size(); ++q)
       if ((tn[q].row() != to[q].row() || tn[q].col() != to[q].col() || !same_bits(tn[q].value(), to[q].value())) &&
@@ -409,7 +318,10 @@ TEST(SpringFormula, ClearModelGivesTheBitsOfDb42304) {
   const std::string grid = "[grid]\nnx = 11\nny = 8\n";
   const std::string vertical = grid + "\n[[constraint]]\nkind = \"vertical\"\nshape = \"all\"\n";
   unsigned seed = 100;
-  for (const auto& o : formula_option_sets()) {
+  for (const auto& o : test::every_combination({test::edge_kinds(), test::inv_sqrt_kinds({0, 1, 2, 3}),
+                                                {{"model.s=1.0"}, {"model.s=0.8"}},
+                                                {{"grid.diagonals=true"}, {"grid.diagonals=false"}},
+                                                test::stretch_forms()})) {
     expect_clear_model_unchanged<double, SpringMassModel<double>>(grid, o, seed++);
     expect_clear_model_unchanged<float, SpringMassModel<float>>(grid, o, seed++);
     expect_clear_model_unchanged<double, HeightModel<double>>(vertical, o, seed++);
