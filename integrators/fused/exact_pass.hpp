@@ -14,6 +14,15 @@
 
 namespace wavetank::kernels::fused {
 
+// The step's update of one value from its acceleration a, in the clear
+// SymplecticEuler's order: v += a dt, then x += v dt.
+template <class T>
+[[gnu::always_inline]] inline void kick_drift(T a, T dt, T& v, T& x) {
+  const T vn = v + a * dt;
+  v = vn;
+  x = x + vn * dt;
+}
+
 template <class T, int NC, InvSqrt I, Stretch S>
 struct FusedImpl final : FusedSymplecticEuler<T>::Impl {
   Sweep<T, NC, I, S> sw;
@@ -54,22 +63,12 @@ struct FusedImpl final : FusedSymplecticEuler<T>::Impl {
       const T g = gamma, im = inv_m;
       if (mass.empty()) {
 #pragma omp simd
-        for (int i = 0; i < nx; ++i) {
-          const T a = (fr[i] - g * vr[i]) * im;
-          const T vn = vr[i] + a * dt;
-          vr[i] = vn;
-          xr[i] = xr[i] + vn * dt;
-        }
+        for (int i = 0; i < nx; ++i) kick_drift((fr[i] - g * vr[i]) * im, dt, vr[i], xr[i]);
       } else {
         const T* __restrict mr = mass.data() + off;
         const T* __restrict gr = damp.data() + off;
 #pragma omp simd
-        for (int i = 0; i < nx; ++i) {
-          const T a = (fr[i] - gr[i] * vr[i]) / mr[i];
-          const T vn = vr[i] + a * dt;
-          vr[i] = vn;
-          xr[i] = xr[i] + vn * dt;
-        }
+        for (int i = 0; i < nx; ++i) kick_drift((fr[i] - gr[i] * vr[i]) / mr[i], dt, vr[i], xr[i]);
       }
     }
     held.hold(x, v, j, j + 1);
@@ -87,12 +86,7 @@ struct FusedImpl final : FusedSymplecticEuler<T>::Impl {
       for (int c = 0; c < NC; ++c) {
         T *__restrict xr = xc[c] + off, *__restrict vr = vc[c] + off;
         const T g = gamma, im = inv_m;
-        auto upd = [&](int t, T s) {
-          const T a = (s - g * vr[t]) * im;
-          const T vn = vr[t] + a * dt;
-          vr[t] = vn;
-          xr[t] = xr[t] + vn * dt;
-        };
+        auto upd = [&](int t, T s) { kick_drift((s - g * vr[t]) * im, dt, vr[t], xr[t]); };
         if (sw.g.diag) fl.template sum<true>(w, c, nx, len, upd);
         else fl.template sum<false>(w, c, nx, len, upd);
       }
@@ -105,11 +99,10 @@ struct FusedImpl final : FusedSymplecticEuler<T>::Impl {
     for (int c = 0; c < NC; ++c) xc[c] = x + c * n, vc[c] = v + c * n;
     const int ny = sw.g.ny;
     const int nt = std::max(1, std::min(threads, ny / 2));
-    // blocks of about kBlockNodes nodes keep the 4 x NC spring buffers in L1/L2.
+    // blocks of about kFlatBlockNodes nodes keep the 4 x NC spring buffers in L1/L2.
     // Rows wider than half a block gain nothing from flat blocks and would pay
     // a copy of each row's up-springs (roll); the row sweep swaps pointers.
-    constexpr int kBlockNodes = 512;
-    const int rpb = std::max(1, kBlockNodes / sw.g.nx);
+    const int rpb = std::max(1, kFlatBlockNodes / sw.g.nx);
     if (flat && !this->row_sweep && rpb >= 2) {
       if (static_cast<int>(fworks.size()) < nt) fworks.resize(nt);
       chunked_steps(

@@ -20,9 +20,10 @@ int default_threads(const ModelParams& p, int threads) {
 
 namespace {
 
-template <class T, int NC>
-Work<T, NC>& thread_work() {
-  static thread_local Work<T, NC> w;
+// the buffers of kind W of the calling thread, kept between calls
+template <class W>
+W& thread_buffers() {
+  static thread_local W w;
   return w;
 }
 
@@ -31,12 +32,6 @@ Work<T, NC>& thread_work() {
 // blocks (flat_block.hpp) with the sums stored instead of integrated, so the
 // generic right-hand side costs what the fused force pass costs. Same values
 // as the row sweep: both sum each node in the reference's order.
-template <class T, int NC>
-FlatWork<T, NC>& flat_work() {
-  static thread_local FlatWork<T, NC> w;
-  return w;
-}
-constexpr int kFlatBlockNodes = 512;  // as the fused stepper
 
 template <class T, int NC, InvSqrt I, Stretch S>
 bool flat_forces(const Sweep<T, NC, I, S>& sw, const T* const* xc, T* const* fc) {
@@ -44,7 +39,7 @@ bool flat_forces(const Sweep<T, NC, I, S>& sw, const T* const* xc, T* const* fc)
   const int rpb = std::min(g.ny, kFlatBlockNodes / g.nx);
   if (!flat_supports(g) || rpb < 2) return false;
   const FlatSweep<T, NC, I, S> fl{g, sw.b, static_cast<std::size_t>(g.nx) * g.ny};
-  FlatWork<T, NC>& w = flat_work<T, NC>();
+  FlatWork<T, NC>& w = thread_buffers<FlatWork<T, NC>>();
   w.resize(g.nx, rpb * g.nx);
   fl.prepare(w, xc, 0, g.ny);
   for (int b0 = 0; b0 < g.ny; b0 += rpb) {
@@ -73,7 +68,7 @@ void forces(const ModelParams& p, const T* x, T* f, int threads) {
   auto work = [&](int tid, int nth) {
     const int j0 = static_cast<int>(static_cast<long>(p.ny) * tid / nth);
     const int j1 = static_cast<int>(static_cast<long>(p.ny) * (tid + 1) / nth);
-    Work<T, NC>& w = thread_work<T, NC>();
+    Work<T, NC>& w = thread_buffers<Work<T, NC>>();
     w.resize(p.nx);
     sw.prepare(w, xc, j0, j1, false);
     T* fr[NC];

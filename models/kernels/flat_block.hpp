@@ -9,7 +9,7 @@
 // top row's up-springs) are computed or skipped by the flat loop and then
 // overwritten with exact zeros. Node k then sums, in the reference's order,
 //   f = - NE[k-nx-1] - N[k-nx] - NW[k-nx+1] - E[k-1] + E[k] + N[k] + NE[k] + NW[k]
-// exactly as Sweep::accumulate, so results equal the reference as values.
+// with Sweep::accumulate's node_sum, so results equal the reference as values.
 // The up-springs of the row below the block (k-nx...) sit in a front region
 // copied from the previous block; a chunk's first front region and (with
 // several threads) its last row's up-springs are computed before the step's
@@ -21,6 +21,10 @@
 #include "models/kernels/sweep.hpp"
 
 namespace wavetank::kernels {
+
+// Nodes a block holds at most (whole rows): the 4 x NC spring buffers of a
+// block stay in L1/L2. The fused stepper and the one-thread force pass use it.
+inline constexpr int kFlatBlockNodes = 512;
 
 inline bool flat_supports(const Geom& g) {
   return !g.px && !g.py && !g.half_w && !g.half_e && !g.half_s && !g.half_n;
@@ -127,20 +131,7 @@ struct FlatSweep {
     const T *__restrict E = w.fam[0][c], *__restrict N = w.fam[1][c];
     const T *__restrict NE = w.fam[2][c], *__restrict NW = w.fam[3][c];
 #pragma omp simd
-    for (int t = 0; t < len; ++t) {
-      T s = T(0);
-      if constexpr (DIAG) s = s - NE[t - nx - 1];
-      s = s - N[t - nx];
-      if constexpr (DIAG) s = s - NW[t - nx + 1];
-      s = s - E[t - 1];
-      s = s + E[t];
-      s = s + N[t];
-      if constexpr (DIAG) {
-        s = s + NE[t];
-        s = s + NW[t];
-      }
-      use(t, s);
-    }
+    for (int t = 0; t < len; ++t) use(t, node_sum<DIAG>(NE - nx, N - nx, NW - nx, E, N, NE, NW, t));
   }
 
   // After a block's sums: its last row's up-springs become the next block's front.

@@ -67,6 +67,28 @@ struct Work {
   }
 };
 
+// Node i's force in the reference's spring order (top of this file): the
+// springs that end at i subtracted (from the row below, whose up-springs bNE,
+// bN, bNW are indexed like the node's row: bNE[i-1], bN[i], bNW[i+1]; from
+// the west: E[i-1]), then those that start at i added. The row sweep and the
+// flat blocks (flat_block.hpp) both sum with it.
+template <bool DIAG, class T>
+[[gnu::always_inline]] inline T node_sum(const T* bNE, const T* bN, const T* bNW, const T* E, const T* N, const T* NE,
+                                         const T* NW, int i) {
+  T s = T(0);
+  if constexpr (DIAG) s = s - bNE[i - 1];
+  s = s - bN[i];
+  if constexpr (DIAG) s = s - bNW[i + 1];
+  s = s - E[i - 1];
+  s = s + E[i];
+  s = s + N[i];
+  if constexpr (DIAG) {
+    s = s + NE[i];
+    s = s + NW[i];
+  }
+  return s;
+}
+
 // I: the 1/l (exact, fast1, fast2, or approximate: float full model only,
 // approx_simd.hpp's two-pass form); S: the stretch form.
 template <class T, int NC, InvSqrt I, Stretch S>
@@ -164,20 +186,7 @@ struct Sweep {
       const T *__restrict pN = w.pN[c], *__restrict pNE = w.pNE[c], *__restrict pNW = w.pNW[c];
       T* __restrict o = f[c];
 #pragma omp simd
-      for (int i = i0; i < i1; ++i) {
-        T s = T(0);
-        if constexpr (DIAG) s = s - pNE[i - 1];
-        s = s - pN[i];
-        if constexpr (DIAG) s = s - pNW[i + 1];
-        s = s - E[i - 1];
-        s = s + E[i];
-        s = s + N[i];
-        if constexpr (DIAG) {
-          s = s + NE[i];
-          s = s + NW[i];
-        }
-        o[i] = s;
-      }
+      for (int i = i0; i < i1; ++i) o[i] = node_sum<DIAG>(pNE, pN, pNW, E, N, NE, NW, i);
     }
   }
 
