@@ -4,3 +4,8 @@
 add_executable(wavetank_bench wavetank_bench.cpp machine_limits.cpp textbook.cpp)
 target_link_libraries(wavetank_bench PRIVATE wavetank::integrators wavetank::surface wavetank::io benchmark::benchmark OpenMP::OpenMP_CXX)
 set_source_files_properties(machine_limits.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
+
+# wavetank_kernel_icount: a fixed number of calls of each kernel entry point,
+# to count instructions under callgrind (before / after a change; README.md).
+add_executable(wavetank_kernel_icount kernel_icount.cpp)
+target_link_libraries(wavetank_kernel_icount PRIVATE wavetank::integrators wavetank::io OpenMP::OpenMP_CXX)
