@@ -1,13 +1,17 @@
 // Forces of the paper's spring-mass grid: rest state, gradient of the
 // potential, Newton's third law, the Jacobian, the height-only reduction,
-// the fast inverse square root and float against double.
+// the fast inverse square root, float against double, and the clear model's
+// values bit for bit against the formulas of commit db42304.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "io/scene_io.hpp"
 #include "models/grid.hpp"
 #include "models/spring_mass.hpp"
+#include "tests/kernels/frozen_formulas.hpp"
+#include "tests/kernels/options.hpp"
 #include "tests/models/test_util.hpp"
 
 namespace wavetank {
@@ -260,6 +264,69 @@ TEST(Grid, SpringCountsMatchThePaper) {
   count = 0;
   for_each_spring(p, [&](const Spring&) { ++count; });
   EXPECT_EQ(count, 4L * 50 * 50);
+}
+
+// ---- the clear model, bit for bit, against the formulas of db42304 ---------
+// The clear forces, Jacobian-vector product, sparse Jacobian and potential
+// (models/spring_mass.cpp, now built on models/kernels/spring_formula.hpp)
+// must give exactly the bits they gave before the formulas were shared with
+// the kernels: the oracle is the frozen copy of the old per-spring functions
+// (tests/kernels/frozen_formulas.hpp), assembled in the model's order. Every
+// edge kind, s = 1 and 0.8, diagonals on and off, exact 1/l and the fast 1/l
+// with 0 to 3 Newton steps, both stretch forms, float and double, full and
+// height model, small and large random displacements.
+
+template <class T>
+bool same_bits(T a, T b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+template <class T, class M>
+void expect_clear_model_unchanged(const std::string& toml, const std::vector<std::string>& o, unsigned seed) {
+  const Scene sc = scene_from(toml, o);
+  const M m(sc);
+  const test::db42304::ClearModel<T> old{m.params(), static_cast<std::size_t>(m.nodes()), m.components()};
+  const std::size_t nd = m.ndof();
+  const std::string what = test::describe(o);
+  for (const double scale : {0.02, 0.45}) {  // nearly linear springs, and strongly stretched / compressed ones
+    const auto x = random_vector<T>(nd, scale, seed), w = random_vector<T>(nd, 1.0, seed + 1);
+    AlignedVector<T> a(nd), b(nd);
+    int bad = 0;
+    m.reference_spring_forces(x.data(), a.data());
+    old.forces(x.data(), b.data());
+    for (std::size_t q = 0; q < nd; ++q)
+      if (!same_bits(a[q], b[q]) && bad++ < 3) ADD_FAILURE() << what << "force " << q << ": " << a[q] << " vs " << b[q];
+    m.spring_jac_vec(x.data(), w.data(), a.data());
+    old.jac_vec(x.data(), w.data(), b.data());
+    for (std::size_t q = 0; q < nd; ++q)
+      if (!same_bits(a[q], b[q]) && bad++ < 3) ADD_FAILURE() << what << "jac_vec " << q;
+    std::vector<Eigen::Triplet<double>> tn, to;
+    m.spring_jacobian(x.data(), tn);
+    old.jacobian(x.data(), to);
+    ASSERT_EQ(tn.size(), to.size()) << what;
+    for (std::size_t q = 0; q < tn.size(); ++q)
+      if ((tn[q].row() != to[q].row() || tn[q].col() != to[q].col() || !same_bits(tn[q].value(), to[q].value())) &&
+          bad++ < 3)
+        ADD_FAILURE() << what << "jacobian triplet " << q;
+    const double en = m.potential_energy(x.data()), eo = old.energy(x.data());
+    if (!same_bits(en, eo)) ADD_FAILURE() << what << "energy " << en << " vs " << eo, ++bad;
+    EXPECT_EQ(bad, 0) << what << "scale " << scale;
+  }
+}
+
+TEST(SpringFormula, ClearModelGivesTheBitsOfDb42304) {
+  const std::string grid = "[grid]\nnx = 11\nny = 8\n";
+  const std::string vertical = grid + "\n[[constraint]]\nkind = \"vertical\"\nshape = \"all\"\n";
+  unsigned seed = 100;
+  for (const auto& o : test::every_combination({test::edge_kinds(), test::inv_sqrt_kinds({0, 1, 2, 3}),
+                                                {{"model.s=1.0"}, {"model.s=0.8"}},
+                                                {{"grid.diagonals=true"}, {"grid.diagonals=false"}},
+                                                test::stretch_forms()})) {
+    expect_clear_model_unchanged<double, SpringMassModel<double>>(grid, o, seed++);
+    expect_clear_model_unchanged<float, SpringMassModel<float>>(grid, o, seed++);
+    expect_clear_model_unchanged<double, HeightModel<double>>(vertical, o, seed++);
+    expect_clear_model_unchanged<float, HeightModel<float>>(vertical, o, seed++);
+  }
 }
 
 }  // namespace
