@@ -143,6 +143,10 @@ struct Scene {
   std::string source;  // file it was read from
   ModelParams params;
   std::string model;  // a name from the model registry (models/registry.hpp)
+  // The [model] keys a registry row declares by name (option_key) rather than
+  // as ModelParams members: the parameters of the height-field and
+  // shallow-water models.
+  Options model_options;
   Precision precision = Precision::float64;
   std::vector<ConstraintSpec> constraints;
   std::vector<ObjectSpec> objects;
