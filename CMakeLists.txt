@@ -8,6 +8,9 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The libraries also go into the Python module and the installed package's
+# consumers: position-independent code throughout.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
 endif()
@@ -29,7 +32,12 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json 3.10 REQUIRED CONFIG)
 find_package(tomlplusplus REQUIRED CONFIG)
-find_package(Python3 COMPONENTS Interpreter)
+# Debian's python3 serves Debian's numpy, matplotlib and pybind11: prefer it
+# to another python3 earlier on PATH.
+if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter OPTIONAL_COMPONENTS Development.Module)
 
 # ---- warnings and flags for our own targets --------------------------------
 add_library(wavetank_flags INTERFACE)
@@ -71,6 +79,7 @@ add_subdirectory(reference)
 add_subdirectory(surface)
 add_subdirectory(app)
 add_subdirectory(experiments)
+add_subdirectory(python)
 if(WAVETANK_TESTS)
   add_subdirectory(tests)
 endif()
