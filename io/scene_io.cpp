@@ -434,8 +434,9 @@ void validate_scene(const Scene& sc) {
   check_model_features(sc, model);
 }
 
-Scene parse_scene_with(const std::string& text, const std::string& source, const Overrides& typed,
-                       const std::vector<std::string>& overrides) {
+namespace {
+Scene parse_for(const std::string& text, const std::string& source, const Overrides& typed,
+                const std::vector<std::string>& overrides, const std::string* kind) {
   toml::table root;
   try {
     root = toml::parse(text, source);
@@ -444,9 +445,22 @@ Scene parse_scene_with(const std::string& text, const std::string& source, const
     m << e.description() << " (line " << e.source().begin.line << ")";
     throw SceneError(source, m.str());
   }
+  if (kind) {  // the file's [model] keys belong to its own model: keep only the precision
+    toml::table model;
+    if (const auto* m = root["model"].as_table())
+      if (const auto* p = m->get("precision")) model.insert("precision", *p);
+    model.insert("kind", *kind);
+    root.insert_or_assign("model", std::move(model));
+  }
   for (const auto& ov : overrides) apply_text_override(root, ov);
   for (const auto& ov : typed) apply_typed_override(root, ov);
   return build(root, source);
+}
+}  // namespace
+
+Scene parse_scene_with(const std::string& text, const std::string& source, const Overrides& typed,
+                       const std::vector<std::string>& overrides) {
+  return parse_for(text, source, typed, overrides, nullptr);
 }
 
 Scene parse_scene(const std::string& text, const std::string& source, const std::vector<std::string>& overrides) {
@@ -459,6 +473,15 @@ Scene load_scene_with(const std::string& path, const Overrides& typed, const std
   std::stringstream ss;
   ss << in.rdbuf();
   return parse_scene_with(ss.str(), path, typed, overrides);
+}
+
+Scene load_scene_for_model(const std::string& path, const std::string& kind, const Overrides& typed,
+                           const std::vector<std::string>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw SceneError(path, "cannot read scene file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_for(ss.str(), path, typed, overrides, &kind);
 }
 
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {

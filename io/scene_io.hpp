@@ -23,6 +23,12 @@ Scene parse_scene(const std::string& toml_text, const std::string& source_name,
 Scene load_scene_with(const std::string& path, const Overrides& typed, const std::vector<std::string>& overrides = {});
 Scene parse_scene_with(const std::string& toml_text, const std::string& source_name, const Overrides& typed,
                        const std::vector<std::string>& overrides = {});
+// The scene of a file run by another model: the file's [model] keys other
+// than precision (they belong to the file's own model) are dropped and
+// model.kind is `kind`; then the overrides as above. How `wavetank advise`
+// and the models experiment put every model on the same physical scene.
+Scene load_scene_for_model(const std::string& path, const std::string& kind, const Overrides& typed,
+                           const std::vector<std::string>& overrides = {});
 // Every key at its default (the paper's Table 1 and Fig. 4 setting).
 Scene default_scene();
 // A [[disturbance]] with every key at its default for this scene (a kick at

@@ -28,6 +28,9 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME cli.output_rules COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/output_rules.py
     $<TARGET_FILE:wavetank-cli> $<TARGET_FILE:paper_scene> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/output_rules)
   set_tests_properties(cli.output_rules PROPERTIES TIMEOUT 600)
+  # `wavetank advise`: bad input, the choice rule, agreement with results/models
+  add_test(NAME cli.advise COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/advise.py
+    $<TARGET_FILE:wavetank-cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/advise_work)
 endif()
 
 wavetank_test(surface_test surface/surface_test.cpp)

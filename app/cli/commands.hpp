@@ -67,4 +67,15 @@ int cmd_reference(const ReferenceArgs& a);
 // errors of a vs b.
 int cmd_compare(const std::string& a, const std::string& b, const std::string& out, bool force);
 
+struct AdviseArgs {
+  std::string scene;
+  std::vector<std::string> set;
+  double error = 0.05;        // relative l2 error the user accepts
+  std::string results_root;   // where results/timing and results/models are read (empty: the repository)
+  bool json = false;
+};
+// Prints (or as JSON) each model setup's support, predicted error, measured
+// cost and the cheapest meeting the error (reference/model_advice.hpp).
+int cmd_advise(const AdviseArgs& a);
+
 }  // namespace wavetank

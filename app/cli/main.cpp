@@ -84,6 +84,15 @@ int main(int argc, char** argv) {
   kl->add_option("--check", kcheck, "fail when FILE's generated key table differs from the declarations");
   kl->add_option("--update", kupdate, "rewrite FILE's generated key table section (between its markers)");
 
+  AdviseArgs adv;
+  auto* ad = app.add_subcommand("advise", "which model a scene needs: each model's support, predicted error against "
+                                          "exact water, measured cost, and the cheapest that meets --error");
+  ad->add_option("scene", adv.scene, "scene TOML file")->required();
+  ad->add_option("--set", adv.set, "override a scene key: key=value (repeatable)");
+  ad->add_option("--error", adv.error, "the relative l2 error to meet (default 0.05)");
+  ad->add_option("--results", adv.results_root, "repository whose results/ hold the measured costs");
+  ad->add_flag("--json", adv.json, "machine-readable");
+
   ViewArgs view;
   auto* vw = app.add_subcommand("view", "run a scene live in a window (GLFW + OpenGL); keys in the title/--help");
   vw->add_option("scene", view.scene, "scene TOML file")->required();
@@ -117,6 +126,7 @@ int main(int argc, char** argv) {
     view.overlay = !no_overlay;
     return cmd_view(view);
   }
+  if (ad->parsed()) return cmd_advise(adv);
   if (r->parsed()) return cmd_reference(ref);
   if (c->parsed()) return cmd_compare(ca, cb, cout_csv, cforce);
   return 2;

@@ -1,0 +1,299 @@
+// models: which surface model reaches which error at what cost, per water
+// scene, against exact water. Every model of the registry (experiments/
+// models/variants.cpp: how each is configured, with which integrator and
+// step rule) runs each scene at three or more grid steps through the one
+// driver; its surface elevation is compared with the scene's exact
+// reference at four sample times:
+//   open_water  Cauchy-Poisson hump in finite depth, periodic tank; exact
+//               linear water by Fourier synthesis of the sampled initial
+//               surface (reference/linear_reference, kind water), checked
+//               against the Hankel-transform solution (reference/
+//               cauchy_poisson) at the centre;
+//   basin       a hump in a closed shallow basin: the same synthesis over the
+//               basin's seiche modes (cosine transform, walls through the
+//               edge nodes).
+// Errors (metres and relative): the full-field l2 error divided by the
+// reference's l2 norm, the RMS error, the largest error at the probes; each
+// the largest over the sample times. Cost: wall seconds of the run (stepping
+// and the driver, not the reference) per simulated second, and per
+// node-step; double precision, one thread, the same run.
+#include <omp.h>
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <algorithm>
+#include <map>
+
+#include "experiments/common/experiment.hpp"
+#include "experiments/common/field_run.hpp"
+#include "models/registry.hpp"
+#include "models/water.hpp"
+#include "reference/cauchy_poisson.hpp"
+#include "reference/linear_reference.hpp"
+#include "reference/model_advice.hpp"
+#include "run/check.hpp"
+
+using namespace wavetank;
+
+namespace {
+
+const char* kName = "models";
+using exp::fmt;
+
+struct SceneCase {
+  std::string file;
+  std::vector<double> h, h_quick;  // grid steps (metres)
+  double t_quick;                  // t_end of --quick
+  std::vector<std::array<double, 2>> probes;  // metres (nodes on every grid)
+};
+
+const std::vector<SceneCase>& cases() {
+  static const std::vector<SceneCase> c = {
+      {"open_water.toml", {0.25, 0.125, 0.0625}, {0.25, 0.125}, 0.6, {{8.0, 8.0}, {9.5, 8.0}, {10.0, 10.0}}},
+      {"basin.toml", {0.25, 0.125, 0.0625}, {0.25, 0.125}, 4.0, {{3.0, 4.0}, {6.0, 4.0}, {8.0, 8.0}}},
+  };
+  return c;
+}
+
+struct Errors {
+  double rel_l2 = 0, rms = 0, probe = 0;
+};
+
+int run(int argc, char** argv) {
+  const auto a = exp::parse_args(argc, argv, kName,
+                                 "every model on each water scene at several resolutions: error against exact "
+                                 "water against cost, and the cheapest model per error level");
+  exp::Output out(a);
+  exp::Checks check(kName);
+  omp_set_num_threads(1);
+  exp::Table tab({"scene", "variant", "model", "integrator", "precision", "h", "nx", "ny", "nodes", "dt", "step_rule",
+                  "t_end", "steps", "wall_s", "cost_s_per_sim_s", "ns_per_node_step", "err_rel_l2", "err_rms_m",
+                  "err_probe_max_m", "amplitude_m", "predicted_err_rel_l2", "error_against", "status", "reason"});
+  exp::Table refchk({"scene", "h", "t", "linear_water_centre_m", "cauchy_poisson_centre_m", "abs_diff_m"});
+  // (scene, variant) -> errors by h, for the checks
+  std::map<std::pair<std::string, std::string>, std::vector<double>> err_by_h;
+  struct Ran {
+    std::string scene, label;
+    double h, measured, predicted, cost;
+  };
+  std::vector<Ran> ran;
+
+  for (const auto& cs : cases()) {
+    const Scene base = exp::own_scene(a, cs.file);  // listed in meta.json; each setup reloads it
+    const std::string path = a.root + "/experiments/" + kName + "/scenes/" + cs.file;
+    const double t_end = a.quick ? cs.t_quick : base.time.t_end;
+    const double t_sample = t_end / 4;
+    for (const double h : a.quick ? cs.h_quick : cs.h) {
+      for (const auto& v : water_setups()) {
+        exp::progress(kName, base.name + ": " + v.label + ", h = " + fmt(h) + " m");
+        auto& row = tab.row();
+        row.add(base.name).add(v.label).add(v.model).add(v.integrator).add("double").add(h);
+        auto refuse = [&](const std::string& status, const std::string& why) {
+          const double nan = std::nan("");
+          row.add(nan).add(nan).add(nan).add(nan).add("").add(t_end).add(0L).add(nan).add(nan).add(nan).add(nan)
+              .add(nan).add(nan).add(nan).add(nan).add("").add(status).add(why);
+          exp::progress(kName, "  " + status + ": " + why);
+        };
+        if (!find_model(v.model)) {
+          refuse("not_built", "model '" + v.model + "' is not in this build's registry");
+          continue;
+        }
+        Scene sc;
+        std::string rule;
+        double dt = 0;
+        try {
+          sc = setup_scene(path, v, h, {{"time.t_end", t_end}}, a.set);
+          check_runnable(sc);
+          dt = stable_dt(sc, v, t_sample, &rule);
+          sc.time.dt = dt;
+        } catch (const SceneError& e) {
+          refuse("cannot_run", e.what());
+          continue;
+        }
+        const int nx = sc.params.nx, ny = sc.params.ny;
+        row.add(nx).add(ny).add(long(nx) * ny);
+        const ErrorPrediction pred = predict_error(sc, v, dt);
+        WaterMapping wm;
+        wm.metres_per_h = h;  // the scene is in metres: one length unit per metre
+        wm.seconds_per_unit = 1.0;
+        wm.depth_m = base.bathymetry.depth;
+        wm.water.g = sc.water.g;
+        wm.water.sigma = sc.water.sigma_over_rho * wm.water.rho;
+        LinearReference ref(sc, ReferenceKind::water, wm);
+        std::vector<double> z(sc.params.nodes()), zr(z.size()), vr(z.size());
+        // the trapezoid rule of the L2 norm over the tank: edge nodes of a
+        // walled axis count half (the inner product the cosine modes are
+        // orthogonal in; a plain node sum would weight the walls by O(h) more)
+        std::vector<double> weight(z.size(), 1.0);
+        for (int j = 0; j < ny; ++j)
+          for (int i = 0; i < nx; ++i) {
+            double w = 1;
+            if (sc.params.edges[0] != EdgeKind::periodic && (i == 0 || i == nx - 1)) w *= 0.5;
+            if (sc.params.edges[2] != EdgeKind::periodic && (j == 0 || j == ny - 1)) w *= 0.5;
+            weight[static_cast<std::size_t>(j) * nx + i] = w;
+          }
+        std::vector<std::size_t> probe_idx;
+        for (const auto& p : cs.probes)
+          probe_idx.push_back(static_cast<std::size_t>(std::lround(p[1] / h)) * nx +
+                              static_cast<std::size_t>(std::lround(p[0] / h)));
+        Errors err;
+        double amplitude = 0, cb_s = 0;
+        const auto t0 = std::chrono::steady_clock::now();
+        const auto r = exp::run_fields<double>(sc, t_sample, t_end, [&](double t, const Model<double>& m, const double* y) {
+          const auto c0 = std::chrono::steady_clock::now();
+          m.heights(y, z.data());
+          ref.state_at(t, zr.data(), vr.data());
+          double e2 = 0, r2 = 0, wsum = 0;
+          for (std::size_t k = 0; k < z.size(); ++k) {
+            const double w = weight[k];
+            e2 += w * (z[k] - zr[k]) * (z[k] - zr[k]);
+            r2 += w * zr[k] * zr[k];
+            wsum += w;
+            amplitude = std::max(amplitude, std::abs(zr[k]));
+          }
+          if (t > 0) {
+            err.rel_l2 = std::max(err.rel_l2, std::sqrt(e2 / r2));
+            err.rms = std::max(err.rms, std::sqrt(e2 / wsum));
+            for (auto q : probe_idx) err.probe = std::max(err.probe, std::abs(z[q] - zr[q]));
+          }
+          cb_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
+          return true;
+        });
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - cb_s;
+        const bool ok = r.status == "completed";
+        const double nan = std::nan("");
+        row.add(dt).add(rule).add(t_end).add(r.steps).add(wall).add(wall / t_end)
+            .add(r.steps > 0 ? wall / (double(r.steps) * sc.params.nodes()) * 1e9 : nan)
+            .add(ok ? err.rel_l2 : nan).add(ok ? err.rms : nan).add(ok ? err.probe : nan).add(amplitude).add(pred.err_rel_l2)
+            .add("exact linear water (Fourier synthesis over the tank's modes) at t = k t_end/4, k = 1..4")
+            .add(r.status).add(r.message);
+        if (ok) {
+          err_by_h[{base.name, v.label}].push_back(err.rel_l2);
+          ran.push_back({base.name, v.label, h, err.rel_l2, pred.err_rel_l2, wall / t_end});
+        }
+        check(ok || r.status == "unstable", base.name + " " + v.label + " h " + fmt(h) + " ran (" + r.status + ": " +
+                                                r.message + ")");
+        check(!ok || std::isfinite(err.rel_l2), base.name + " " + v.label + " h " + fmt(h) + ": a finite error");
+        exp::progress(kName, "  dt " + fmt(dt) + ", " + std::to_string(r.steps) + " steps, " + fmt(wall) +
+                                 " s, rel l2 error " + fmt(err.rel_l2));
+        // the synthesis against the Hankel-transform solution at the hump's
+        // centre (open water): aliasing of the sampled hump is below
+        // exp(-pi^2 R^2 / (2 h^2)) and the periodic images have not arrived
+        if (cs.file == "open_water.toml" && v.label == water_setups().front().label) {
+          const auto& d = base.disturbances.at(0);
+          const std::size_t c = static_cast<std::size_t>(std::lround(d.center[1] / h)) * nx +
+                                static_cast<std::size_t>(std::lround(d.center[0] / h));
+          ref.state_at(t_end, zr.data(), vr.data());
+          const double cp = cauchy_poisson_gaussian(0.0, t_end, d.amplitude, d.radius, base.bathymetry.depth, wm.water);
+          refchk.row().add(base.name).add(h).add(t_end).add(zr[c]).add(cp).add(std::abs(zr[c] - cp));
+          check(std::abs(zr[c] - cp) < 1e-4 * d.amplitude,
+                "linear water synthesis equals Cauchy-Poisson at the centre, h " + fmt(h) + " (diff " +
+                    fmt(std::abs(zr[c] - cp)) + " m)");
+        }
+      }
+    }
+  }
+
+  // ---- invariants the physics fixes ------------------------------------------
+  auto errs = [&](const std::string& s, const std::string& v) {
+    const auto it = err_by_h.find({s, v});
+    return it == err_by_h.end() ? std::vector<double>{} : it->second;
+  };
+  auto decreasing = [](const std::vector<double>& e) {
+    for (std::size_t q = 1; q < e.size(); ++q)
+      if (!(e[q] < e[q - 1])) return false;
+    return e.size() >= 2;
+  };
+  // no linear vertical stiffness at s = 1: the hump does not spread as water does
+  for (const char* s : {"open_water", "basin"})
+    if (const auto e = errs(s, "spring-mass s=1 (paper)"); !e.empty())
+      check(e.back() > 0.5, std::string(s) + ": the paper's s = 1 lattice misses the linear waves (error " +
+                                fmt(e.back()) + " > 0.5)");
+  // exact dispersion in space: spectral iWave converges to water as h (and dt with it) falls
+  if (const auto e = errs("open_water", "iWave spectral"); !e.empty())
+    check(decreasing(e), "open_water: iWave spectral error falls as h falls");
+  // the prediction is exact for a linear model stepped by these integrators
+  // (reference/model_advice): what remains is the nonlinearity, of relative
+  // size amplitude / depth (1e-3 in both scenes), and the sampled hump's
+  // aliasing (below exp(-pi^2 R^2 / (2 h^2)) ~ 3e-9); a model whose stated
+  // omega is not the one it steps fails this
+  for (const auto& r : ran)
+    if (r.label.rfind("shallow water", 0) != 0)
+      check(std::abs(r.measured - r.predicted) <= 0.01 * r.predicted + 1e-3,
+            r.scene + " " + r.label + " h " + fmt(r.h) + ": measured error " + fmt(r.measured) +
+                " equals the prediction from its dispersion relation " + fmt(r.predicted));
+  // dispersive scene: a non-dispersive model cannot match exact dispersion
+  {
+    const auto we = errs("open_water", "wave equation 5-pt"), iw = errs("open_water", "iWave spectral");
+    if (!we.empty() && !iw.empty())
+      check(iw.back() < we.back(), "open_water: iWave (exact dispersion) beats the wave equation at the finest h");
+  }
+
+  // ---- the cheapest model per scene and error level, measured and predicted --
+  // The prediction (reference/model_advice: what `wavetank advise` uses)
+  // leaves out nonlinearity and the splitting methods' start-up phase, so a
+  // pick may differ where an error lies within a factor kBand of the level:
+  // such cases are listed as borderline, any other disagreement fails.
+  constexpr double kBand = 2.0;
+  const std::vector<double> levels = {0.3, 0.1, 0.03, 0.01, 0.003};
+  exp::Table cheap({"scene", "error_level_rel_l2", "variant", "h", "err_rel_l2", "cost_s_per_sim_s"});
+  exp::Table agree({"scene", "h", "error_level_rel_l2", "measured_pick", "predicted_pick", "agree", "borderline"});
+  auto pick = [&](const std::string& scene, const double* h, double level, bool predicted) -> const Ran* {
+    const Ran* best = nullptr;
+    for (const auto& r : ran)
+      if (r.scene == scene && (!h || r.h == *h) && (predicted ? r.predicted : r.measured) <= level &&
+          (!best || r.cost < best->cost))
+        best = &r;
+    return best;
+  };
+  std::vector<std::pair<std::string, double>> scene_h;
+  for (const auto& r : ran)
+    if (std::find(scene_h.begin(), scene_h.end(), std::make_pair(r.scene, r.h)) == scene_h.end())
+      scene_h.emplace_back(r.scene, r.h);
+  for (const auto& cs : cases()) {
+    const std::string scene = cs.file.substr(0, cs.file.find('.'));
+    for (double lv : levels) {
+      const Ran* c = pick(scene, nullptr, lv, false);
+      cheap.row().add(scene).add(lv).add(c ? c->label : "none reaches it").add(c ? c->h : std::nan(""))
+          .add(c ? c->measured : std::nan("")).add(c ? c->cost : std::nan(""));
+    }
+  }
+  for (const auto& [scene, h] : scene_h)
+    for (double lv : levels) {
+      const Ran *m = pick(scene, &h, lv, false), *p = pick(scene, &h, lv, true);
+      const bool same = m == p;
+      auto near = [&](const Ran* r) {
+        return r && ((r->measured > lv / kBand && r->measured < lv * kBand) ||
+                     (r->predicted > lv / kBand && r->predicted < lv * kBand));
+      };
+      // a disagreement is borderline when a model between the picks sits near the level
+      bool border = false;
+      for (const auto& r : ran)
+        if (r.scene == scene && r.h == h && near(&r) && (r.measured <= lv) != (r.predicted <= lv)) border = true;
+      agree.row().add(scene).add(h).add(lv).add(m ? m->label : "none").add(p ? p->label : "none")
+          .add(same ? "yes" : "no").add(border ? "yes" : "no");
+      check(same || border, scene + " h " + fmt(h) + " level " + fmt(lv) + ": advise's pick (" +
+                                (p ? p->label : "none") + ") agrees with the measured cheapest (" +
+                                (m ? m->label : "none") + ")");
+    }
+  cheap.write(out.path("cheapest.csv"));
+  agree.write(out.path("advise_agreement.csv"));
+  tab.write(out.path("models.csv"));
+  refchk.write(out.path("reference_check.csv"));
+  exp::write_meta(a, out,
+                  {{"checks", check.json()},
+                   {"threads", 1},
+                   {"precision", "double"},
+                   {"error_definition",
+                    "max over t = k t_end/4 (k = 1..4) of ||eta - eta_ref||_2 / ||eta_ref||_2, the l2 norm the "
+                    "trapezoid rule over the tank (edge nodes of a walled axis weigh 1/2); RMS in metres with the "
+                    "same weights; probes: max |eta - eta_ref| at the scene's probes"},
+                   {"cost_definition", "wall seconds of the run without the reference's evaluation, per simulated "
+                                       "second; one thread, double"}});
+  return exp::finish(a, out, check);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return exp::guarded_main(kName, argc, argv, run); }

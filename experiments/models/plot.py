@@ -1,0 +1,76 @@
+"""models plots: a model-precision diagram per scene (error against cost, one
+line per model across grid steps), the table of the cheapest model per scene
+and error level (cheapest.csv), the models that cannot run a scene and why.
+Writes report.json with findings computed from models.csv."""
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "common"))
+import numpy as np  # noqa: E402
+from plot_style import csv_rows, footer, out_dir, plt, read_csv, read_meta, save, write_report  # noqa: E402
+
+d = out_dir()
+meta = read_meta(d)
+rows = csv_rows(read_csv(os.path.join(d, "models.csv")))
+scenes = list(dict.fromkeys(r["scene"] for r in rows))
+variants = list(dict.fromkeys(r["variant"] for r in rows))
+ran = [r for r in rows if r["status"] == "completed"]
+
+
+cheap = csv_rows(read_csv(os.path.join(d, "cheapest.csv")))
+agree = csv_rows(read_csv(os.path.join(d, "advise_agreement.csv")))
+LEVELS = sorted({r["error_level_rel_l2"] for r in cheap}, reverse=True)
+
+
+fig, axes = plt.subplots(1, len(scenes), figsize=(5.2 * len(scenes), 4.2), constrained_layout=True, squeeze=False)
+for ax, s in zip(axes[0], scenes):
+    for q, v in enumerate(variants):
+        pts = sorted([r for r in ran if r["scene"] == s and r["variant"] == v], key=lambda r: -r["h"])
+        if not pts:
+            continue
+        ax.loglog([r["cost_s_per_sim_s"] for r in pts], [r["err_rel_l2"] for r in pts], "o-", color="C%d" % q,
+                  label="%s (%s)" % (v, pts[0]["integrator"]))
+        for r in pts:
+            ax.annotate("h %g" % r["h"], (r["cost_s_per_sim_s"], r["err_rel_l2"]), fontsize=6,
+                        textcoords="offset points", xytext=(3, 3))
+    for lv in LEVELS:
+        ax.axhline(lv, color="0.85", lw=0.8, zorder=0)
+    amp = [r["amplitude_m"] for r in ran if r["scene"] == s]
+    ax.set_title("%s (peak %.2g m)" % (s, max(amp) if amp else np.nan))
+    ax.set_xlabel("wall seconds per simulated second (1 thread, double)")
+    ax.set_ylabel("relative l2 error against exact linear water")
+    ax.legend(fontsize=6)
+fig.suptitle("Model-precision: each model at three grid steps, max error over t = k t_end/4; step: a fixed "
+             "fraction of each model's stability limit", fontsize=8)
+footer(fig, meta)
+save(fig, d, "model_precision")
+
+figures = [{"file": "model_precision.png", "finding": ""}]
+findings = []
+for s in scenes:
+    parts = []
+    for r in cheap:
+        if r["scene"] == s:
+            parts.append("%g: %s" % (r["error_level_rel_l2"], "%s h %g (%.3g s/s)" % (
+                r["variant"], r["h"], r["cost_s_per_sim_s"]) if r["variant"] != "none reaches it" else "none"))
+    findings.append("%s, cheapest per error level: %s" % (s, "; ".join(parts)))
+n_agree = sum(1 for r in agree if r["agree"] == "yes")
+n_border = sum(1 for r in agree if r["agree"] == "no" and r["borderline"] == "yes")
+figures[0]["finding"] = " | ".join(findings) + (
+    ". wavetank advise (prediction from each model's dispersion relation, no run) picks the measured cheapest in "
+    "%d of %d scene/grid/level cases; %d differ at a borderline error" % (n_agree, len(agree), n_border))
+refused = sorted({(r["scene"], r["variant"], r["status"], r["reason"]) for r in rows if r["status"] != "completed"})
+claims = []
+for s in scenes:
+    best = min((r for r in ran if r["scene"] == s), key=lambda r: r["err_rel_l2"], default=None)
+    if best:
+        claims.append({"claim": "The most accurate model on %s" % s, "paper": "-",
+                       "measured": "%s at h %g: relative l2 %.3g (RMS %.3g m), %.3g s per simulated s" % (
+                           best["variant"], best["h"], best["err_rel_l2"], best["err_rms_m"],
+                           best["cost_s_per_sim_s"]),
+                       "against": "exact linear water; %s, dt %.3g (%s), double, 1 thread" % (
+                           best["integrator"], best["dt"], best["step_rule"])})
+for s, v, st, why in refused:
+    claims.append({"claim": "%s cannot run %s" % (v, s), "paper": "-", "measured": st, "against": why})
+write_report(d, {"title": "Models: which model a scene needs", "figures": figures, "claims": claims})
+print("models plots written")
