@@ -413,12 +413,14 @@ void validate_scene(const Scene& sc) {
     need(q[0] >= 0 && q[0] <= X && q[1] >= 0 && q[1] <= Y, "record.probes[" + std::to_string(k) + "]",
          "is outside the grid");
   }
-  bool absorbing = false;
-  for (auto e : p.edges) absorbing = absorbing || e == EdgeKind::absorbing;
-  if (absorbing)
-    need(sc.sponge.width < 0.5 * std::min(X, Y), "boundary.sponge_width",
-         "the sponge layer (" + fmt(sc.sponge.width) + ") must be narrower than half the grid (" +
-             fmt(0.5 * std::min(X, Y)) + ")");
+  // a sponge lies along its absorbing edge: it must leave half of the extent across that edge
+  double across = INFINITY;
+  for (int q = 0; q < 4; ++q)
+    if (p.edges[static_cast<std::size_t>(q)] == EdgeKind::absorbing) across = std::min(across, q < 2 ? X : Y);
+  if (std::isfinite(across))
+    need(sc.sponge.width < 0.5 * across, "boundary.sponge_width",
+         "the sponge layer (" + fmt(sc.sponge.width) + ") must be narrower than half the grid across its edge (" +
+             fmt(0.5 * across) + ")");
   if (sc.bathymetry.kind == BathymetryKind::slope)
     need(sc.bathymetry.x_end > sc.bathymetry.x_start, "bathymetry.x_end", "a slope needs x_end > x_start");
   for (std::size_t q = 0; q < sc.wavemakers.size(); ++q)

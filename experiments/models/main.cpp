@@ -27,6 +27,7 @@
 
 #include "experiments/common/experiment.hpp"
 #include "experiments/common/field_run.hpp"
+#include "experiments/models/shoaling.hpp"
 #include "models/registry.hpp"
 #include "models/water.hpp"
 #include "reference/cauchy_poisson.hpp"
@@ -46,12 +47,14 @@ struct SceneCase {
   std::vector<double> h, h_quick;  // grid steps (metres)
   double t_quick;                  // t_end of --quick
   std::vector<std::array<double, 2>> probes;  // metres (nodes on every grid)
+  bool shoaling = false;  // measured by its amplitude profile (shoaling.hpp), not against linear_reference
 };
 
 const std::vector<SceneCase>& cases() {
   static const std::vector<SceneCase> c = {
       {"open_water.toml", {0.25, 0.125, 0.0625}, {0.25, 0.125}, 0.6, {{8.0, 8.0}, {9.5, 8.0}, {10.0, 10.0}}},
       {"basin.toml", {0.25, 0.125, 0.0625}, {0.25, 0.125}, 4.0, {{3.0, 4.0}, {6.0, 4.0}, {8.0, 8.0}}},
+      {"shoaling.toml", {0.1, 0.05, 0.025}, {0.1}, 36.0, {}, true},
   };
   return c;
 }
@@ -70,6 +73,7 @@ int run(int argc, char** argv) {
   exp::Table tab({"scene", "variant", "model", "integrator", "precision", "h", "nx", "ny", "nodes", "dt", "step_rule",
                   "t_end", "steps", "wall_s", "cost_s_per_sim_s", "ns_per_node_step", "err_rel_l2", "err_rms_m",
                   "err_probe_max_m", "amplitude_m", "predicted_err_rel_l2", "error_against", "status", "reason"});
+  exp::Table prof({"scene", "variant", "h", "x", "amplitude_m", "amplitude_over_incident", "shoaling_coefficient"});
   exp::Table refchk({"scene", "h", "t", "linear_water_centre_m", "cauchy_poisson_centre_m", "abs_diff_m"});
   // (scene, variant) -> errors by h, for the checks
   std::map<std::pair<std::string, std::string>, std::vector<double>> err_by_h;
@@ -83,7 +87,7 @@ int run(int argc, char** argv) {
     const Scene base = exp::own_scene(a, cs.file);  // listed in meta.json; each setup reloads it
     const std::string path = a.root + "/experiments/" + kName + "/scenes/" + cs.file;
     const double t_end = a.quick ? cs.t_quick : base.time.t_end;
-    const double t_sample = t_end / 4;
+    const double t_sample = cs.shoaling ? base.wavemakers.at(0).period / 16 : t_end / 4;
     for (const double h : a.quick ? cs.h_quick : cs.h) {
       for (const auto& v : water_setups()) {
         exp::progress(kName, base.name + ": " + v.label + ", h = " + fmt(h) + " m");
@@ -114,6 +118,42 @@ int run(int argc, char** argv) {
         const int nx = sc.params.nx, ny = sc.params.ny;
         row.add(nx).add(ny).add(long(nx) * ny);
         const ErrorPrediction pred = predict_error(sc, v, dt);
+        if (cs.shoaling) {
+          models_exp::ShoalingProbe probe(sc);
+          const auto t0 = std::chrono::steady_clock::now();
+          double cb_s = 0;
+          const auto r = exp::run_fields<double>(sc, probe.sample_dt(), t_end,
+                                                 [&](double t, const Model<double>& m, const double* y) {
+                                                   const auto c0 = std::chrono::steady_clock::now();
+                                                   probe.sample(t, m, y);
+                                                   cb_s += std::chrono::duration<double>(
+                                                               std::chrono::steady_clock::now() - c0).count();
+                                                   return true;
+                                                 });
+          const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - cb_s;
+          const bool ok = r.status == "completed";
+          const auto res = probe.result();
+          const double nan = std::nan("");
+          row.add(dt).add(rule).add(t_end).add(r.steps).add(wall).add(wall / t_end)
+              .add(r.steps > 0 ? wall / (double(r.steps) * sc.params.nodes()) * 1e9 : nan)
+              .add(ok ? res.err_rel : nan).add(ok ? res.err_rms : nan).add(ok ? res.err_shelf_m : nan)
+              .add(res.a_inc).add(pred.err_rel_l2)
+              .add("linear shoaling coefficient K_s(d(x)) (reference/water_waves): max |A/A_inc - K_s|/K_s over "
+                   "the slope and shelf, A by a harmonic fit over the last two periods")
+              .add(r.status).add(r.message);
+          if (ok) {
+            err_by_h[{base.name, v.label}].push_back(res.err_rel);
+            ran.push_back({base.name, v.label, h, res.err_rel, pred.err_rel_l2, wall / t_end});
+            for (std::size_t i = 0; i < res.x.size(); ++i)
+              prof.row().add(base.name).add(v.label).add(h).add(res.x[i]).add(res.amplitude[i])
+                  .add(res.amplitude[i] / res.a_inc).add(res.ks[i]);
+          }
+          check(ok || r.status == "unstable", base.name + " " + v.label + " h " + fmt(h) + " ran (" + r.status +
+                                                  ": " + r.message + ")");
+          exp::progress(kName, "  dt " + fmt(dt) + ", " + std::to_string(r.steps) + " steps, " + fmt(wall) +
+                                   " s, amplitude error " + fmt(res.err_rel));
+          continue;
+        }
         WaterMapping wm;
         wm.metres_per_h = h;  // the scene is in metres: one length unit per metre
         wm.seconds_per_unit = 1.0;
@@ -219,7 +259,7 @@ int run(int argc, char** argv) {
   // aliasing (below exp(-pi^2 R^2 / (2 h^2)) ~ 3e-9); a model whose stated
   // omega is not the one it steps fails this
   for (const auto& r : ran)
-    if (r.label.rfind("shallow water", 0) != 0)
+    if (r.label.rfind("shallow water", 0) != 0 && std::isfinite(r.predicted))
       check(std::abs(r.measured - r.predicted) <= 0.01 * r.predicted + 1e-3,
             r.scene + " " + r.label + " h " + fmt(r.h) + ": measured error " + fmt(r.measured) +
                 " equals the prediction from its dispersion relation " + fmt(r.predicted));
@@ -259,7 +299,12 @@ int run(int argc, char** argv) {
           .add(c ? c->measured : std::nan("")).add(c ? c->cost : std::nan(""));
     }
   }
-  for (const auto& [scene, h] : scene_h)
+  for (const auto& [scene, h] : scene_h) {
+    // a scene the prediction does not cover (absorbing edges, wave makers, bathymetry): nothing to agree on
+    const bool predicted = std::any_of(ran.begin(), ran.end(), [&, sc = scene, hh = h](const Ran& r) {
+      return r.scene == sc && r.h == hh && std::isfinite(r.predicted);
+    });
+    if (!predicted) continue;
     for (double lv : levels) {
       const Ran *m = pick(scene, &h, lv, false), *p = pick(scene, &h, lv, true);
       const bool same = m == p;
@@ -277,10 +322,12 @@ int run(int argc, char** argv) {
                                 (p ? p->label : "none") + ") agrees with the measured cheapest (" +
                                 (m ? m->label : "none") + ")");
     }
+  }
   cheap.write(out.path("cheapest.csv"));
   agree.write(out.path("advise_agreement.csv"));
   tab.write(out.path("models.csv"));
   refchk.write(out.path("reference_check.csv"));
+  prof.write(out.path("shoaling_profile.csv"));
   exp::write_meta(a, out,
                   {{"checks", check.json()},
                    {"threads", 1},
