@@ -1,8 +1,10 @@
 # wavetank::models: the physics only (grid, state, spring-mass and height
-# models, constraints, objects, disturbances, the scene they are built from)
+# models, the wave-equation and iWave height fields, constraints, objects,
+# disturbances, the scene they are built from)
 # and their SIMD force kernels (models/kernels).
 add_library(wavetank_models
   constraints.cpp forcing.cpp keys.cpp model.cpp registry.cpp second_order_model.cpp spring_mass.cpp water.cpp
+  wave_equation.cpp iwave.cpp iwave_operator.cpp
   kernels/fast_forces.cpp kernels/node_centric.cpp)
 # The fast kernels: sqrt without errno so that it vectorizes (results are the
 # same IEEE values); SIMD width from -march (WAVETANK_NATIVE) at build time.
@@ -10,4 +12,5 @@ set_source_files_properties(kernels/fast_forces.cpp kernels/node_centric.cpp
   PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
 add_library(wavetank::models ALIAS wavetank_models)
 target_link_libraries(wavetank_models
-  PUBLIC wavetank_flags Eigen3::Eigen OpenMP::OpenMP_CXX)
+  PUBLIC wavetank_flags Eigen3::Eigen OpenMP::OpenMP_CXX
+  PRIVATE PkgConfig::FFTW3)

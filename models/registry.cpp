@@ -3,7 +3,9 @@
 
 #include <algorithm>
 
+#include "models/iwave.hpp"
 #include "models/spring_mass.hpp"
+#include "models/wave_equation.hpp"
 
 namespace wavetank {
 
@@ -13,6 +15,8 @@ std::vector<ModelInfo> build_table() {
   return {
       spring_mass_model_info(),
       height_model_info(),
+      wave_equation_model_info(),
+      iwave_model_info(),
   };
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <variant>
 
 #include "models/grid.hpp"
 
@@ -101,5 +102,31 @@ double Wavemaker::eta_dot(double t, std::size_t q) const {
   const double ph = omega_ * (t - spec_.t_start) - ks_ * s_[q];
   return spec_.amplitude * (ramp_dot(t) * std::sin(ph) + ramp(t) * omega_ * std::cos(ph));
 }
+
+}  // namespace wavetank
+
+namespace wavetank {
+
+Scene height_field_scene(const Scene& scene, double gamma, bool diagonals) {
+  Scene s = scene;
+  s.params.m = 1;
+  s.params.gamma = gamma;
+  s.params.diagonals = diagonals;
+  return s;
+}
+
+namespace {
+template <class V>
+V model_option(const Scene& sc, const std::string& key) {
+  const auto it = sc.model_options.find(key);
+  if (it == sc.model_options.end() || !std::holds_alternative<V>(it->second))
+    throw SceneError("model." + key, "missing (model '" + sc.model + "' reads it; scenes from the scene reader have it)");
+  return std::get<V>(it->second);
+}
+}  // namespace
+
+double model_number(const Scene& sc, const std::string& key) { return model_option<double>(sc, key); }
+long long model_integer(const Scene& sc, const std::string& key) { return model_option<long long>(sc, key); }
+std::string model_text(const Scene& sc, const std::string& key) { return model_option<std::string>(sc, key); }
 
 }  // namespace wavetank

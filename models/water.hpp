@@ -9,6 +9,7 @@
 // Node (i, j) sits at (i h, j h); every field is node-major (k = j nx + i).
 #pragma once
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "models/scene.hpp"
@@ -41,5 +42,21 @@ class Wavemaker {
   std::vector<int> nodes_;
   std::vector<double> s_;
 };
+
+}  // namespace wavetank
+
+namespace wavetank {
+
+// The scene as a height-field model of node mass 1 sees it (params.m = 1,
+// params.gamma = its damping rate, params.diagonals = whether it has
+// diagonal bonds): the mechanical base (models/second_order_model.hpp) then
+// damps at gamma + the sponge's rate and its forces are accelerations.
+Scene height_field_scene(const Scene& scene, double gamma, bool diagonals);
+
+// A [model] key declared by name (Scene::model_options, filled in by the
+// scene reader); SceneError naming model.KEY when absent or of another type.
+double model_number(const Scene& scene, const std::string& key);
+long long model_integer(const Scene& scene, const std::string& key);
+std::string model_text(const Scene& scene, const std::string& key);
 
 }  // namespace wavetank

@@ -14,6 +14,10 @@ wavetank_test(models_test
   models/scene_test.cpp
   models/model_physics_test.cpp
   models/water_features_test.cpp)
+# The height-field models: wave equation and iWave (fast = clear, energy,
+# dispersion, convergence, kernel error, refusals, masks).
+wavetank_test(height_fields_test models/wave_equation_test.cpp models/iwave_test.cpp)
+target_link_libraries(height_fields_test PRIVATE wavetank::reference)
 
 # The command-line program end to end: bad input exits 2 and writes nothing.
 add_test(NAME cli.bad_input COMMAND ${CMAKE_COMMAND}

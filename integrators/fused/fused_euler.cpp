@@ -66,6 +66,8 @@ bool FusedSymplecticEuler<T>::supports(const SecondOrderModel<T>& model, std::st
     if (why) *why = w;
     return false;
   };
+  if (model.name() != "spring_mass" && model.name() != "height")
+    return no("its pass computes the spring-mass forces only (the model is not spring_mass or height)");
   if (!fast_supported(model.params())) return no("grid under 3 x 3 or 0/3/4 Newton steps (no fast kernel)");
   if (model.has_objects()) return no("rigid objects need project() every step");
   if (!model.forcing().forces.empty()) return no("force disturbances need f_ext(t)");

@@ -11,7 +11,8 @@
 // rows of buffers in cache. OpenMP splits the rows into one chunk per thread
 // (two barriers per step). The result equals, as values, the generic path
 // (Model::accel with the clear forces, v += a dt, x += v dt, project()).
-// Not covered (supports() says why): rigid objects and force disturbances
+// Not covered (supports() says why): models other than spring_mass and
+// height, rigid objects and force disturbances
 // (time-dependent f_ext); use the generic SymplecticEuler there.
 #pragma once
 #include <memory>

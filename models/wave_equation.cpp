@@ -1,0 +1,253 @@
+// The linear wave equation height field (models/wave_equation.hpp): the
+// clear bond-by-bond forces, the fast pass (interior rows as vector loops,
+// the edge ring node by node with the edges' wrap), energy, Jacobian, and
+// the registry row with its [model] keys.
+#include "models/wave_equation.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "models/grid.hpp"
+
+namespace wavetank {
+
+namespace {
+
+// The Laplacian's weight of a side and of a diagonal bond (times 1/h^2).
+double side_weight(Laplacian L) { return L == Laplacian::nine_point ? 2.0 / 3.0 : 1.0; }
+double diag_weight(Laplacian L) { return L == Laplacian::nine_point ? 1.0 / 6.0 : 0.0; }
+
+Laplacian laplacian_of(const Scene& sc) {
+  return model_text(sc, "laplacian") == "nine_point" ? Laplacian::nine_point : Laplacian::five_point;
+}
+bool speed_given(const Scene& sc) { return model_text(sc, "speed") == "given"; }
+
+// c^2 for the dispersion relation: the given speed, or g times the
+// bathymetry's (deep-side) depth.
+double c2_of(const Scene& sc) {
+  return speed_given(sc) ? std::pow(model_number(sc, "c"), 2) : sc.water.g * sc.bathymetry.depth;
+}
+
+}  // namespace
+
+template <class T>
+WaveEquationModel<T>::WaveEquationModel(const Scene& scene)
+    : SecondOrderModel<T>(height_field_scene(scene, model_number(scene, "gamma"),
+                                             laplacian_of(scene) == Laplacian::nine_point)) {
+  const ModelParams& p = this->params_;
+  const Laplacian L = laplacian_of(scene);
+  const std::size_t n = this->nodes();
+  const bool given = speed_given(scene);
+  const double c2_given = given ? std::pow(model_number(scene, "c"), 2) : 0.0;
+  const std::vector<double> d = given ? std::vector<double>{} : depth_field(scene);
+  const double g = scene.water.g, inv_h2 = 1.0 / (p.h * p.h);
+  we_.assign(n, T(0));
+  wn_.assign(n, T(0));
+  wne_.assign(n, T(0));
+  wnw_.assign(n, T(0));
+  for_each_spring(p, [&](const Spring& sp) {
+    const bool diag = sp.dx != 0 && sp.dy != 0;
+    const double c2 = given ? c2_given : g * std::max(0.0, 0.5 * (d[sp.a] + d[sp.b]));
+    const double w = sp.factor * (diag ? diag_weight(L) : side_weight(L)) * c2 * inv_h2;
+    bonds_.push_back({sp.a, sp.b, w});
+    auto& arr = sp.dy == 0 ? we_ : sp.dx == 0 ? wn_ : sp.dx > 0 ? wne_ : wnw_;
+    arr[sp.a] = static_cast<T>(w);
+  });
+  // uniform interior: every bond touching a node off the edge ring has one
+  // side and one diagonal weight (flat depth or a given speed)
+  const int nx = p.nx, ny = p.ny;
+  side_ = we_[nx + 1];
+  diag_ = wne_[nx + 1];
+  uniform_ = true;
+  for (int j = 1; j < ny - 1 && uniform_; ++j)
+    for (int i = 1; i < nx - 1; ++i) {
+      const int k = j * nx + i;
+      if (we_[k] != side_ || we_[k - 1] != side_ || wn_[k] != side_ || wn_[k - nx] != side_ || wne_[k] != diag_ ||
+          wne_[k - nx - 1] != diag_ || wnw_[k] != diag_ || wnw_[k - nx + 1] != diag_) {
+        uniform_ = false;
+        break;
+      }
+    }
+  set_threads(0);
+}
+
+template <class T>
+void WaveEquationModel<T>::set_threads(int threads) {
+  threads_ = threads > 0 ? threads : (this->nodes() >= (std::size_t(1) << 16) ? omp_get_max_threads() : 1);
+}
+
+template <class T>
+void WaveEquationModel<T>::spring_forces(const T* x, T* f) const {
+  if (fast_) fast_spring_forces(x, f);
+  else reference_spring_forces(x, f);
+}
+
+template <class T>
+void WaveEquationModel<T>::reference_spring_forces(const T* x, T* f) const {
+  for (std::size_t k = 0; k < this->nodes(); ++k) f[k] = T(0);
+  for (const Bond& b : bonds_) {
+    const T gz = static_cast<T>(b.w) * (x[b.b] - x[b.a]);
+    f[b.a] += gz;
+    f[b.b] -= gz;
+  }
+}
+
+// One node of the edge ring: the eight bond directions, each neighbour
+// wrapped on a periodic axis and absent past any other edge.
+template <class T>
+void WaveEquationModel<T>::ring_node(const T* x, T* f, int i, int j) const {
+  const ModelParams& p = this->params_;
+  const int nx = p.nx, ny = p.ny, k = j * nx + i;
+  const bool px = p.periodic_x(), py = p.periodic_y();
+  auto at = [&](int di, int dj, int& out) {
+    int a = i + di, b = j + dj;
+    if (a < 0 || a >= nx) {
+      if (!px) return false;
+      a = (a + nx) % nx;
+    }
+    if (b < 0 || b >= ny) {
+      if (!py) return false;
+      b = (b + ny) % ny;
+    }
+    out = b * nx + a;
+    return true;
+  };
+  const T zk = x[k];
+  T acc = T(0);
+  int q;
+  // (di, dj, weight array, whether the bond starts at k (else at the neighbour))
+  const struct {
+    int di, dj;
+    const AlignedVector<T>* w;
+    bool own;
+  } dirs[8] = {{1, 0, &we_, true},  {-1, 0, &we_, false}, {0, 1, &wn_, true},   {0, -1, &wn_, false},
+               {1, 1, &wne_, true}, {-1, -1, &wne_, false}, {-1, 1, &wnw_, true}, {1, -1, &wnw_, false}};
+  for (const auto& d : dirs)
+    if (at(d.di, d.dj, q)) acc += (*d.w)[d.own ? k : q] * (x[q] - zk);
+  f[k] = acc;
+}
+
+template <class T>
+void WaveEquationModel<T>::fast_spring_forces(const T* x, T* f) const {
+  const int nx = this->params_.nx, ny = this->params_.ny;
+  const T s = side_, dg = diag_;
+  const bool uniform = uniform_, diagonals = this->params_.diagonals;
+#pragma omp parallel for num_threads(threads_) if (threads_ > 1) schedule(static)
+  for (int j = 1; j < ny - 1; ++j) {
+    const T* z = x + static_cast<std::size_t>(j) * nx;
+    const T *zs = z - nx, *zn = z + nx;
+    T* fr = f + static_cast<std::size_t>(j) * nx;
+    if (uniform && !diagonals) {
+#pragma omp simd
+      for (int i = 1; i < nx - 1; ++i) fr[i] = s * ((z[i - 1] + z[i + 1]) + (zs[i] + zn[i]) - T(4) * z[i]);
+    } else if (uniform) {
+#pragma omp simd
+      for (int i = 1; i < nx - 1; ++i)
+        fr[i] = s * ((z[i - 1] + z[i + 1]) + (zs[i] + zn[i]) - T(4) * z[i]) +
+                dg * ((zs[i - 1] + zs[i + 1]) + (zn[i - 1] + zn[i + 1]) - T(4) * z[i]);
+    } else {
+      const std::size_t r = static_cast<std::size_t>(j) * nx;
+      const T *we = we_.data() + r, *wn = wn_.data() + r, *wns = wn - nx;
+      const T *wne = wne_.data() + r, *wnes = wne - nx, *wnw = wnw_.data() + r, *wnws = wnw - nx;
+#pragma omp simd
+      for (int i = 1; i < nx - 1; ++i) {
+        const T zi = z[i];
+        fr[i] = we[i] * (z[i + 1] - zi) + we[i - 1] * (z[i - 1] - zi) + wn[i] * (zn[i] - zi) + wns[i] * (zs[i] - zi) +
+                wne[i] * (zn[i + 1] - zi) + wnes[i - 1] * (zs[i - 1] - zi) + wnw[i] * (zn[i - 1] - zi) +
+                wnws[i + 1] * (zs[i + 1] - zi);
+      }
+    }
+  }
+  for (int i = 0; i < nx; ++i) {
+    ring_node(x, f, i, 0);
+    ring_node(x, f, i, ny - 1);
+  }
+  for (int j = 1; j < ny - 1; ++j) {
+    ring_node(x, f, 0, j);
+    ring_node(x, f, nx - 1, j);
+  }
+}
+
+template <class T>
+void WaveEquationModel<T>::spring_jac_vec(const T*, const T* w, T* out) const {
+  spring_forces(w, out);  // linear: the derivative is the operator itself
+}
+
+template <class T>
+void WaveEquationModel<T>::spring_jacobian(const T*, std::vector<Eigen::Triplet<double>>& trip) const {
+  for (const Bond& b : bonds_) {
+    trip.emplace_back(b.a, b.b, b.w);
+    trip.emplace_back(b.a, b.a, -b.w);
+    trip.emplace_back(b.b, b.a, b.w);
+    trip.emplace_back(b.b, b.b, -b.w);
+  }
+}
+
+template <class T>
+double WaveEquationModel<T>::potential_energy(const T* x) const {
+  double e = 0;
+  for (const Bond& b : bonds_) {
+    const double dz = static_cast<double>(x[b.b]) - static_cast<double>(x[b.a]);
+    e += 0.5 * b.w * dz * dz;
+  }
+  return e;
+}
+
+template class WaveEquationModel<float>;
+template class WaveEquationModel<double>;
+
+// ------------------------------------------------------------ registry row
+namespace {
+
+Options& opts(Scene& s) { return s.model_options; }
+
+std::vector<Key<Scene>> wave_equation_keys() {
+  using S = Scene;
+  return {
+      option_key<S>("laplacian", KeyType::choice, opts, std::string("five_point"), {},
+                    "five_point (cell sides) or nine_point (sides 2/3, diagonals 1/6: isotropic to O(h^2))",
+                    {"five_point", "nine_point"}),
+      option_key<S>("speed", KeyType::choice, opts, std::string("depth"), {},
+                    "wave speed c: depth (c^2 = water.g x the [bathymetry] depth at each bond) or given (model.c)",
+                    {"depth", "given"}),
+      option_key<S>("c", KeyType::number, opts, 1.0, positive(), "the wave speed when speed = \"given\" (length / time)"),
+      option_key<S>("gamma", KeyType::number, opts, 0.0, non_negative(), "damping rate gamma of z_t (per time unit)"),
+  };
+}
+
+double wave_equation_omega(const Scene& sc, double kx, double ky) {
+  const Laplacian L = laplacian_of(sc);
+  const double h = sc.params.h, c2 = c2_of(sc);
+  auto s2 = [h](double k) { return 4 * std::pow(std::sin(0.5 * k * h), 2); };
+  const double lam = side_weight(L) * (s2(kx) + s2(ky)) + diag_weight(L) * (s2(kx + ky) + s2(kx - ky));
+  return std::sqrt(c2 * lam) / h;
+}
+
+}  // namespace
+
+ModelInfo wave_equation_model_info() {
+  ModelInfo m;
+  m.name = "wave_equation";
+  m.summary = "linear wave equation height field z_tt = div(c^2 grad z) - gamma z_t, c^2 = g d or given; "
+              "5- or 9-point Laplacian";
+  m.features.edges = {EdgeKind::fixed, EdgeKind::vertical, EdgeKind::periodic, EdgeKind::half_cell,
+                      EdgeKind::absorbing};
+  m.features.disturbances = {DisturbanceKind::velocity, DisturbanceKind::position, DisturbanceKind::force};
+  m.features.in_plane_disturbances = false;
+  m.features.bathymetry = true;
+  m.features.wavemakers = true;
+  m.keys = wave_equation_keys();
+  m.check = [](const Scene& s) {
+    if (speed_given(s) && s.bathymetry.kind != BathymetryKind::flat)
+      throw SceneError("bathymetry.kind", "model 'wave_equation' with model.speed = \"given\" has one wave speed; a "
+                                          "non-flat bathymetry needs model.speed = \"depth\"");
+  };
+  m.omega = wave_equation_omega;
+  m.make_double = [](const Scene& s) { return std::unique_ptr<Model<double>>(new WaveEquationModel<double>(s)); };
+  m.make_float = [](const Scene& s) { return std::unique_ptr<Model<float>>(new WaveEquationModel<float>(s)); };
+  return m;
+}
+
+}  // namespace wavetank
