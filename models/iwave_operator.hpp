@@ -11,7 +11,7 @@
 // G0 = sum q_n^2 exp(-sigma q_n^2)). The operator is then
 // (L z)_ij = K(0, 0) sum G(a, b) z_{i+a, j+b}: its symbol is the truncated
 // sum kernel_symbol(), which tends to S(k) exp(-sigma (k h)^2) as P grows
-// (docs/theory.md s.8). The integral is Simpson's rule on [0, sqrt(36 /
+// (docs/theory.md s.11). The integral is Simpson's rule on [0, sqrt(36 /
 // sigma)] with 4000 intervals (the integrand there is below e^-36 of its
 // size; the Bessel factor has >= 80 points a period up to rho = sqrt 2 x 32).
 #pragma once

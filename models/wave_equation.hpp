@@ -1,7 +1,7 @@
 // The linear wave equation as a height field (the game-water / OpenTissue
 // class of surface models), in physical units:
 //   z_tt = div(c^2 grad z) - gamma z_t,     c^2 = g d(x, y)  or given,
-// which is c^2 lap z for a constant c (docs/theory.md s.7). Space: the
+// which is c^2 lap z for a constant c (docs/theory.md s.10). Space: the
 // grid's bonds (models/grid.hpp) with weights c_ab^2 w / h^2, w = 1 on cell
 // sides (the 5-point Laplacian) or 2/3 on sides and 1/6 on diagonals (the
 // 9-point isotropic Laplacian), c_ab^2 = g (d_a + d_b) / 2 on a bond (dry

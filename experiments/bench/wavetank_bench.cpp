@@ -9,6 +9,8 @@
 //   shaded     the single-pass step plus the float normals and diffuse
 //              colours (kernels::FastShade): the paper's whole per-node pass,
 //              which its 4.8 ms included; shade: that pass alone
+//   height fields  the wave-equation and iWave force passes, clear and
+//              fast (height_fields_bench.cpp)
 // Counters: ns_per_step, ns_per_spring, cycles_per_spring (cycles = ns x the
 // TSC rate measured at start-up against steady_clock; the context also has
 // /proc/cpuinfo's MHz), bytes_per_second of state traffic (the minimum a
@@ -43,6 +45,10 @@
 #include "surface/kernels/fast_shade.hpp"
 #include "models/spring_mass.hpp"
 #include "io/scene_io.hpp"
+
+namespace wavetank::bench {
+void register_height_field_benchmarks(bool big);  // height_fields_bench.cpp
+}
 
 namespace {
 
@@ -431,6 +437,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   register_all(big);
+  wavetank::bench::register_height_field_benchmarks(big);
   benchmark::Initialize(&n, args.data());
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
