@@ -70,6 +70,13 @@ WaveEquationModel<T>::WaveEquationModel(const Scene& scene)
         break;
       }
     }
+  if (!uniform_) {
+    c2_.resize(n);
+    for (std::size_t k = 0; k < n; ++k) c2_[k] = static_cast<T>(given ? c2_given : g * d[k]);
+    half_side_ = static_cast<T>(0.5 * side_weight(L) * inv_h2);
+    half_diag_ = static_cast<T>(0.5 * diag_weight(L) * inv_h2);
+  }
+  build_ring();
   set_threads(0);
 }
 
@@ -94,29 +101,13 @@ void WaveEquationModel<T>::reference_spring_forces(const T* x, T* f) const {
   }
 }
 
-// One node of the edge ring: the eight bond directions, each neighbour
-// wrapped on a periodic axis and absent past any other edge.
+// The edge ring's nodes: the eight bond directions, each neighbour wrapped
+// on a periodic axis and absent past any other edge.
 template <class T>
-void WaveEquationModel<T>::ring_node(const T* x, T* f, int i, int j) const {
+void WaveEquationModel<T>::build_ring() {
   const ModelParams& p = this->params_;
-  const int nx = p.nx, ny = p.ny, k = j * nx + i;
+  const int nx = p.nx, ny = p.ny;
   const bool px = p.periodic_x(), py = p.periodic_y();
-  auto at = [&](int di, int dj, int& out) {
-    int a = i + di, b = j + dj;
-    if (a < 0 || a >= nx) {
-      if (!px) return false;
-      a = (a + nx) % nx;
-    }
-    if (b < 0 || b >= ny) {
-      if (!py) return false;
-      b = (b + ny) % ny;
-    }
-    out = b * nx + a;
-    return true;
-  };
-  const T zk = x[k];
-  T acc = T(0);
-  int q;
   // (di, dj, weight array, whether the bond starts at k (else at the neighbour))
   const struct {
     int di, dj;
@@ -124,9 +115,27 @@ void WaveEquationModel<T>::ring_node(const T* x, T* f, int i, int j) const {
     bool own;
   } dirs[8] = {{1, 0, &we_, true},  {-1, 0, &we_, false}, {0, 1, &wn_, true},   {0, -1, &wn_, false},
                {1, 1, &wne_, true}, {-1, -1, &wne_, false}, {-1, 1, &wnw_, true}, {1, -1, &wnw_, false}};
-  for (const auto& d : dirs)
-    if (at(d.di, d.dj, q)) acc += (*d.w)[d.own ? k : q] * (x[q] - zk);
-  f[k] = acc;
+  auto add = [&](int i, int j) {
+    RingNode r{j * nx + i, {}, {}};
+    for (int q = 0; q < 8; ++q) {
+      int a = i + dirs[q].di, b = j + dirs[q].dj;
+      const bool in_x = (a >= 0 && a < nx) || px, in_y = (b >= 0 && b < ny) || py;
+      a = (a + nx) % nx;
+      b = (b + ny) % ny;
+      const int nb = b * nx + a;
+      r.nb[q] = in_x && in_y ? nb : r.k;
+      r.w[q] = in_x && in_y ? (*dirs[q].w)[static_cast<std::size_t>(dirs[q].own ? r.k : nb)] : T(0);
+    }
+    ring_.push_back(r);
+  };
+  for (int i = 0; i < nx; ++i) {
+    add(i, 0);
+    add(i, ny - 1);
+  }
+  for (int j = 1; j < ny - 1; ++j) {
+    add(0, j);
+    add(nx - 1, j);
+  }
 }
 
 template <class T>
@@ -148,25 +157,29 @@ void WaveEquationModel<T>::fast_spring_forces(const T* x, T* f) const {
         fr[i] = s * ((z[i - 1] + z[i + 1]) + (zs[i] + zn[i]) - T(4) * z[i]) +
                 dg * ((zs[i - 1] + zs[i + 1]) + (zn[i - 1] + zn[i + 1]) - T(4) * z[i]);
     } else {
-      const std::size_t r = static_cast<std::size_t>(j) * nx;
-      const T *we = we_.data() + r, *wn = wn_.data() + r, *wns = wn - nx;
-      const T *wne = wne_.data() + r, *wnes = wne - nx, *wnw = wnw_.data() + r, *wnws = wnw - nx;
+      // the weights from c^2 per node: three rows of one array instead of
+      // four weight arrays (max(0, .): dry bonds carry nothing)
+      const T* c = c2_.data() + static_cast<std::size_t>(j) * nx;
+      const T *cs = c - nx, *cn = c + nx;
+      const T hs = half_side_, hd = half_diag_, zero = T(0);
 #pragma omp simd
       for (int i = 1; i < nx - 1; ++i) {
-        const T zi = z[i];
-        fr[i] = we[i] * (z[i + 1] - zi) + we[i - 1] * (z[i - 1] - zi) + wn[i] * (zn[i] - zi) + wns[i] * (zs[i] - zi) +
-                wne[i] * (zn[i + 1] - zi) + wnes[i - 1] * (zs[i - 1] - zi) + wnw[i] * (zn[i - 1] - zi) +
-                wnws[i + 1] * (zs[i + 1] - zi);
+        const T zi = z[i], ci = c[i];
+        auto W = [zero, ci](T half, T cb) { return half * std::max(zero, ci + cb); };
+        T acc = W(hs, c[i + 1]) * (z[i + 1] - zi) + W(hs, c[i - 1]) * (z[i - 1] - zi) + W(hs, cn[i]) * (zn[i] - zi) +
+                W(hs, cs[i]) * (zs[i] - zi);
+        if (diagonals)
+          acc += W(hd, cn[i + 1]) * (zn[i + 1] - zi) + W(hd, cs[i - 1]) * (zs[i - 1] - zi) +
+                 W(hd, cn[i - 1]) * (zn[i - 1] - zi) + W(hd, cs[i + 1]) * (zs[i + 1] - zi);
+        fr[i] = acc;
       }
     }
   }
-  for (int i = 0; i < nx; ++i) {
-    ring_node(x, f, i, 0);
-    ring_node(x, f, i, ny - 1);
-  }
-  for (int j = 1; j < ny - 1; ++j) {
-    ring_node(x, f, 0, j);
-    ring_node(x, f, nx - 1, j);
+  for (const RingNode& r : ring_) {
+    const T zk = x[r.k];
+    T acc = T(0);
+    for (int q = 0; q < 8; ++q) acc += r.w[q] * (x[r.nb[q]] - zk);
+    f[r.k] = acc;
   }
 }
 

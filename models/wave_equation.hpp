@@ -25,7 +25,8 @@ class WaveEquationModel final : public SecondOrderModel<T> {
   explicit WaveEquationModel(const Scene& scene);
   std::string name() const override { return "wave_equation"; }
   int components() const override { return 1; }
-  // The fast pass (the interior as vector loops, threads for large grids)
+  // The fast pass (the interior as vector loops: uniform weights, or weights
+  // from c^2 per node; threads for large grids; the edge ring from a table)
   // or, when set_fast(false), the clear one; equal within rounding.
   void spring_forces(const T* x, T* f) const override;
   // The clear implementation: bond by bond, added to both ends.
@@ -45,13 +46,26 @@ class WaveEquationModel final : public SecondOrderModel<T> {
     int a, b;
     double w;
   };
-  void ring_node(const T* x, T* f, int i, int j) const;
+  // A node of the edge ring with its eight bond directions resolved once
+  // (neighbour wrapped on a periodic axis; weight 0, neighbour itself, where
+  // there is no bond).
+  struct RingNode {
+    int k;
+    int nb[8];
+    T w[8];
+  };
+  void build_ring();
   std::vector<Bond> bonds_;
+  std::vector<RingNode> ring_;
   // The weight of the bond from node k to its east, north, north-east and
   // north-west neighbour (0 where there is none).
   AlignedVector<T> we_, wn_, wne_, wnw_;
   bool uniform_ = false;  // every bond of an interior node has the side / diagonal weight below
   T side_ = T(0), diag_ = T(0);
+  // Else the interior forms its weights from c^2 = g d per node (one stream
+  // instead of four): W_ab = half_side_ (or half_diag_) x max(0, c2_a + c2_b).
+  AlignedVector<T> c2_;
+  T half_side_ = T(0), half_diag_ = T(0);
   int threads_ = 1;
   bool fast_ = true;
 };
