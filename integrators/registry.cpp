@@ -5,6 +5,7 @@
 #include "integrators/fused/fused_symplectic_euler.hpp"
 #include "integrators/gsl_adapters.hpp"
 #include "integrators/implicit_methods.hpp"
+#include "integrators/ssp_runge_kutta.hpp"
 #include "integrators/sundials_adapters.hpp"
 #include "integrators/symplectic_euler.hpp"
 
@@ -70,6 +71,10 @@ std::vector<IntegratorInfo> build_table() {
       own<VelocityVerlet>("velocity_verlet", 2, false, true, true,
                           "kick-drift-kick; damping split off exactly (Strang), so 2nd order with gamma > 0"),
       own<RungeKutta4>("rk4", 4, false, false, false, "classic 4-stage Runge-Kutta on y = [x; v]"),
+      own<SspRk2>("ssp_rk2", 2, false, false, false,
+                  "strong-stability-preserving RK2 (Heun, Shu-Osher form): keeps what forward Euler keeps"),
+      own<SspRk3>("ssp_rk3", 3, false, false, false,
+                  "strong-stability-preserving RK3 of Shu and Osher: convex forward-Euler stages, SSP coefficient 1"),
       own<BackwardEuler>("backward_euler", 1, true, false, true,
                          "Newton on v1 with sparse LDLT of M + dt gamma - dt^2 K (Eigen, pattern analysed once)"),
       own<ImplicitMidpoint>("implicit_midpoint", 2, true, true, true,
