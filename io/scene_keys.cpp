@@ -291,8 +291,11 @@ const KeyTable<DisturbanceSpec>& disturbance_table() {
       {choice_key<D, DisturbanceKind>("kind", [](D& d) -> DisturbanceKind& { return d.kind; },
                                       {{"velocity", DisturbanceKind::velocity},
                                        {"position", DisturbanceKind::position},
-                                       {"force", DisturbanceKind::force}},
-                                      "velocity", "what the bump is added to"),
+                                       {"force", DisturbanceKind::force},
+                                       {"step", DisturbanceKind::step}},
+                                      "velocity",
+                                      "what the bump is added to; step: the surface rises by amplitude on x >= "
+                                      "center x (a dam break), smoothed over radius"),
        number_key<D>("t", [](D& d) -> double& { return d.t; }, 0.0, non_negative(), "when"),
        derived(numbers_key<D>("center", [](D& d) -> std::array<double, 2>& { return d.center; }, {0, 0}, 2,
                               any_value(), "[x, y] inside the grid"),

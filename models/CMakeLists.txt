@@ -2,7 +2,7 @@
 # models, constraints, objects, disturbances, the scene they are built from)
 # and their SIMD force kernels (models/kernels).
 add_library(wavetank_models
-  constraints.cpp forcing.cpp keys.cpp model.cpp registry.cpp second_order_model.cpp spring_mass.cpp water.cpp
+  constraints.cpp forcing.cpp keys.cpp model.cpp registry.cpp second_order_model.cpp shallow_water.cpp shallow_water_sweep.cpp spring_mass.cpp water.cpp
   kernels/fast_forces.cpp kernels/node_centric.cpp)
 # The fast kernels: sqrt without errno so that it vectorizes (results are the
 # same IEEE values); SIMD width from -march (WAVETANK_NATIVE) at build time.

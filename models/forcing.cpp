@@ -35,9 +35,26 @@ GaussianTable sample_gaussian(const ModelParams& p, const DisturbanceSpec& d) {
   return t;
 }
 
+GaussianTable sample_step(const ModelParams& p, const DisturbanceSpec& d) {
+  GaussianTable t;
+  for (int j = 0; j < p.ny; ++j)
+    for (int i = 0; i < p.nx; ++i) {
+      const double s = i * p.h - d.center[0];
+      double w = s >= 0 ? 1.0 : 0.0;
+      if (d.radius > 0) {
+        if (s < -d.cutoff * d.radius) continue;
+        w = 0.5 * std::erfc(-s / (std::sqrt(2.0) * d.radius));
+      }
+      if (w == 0) continue;
+      t.nodes.push_back(node_index(p, i, j));
+      t.weights.push_back(d.amplitude * w);
+    }
+  return t;
+}
+
 Forcing::Forcing(const ModelParams& p, const Scene& scene) {
   for (const auto& d : scene.disturbances) {
-    Item it{d, sample_gaussian(p, d)};
+    Item it{d, d.kind == DisturbanceKind::step ? sample_step(p, d) : sample_gaussian(p, d)};
     if (d.kind == DisturbanceKind::force) forces.push_back(std::move(it));
     else impulses.push_back(std::move(it));
   }

@@ -16,6 +16,10 @@ struct GaussianTable {
 
 // Samples the bump of `d` on the grid; radius 0 means the nearest node only.
 GaussianTable sample_gaussian(const ModelParams& p, const DisturbanceSpec& d);
+// A step disturbance: amplitude on x >= center x (radius 0), else amplitude
+// times the Gaussian's integral across x = center x, cut off at cutoff x
+// radius behind it.
+GaussianTable sample_step(const ModelParams& p, const DisturbanceSpec& d);
 
 struct Forcing {
   struct Item {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "models/shallow_water.hpp"
 #include "models/spring_mass.hpp"
 
 namespace wavetank {
@@ -13,6 +14,7 @@ std::vector<ModelInfo> build_table() {
   return {
       spring_mass_model_info(),
       height_model_info(),
+      shallow_water_model_info(),
   };
 }
 
@@ -21,6 +23,7 @@ const char* to_string(DisturbanceKind k) {
     case DisturbanceKind::velocity: return "velocity";
     case DisturbanceKind::position: return "position";
     case DisturbanceKind::force: return "force";
+    case DisturbanceKind::step: return "step";
   }
   return "?";
 }

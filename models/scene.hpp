@@ -43,11 +43,14 @@ struct ObjectSpec {
   std::vector<std::array<double, 4>> path;   // (t, x, y, z) keyframes, t increasing
 };
 
-enum class DisturbanceKind { velocity, position, force };
+enum class DisturbanceKind { velocity, position, force, step };
 
 // Additive Gaussian bump g(d) = amplitude * exp(-d^2 / (2 radius^2)), sampled
 // once into a table (paper, "Disturbances"), on velocities or positions at time
 // t, or an external force applied over [t, t + duration). radius 0 = one node.
+// A step raises the surface by amplitude on x >= center x (a dam break's
+// initial state), sharp at radius 0, else smoothed as the Gaussian's
+// integral across x = center x (models that move a surface: shallow water).
 struct DisturbanceSpec {
   DisturbanceKind kind = DisturbanceKind::velocity;
   double t = 0;

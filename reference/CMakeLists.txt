@@ -2,7 +2,7 @@
 # relations, water-wave physics, result comparison.
 add_library(wavetank_reference
   fftw_plan.cpp modal_basis.cpp linear_reference.cpp dispersion.cpp
-  record.cpp compare.cpp stability_bound.cpp water_waves.cpp ocean.cpp cauchy_poisson.cpp)
+  record.cpp compare.cpp stability_bound.cpp water_waves.cpp ocean.cpp cauchy_poisson.cpp dam_break.cpp)
 add_library(wavetank::reference ALIAS wavetank_reference)
 target_link_libraries(wavetank_reference
   PUBLIC wavetank::models wavetank::io wavetank::run

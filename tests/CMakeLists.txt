@@ -15,6 +15,10 @@ wavetank_test(models_test
   models/model_physics_test.cpp
   models/water_features_test.cpp)
 
+# The shallow-water model: balance, conservation, dispersion, refusals, dam breaks.
+wavetank_test(shallow_water_test models/shallow_water_test.cpp models/shallow_water_dam_break_test.cpp)
+target_link_libraries(shallow_water_test PRIVATE wavetank::reference)
+
 # The command-line program end to end: bad input exits 2 and writes nothing.
 add_test(NAME cli.bad_input COMMAND ${CMAKE_COMMAND}
   -DCLI=$<TARGET_FILE:wavetank-cli> -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work
@@ -51,7 +55,7 @@ if(WAVETANK_NATIVE)
   set_tests_properties(kernels.avx2_build PROPERTIES SKIP_REGULAR_EXPRESSION "PORTABLE_TEST_SKIPPED" TIMEOUT 1200)
 endif()
 wavetank_test(reference_test reference/lattice_test.cpp reference/nonlinear_test.cpp reference/water_test.cpp
-  reference/lattice_dispersion_test.cpp reference/water_waves_test.cpp)
+  reference/lattice_dispersion_test.cpp reference/water_waves_test.cpp reference/dam_break_test.cpp)
 target_link_libraries(reference_test PRIVATE wavetank::reference)
 add_test(NAME cli.reference_compare COMMAND ${CMAKE_COMMAND}
   -DCLI=$<TARGET_FILE:wavetank-cli> -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_ref
