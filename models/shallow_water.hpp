@@ -38,7 +38,7 @@ class ShallowWaterModel final : public Model<T> {
   // (equal values: the lines are independent); reference_rhs: one thread.
   void rhs(double t, const T* y, T* ydot) const override;
   void reference_rhs(double t, const T* y, T* ydot) const;
-  static constexpr std::size_t kThreadedNodes = 128 * 128;
+  static constexpr std::size_t kThreadedNodes = 256 * 256;
   static int threads_for(std::size_t nodes);
   // The scheme is not differentiable (limiters, max(0, .)): both Jacobians
   // are central finite differences of rhs, the triplets by colouring cells

@@ -18,6 +18,9 @@ wavetank_test(models_test
 # The shallow-water model: balance, conservation, dispersion, refusals, dam breaks.
 wavetank_test(shallow_water_test models/shallow_water_test.cpp models/shallow_water_dam_break_test.cpp)
 target_link_libraries(shallow_water_test PRIVATE wavetank::reference)
+add_test(NAME cli.simulate_shallow_water COMMAND ${CMAKE_COMMAND}
+  -DCLI=$<TARGET_FILE:wavetank-cli> -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_swe
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/shallow_water.cmake)
 
 # The command-line program end to end: bad input exits 2 and writes nothing.
 add_test(NAME cli.bad_input COMMAND ${CMAKE_COMMAND}

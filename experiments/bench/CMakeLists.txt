@@ -9,3 +9,8 @@ set_source_files_properties(machine_limits.cpp PROPERTIES COMPILE_OPTIONS "-fno-
 # to count instructions under callgrind (before / after a change; README.md).
 add_executable(wavetank_kernel_icount kernel_icount.cpp)
 target_link_libraries(wavetank_kernel_icount PRIVATE wavetank::integrators wavetank::io OpenMP::OpenMP_CXX)
+
+# wavetank_swe_bench: the shallow-water model's right-hand side, clear pass
+# and threaded lines, float and double, against grid size.
+add_executable(wavetank_swe_bench shallow_water_bench.cpp)
+target_link_libraries(wavetank_swe_bench PRIVATE wavetank::models wavetank::io benchmark::benchmark OpenMP::OpenMP_CXX)

@@ -230,10 +230,40 @@ TEST(ShallowWater, AWaveMakerSendsWavesIn) {
   EXPECT_LT(amp, 0.03);
 }
 
+TEST(ShallowWater, TheSpongeAbsorbsWhatTheWallsReflect) {
+  // A pulse of length ~0.2 m (omega ~ sqrt(g d) / 0.2 ~ 11 / s) runs into
+  // sponges of 1 m at a rate of 10 / s (docs/theory.md s.9: comparable with
+  // omega, wide against the pulse) and back: little energy comes back,
+  // while between walls the pulse keeps most of its energy.
+  auto energy_after = [](const std::string& edge) {
+    const int nx = 120, ny = 44;  // 44 rows: the reader wants the sponge narrower than half the grid
+    const Scene sc = test::scene_from(
+        swe_toml(nx, ny, 0.05, "[bathymetry]\ndepth = 0.5\n",
+                 "kind = \"" + edge + "\"\nsouth = \"periodic\"\nnorth = \"periodic\"\nsponge_width = 1.0\nsponge_rate = 10.0"),
+        {"time.t_end=4.0", "time.dt=0.004"});
+    auto m = swe_model<double>(sc);
+    double e0 = -1;
+    const auto y = swe_run<double>(
+        sc, *m,
+        [&](double, const double* s) {
+          if (e0 < 0) e0 = m->energy(s).total();
+        },
+        [&](double* s) {  // a plane pulse: the same in every row
+          for (int j = 0; j < ny; ++j)
+            for (int i = 0; i < nx; ++i) s[j * nx + i] = 0.01 * std::exp(-std::pow((i - 60) * 0.05 / 0.2, 2) / 2);
+        });
+    return m->energy(y.data()).total() / e0;
+  };
+  const double walls = energy_after("vertical"), sponge = energy_after("absorbing");
+  std::printf("[swe sponge] energy left after 4 s: walls %.3f, sponges %.2e\n", walls, sponge);
+  EXPECT_GT(walls, 0.5);
+  EXPECT_LT(sponge, 0.02 * walls);
+}
+
 TEST(ShallowWater, ThreadedRhsEqualsTheClearOneExactly) {
   // Each line of cells is computed by the same code on whichever thread, and
   // writes only its own cells: the values are equal bit for bit (bound 0).
-  const int N = 160;
+  const int N = 260;
   const Scene sc = test::scene_from(swe_toml(N, N, 0.05,
                                              "[bathymetry]\nkind = \"bar\"\ndepth = 0.5\nshallow = -0.05\n"
                                              "center = 4.0\nwidth = 1.0\n",

@@ -96,8 +96,9 @@ TEST(DamBreak, TheFanIsCenteredAndCarriesTheRiemannInvariant) {
 }
 
 TEST(DamBreak, StokerTendsToRitterAsTheBedDries) {
-  // The L1 distance of the depths shrinks with h_right (the shock weakens
-  // into the front as h_m ~ h_r^(1/2) ... -> 0).
+  // The L1 distance of the depths shrinks with h_right: the bore's height
+  // h_m and the water ahead of it vanish, and its speed tends to Ritter's
+  // front speed 2 sqrt(g h_l) (slowly: logarithmically in h_right).
   const DamBreak ritter{g, 1.0, 0.0, 0.0};
   const double t = 0.5;
   double prev = 1e9;
