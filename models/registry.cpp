@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "models/iwave.hpp"
+#include "models/shallow_water.hpp"
 #include "models/spring_mass.hpp"
 #include "models/wave_equation.hpp"
 
@@ -17,6 +18,7 @@ std::vector<ModelInfo> build_table() {
       height_model_info(),
       wave_equation_model_info(),
       iwave_model_info(),
+      shallow_water_model_info(),
   };
 }
 
@@ -25,6 +27,7 @@ const char* to_string(DisturbanceKind k) {
     case DisturbanceKind::velocity: return "velocity";
     case DisturbanceKind::position: return "position";
     case DisturbanceKind::force: return "force";
+    case DisturbanceKind::step: return "step";
   }
   return "?";
 }
