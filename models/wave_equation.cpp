@@ -70,12 +70,6 @@ WaveEquationModel<T>::WaveEquationModel(const Scene& scene)
         break;
       }
     }
-  if (!uniform_) {
-    c2_.resize(n);
-    for (std::size_t k = 0; k < n; ++k) c2_[k] = static_cast<T>(given ? c2_given : g * d[k]);
-    half_side_ = static_cast<T>(0.5 * side_weight(L) * inv_h2);
-    half_diag_ = static_cast<T>(0.5 * diag_weight(L) * inv_h2);
-  }
   build_ring();
   set_threads(0);
 }
@@ -157,21 +151,15 @@ void WaveEquationModel<T>::fast_spring_forces(const T* x, T* f) const {
         fr[i] = s * ((z[i - 1] + z[i + 1]) + (zs[i] + zn[i]) - T(4) * z[i]) +
                 dg * ((zs[i - 1] + zs[i + 1]) + (zn[i - 1] + zn[i + 1]) - T(4) * z[i]);
     } else {
-      // the weights from c^2 per node: three rows of one array instead of
-      // four weight arrays (max(0, .): dry bonds carry nothing)
-      const T* c = c2_.data() + static_cast<std::size_t>(j) * nx;
-      const T *cs = c - nx, *cn = c + nx;
-      const T hs = half_side_, hd = half_diag_, zero = T(0);
+      const std::size_t r = static_cast<std::size_t>(j) * nx;
+      const T *we = we_.data() + r, *wn = wn_.data() + r, *wns = wn - nx;
+      const T *wne = wne_.data() + r, *wnes = wne - nx, *wnw = wnw_.data() + r, *wnws = wnw - nx;
 #pragma omp simd
       for (int i = 1; i < nx - 1; ++i) {
-        const T zi = z[i], ci = c[i];
-        auto W = [zero, ci](T half, T cb) { return half * std::max(zero, ci + cb); };
-        T acc = W(hs, c[i + 1]) * (z[i + 1] - zi) + W(hs, c[i - 1]) * (z[i - 1] - zi) + W(hs, cn[i]) * (zn[i] - zi) +
-                W(hs, cs[i]) * (zs[i] - zi);
-        if (diagonals)
-          acc += W(hd, cn[i + 1]) * (zn[i + 1] - zi) + W(hd, cs[i - 1]) * (zs[i - 1] - zi) +
-                 W(hd, cn[i - 1]) * (zn[i - 1] - zi) + W(hd, cs[i + 1]) * (zs[i + 1] - zi);
-        fr[i] = acc;
+        const T zi = z[i];
+        fr[i] = we[i] * (z[i + 1] - zi) + we[i - 1] * (z[i - 1] - zi) + wn[i] * (zn[i] - zi) + wns[i] * (zs[i] - zi) +
+                wne[i] * (zn[i + 1] - zi) + wnes[i - 1] * (zs[i - 1] - zi) + wnw[i] * (zn[i - 1] - zi) +
+                wnws[i + 1] * (zs[i + 1] - zi);
       }
     }
   }

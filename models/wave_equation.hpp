@@ -25,8 +25,8 @@ class WaveEquationModel final : public SecondOrderModel<T> {
   explicit WaveEquationModel(const Scene& scene);
   std::string name() const override { return "wave_equation"; }
   int components() const override { return 1; }
-  // The fast pass (the interior as vector loops: uniform weights, or weights
-  // from c^2 per node; threads for large grids; the edge ring from a table)
+  // The fast pass (the interior as vector loops over uniform weights or the
+  // bond weight arrays; threads for large grids; the edge ring from a table)
   // or, when set_fast(false), the clear one; equal within rounding.
   void spring_forces(const T* x, T* f) const override;
   // The clear implementation: bond by bond, added to both ends.
@@ -62,10 +62,6 @@ class WaveEquationModel final : public SecondOrderModel<T> {
   AlignedVector<T> we_, wn_, wne_, wnw_;
   bool uniform_ = false;  // every bond of an interior node has the side / diagonal weight below
   T side_ = T(0), diag_ = T(0);
-  // Else the interior forms its weights from c^2 = g d per node (one stream
-  // instead of four): W_ab = half_side_ (or half_diag_) x max(0, c2_a + c2_b).
-  AlignedVector<T> c2_;
-  T half_side_ = T(0), half_diag_ = T(0);
   int threads_ = 1;
   bool fast_ = true;
 };

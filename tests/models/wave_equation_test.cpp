@@ -43,11 +43,10 @@ void fast_equals_clear(const std::string& toml, const std::vector<std::string>& 
   for (const auto& e : trip)
     if (e.row() == e.col()) diag[static_cast<std::size_t>(e.row())] += e.value();
   // both paths sum at most 8 bond terms t = w (z_b - z_a), |t| <= 2 |w| M
-  // (M = max|z| <= 1), u = eps / 2: the clear one with the weight cast, the
-  // difference, the product (3u a term) and 7u of accumulation, the fast one
-  // with a weight formed in T from c^2 per node (4u), 2u more a term and 7u
-  // of summation (the uniform regrouping is within that too): together
-  // within 23u 2 M sum|w| = 23 eps M sum|w| < 32 eps sum|w|
+  // (M = max|z| <= 1), u = eps / 2, with the same weights in T: the
+  // difference and the product (2u a term, the uniform regrouping 3u) and at
+  // most 7u of summation each; together within 20u 2 M sum|w| = 20 eps M
+  // sum|w| < 32 eps sum|w|
   const double eps = std::numeric_limits<T>::epsilon();
   for (std::size_t k = 0; k < n; ++k)
     ASSERT_LE(std::abs(double(f1[k]) - double(f2[k])), 32 * eps * std::abs(diag[k]) + 1e-300) << "node " << k;
