@@ -137,8 +137,7 @@ void WaveEquationModel<T>::fast_spring_forces(const T* x, T* f) const {
   const int nx = this->params_.nx, ny = this->params_.ny;
   const T s = side_, dg = diag_;
   const bool uniform = uniform_, diagonals = this->params_.diagonals;
-#pragma omp parallel for num_threads(threads_) if (threads_ > 1) schedule(static)
-  for (int j = 1; j < ny - 1; ++j) {
+  auto row = [&](int j) {
     const T* z = x + static_cast<std::size_t>(j) * nx;
     const T *zs = z - nx, *zn = z + nx;
     T* fr = f + static_cast<std::size_t>(j) * nx;
@@ -162,6 +161,12 @@ void WaveEquationModel<T>::fast_spring_forces(const T* x, T* f) const {
                 wnws[i + 1] * (zs[i + 1] - zi);
       }
     }
+  };
+  if (threads_ > 1) {  // (one thread: no parallel region at all, it costs at small grids)
+#pragma omp parallel for num_threads(threads_) schedule(static)
+    for (int j = 1; j < ny - 1; ++j) row(j);
+  } else {
+    for (int j = 1; j < ny - 1; ++j) row(j);
   }
   for (const RingNode& r : ring_) {
     const T zk = x[r.k];
