@@ -9,11 +9,19 @@
 //   normals.npy     float64 [S, ny, nx, 3]  (when recorded)
 //   meta.json       provenance, the full resolved scene, run status, stats,
 //                   and (added at commit) "written_by": "wavetank", "files"
+// Rows and frames are streamed into the partial directory as they come
+// (series.csv, snapshots.csv and each .npy written through a fixed buffer; the
+// .npy headers, written with room for any frame count, are patched at
+// commit), so a run's memory does not grow with its length.
 #pragma once
+#include <cstdio>
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "io/npy.hpp"
 #include "io/output_dir.hpp"
 #include "io/result.hpp"
 
@@ -23,27 +31,50 @@ class ResultWriter final : public ResultSink {
  public:
   // `out` was opened (rules checked, lock held) before any work was done.
   ResultWriter(io::OutputDir out, const ModelParams& p, std::size_t n_probes);
-  ~ResultWriter() override = default;  // an uncommitted OutputDir removes its partial directory
+  ~ResultWriter() override = default;  // files closed, then the uncommitted OutputDir removes its partial
   void series(const SeriesRow& row) override;
   void snapshot(double t, long step, const double* heights, const double* positions,
                 const double* normals) override;
   // Extra files written into the result directory before commit.
   std::string partial_path(const std::string& name) const { return out_.path(name); }
-  // Writes the files and meta.json, then commits the OutputDir.
+  // Closes the streamed files (patching the .npy headers), writes meta.json,
+  // then commits the OutputDir.
   void commit(const nlohmann::json& meta);
-  std::size_t snapshot_count() const { return snap_t_.size(); }
+  std::size_t snapshot_count() const { return snapshots_; }
+  // What the writer itself holds in memory for the data: its stream buffers
+  // (a constant, however long the run).
+  static constexpr std::size_t kBuffer = 1u << 16;
+  std::size_t buffered_bytes() const;
 
  private:
-  io::OutputDir out_;
+  struct Closer {
+    void operator()(std::FILE* f) const { std::fclose(f); }
+  };
+  using File = std::unique_ptr<std::FILE, Closer>;
+  File open_text(const std::string& name, const std::string& header);
+  void put(std::FILE* f, const std::string& name, const std::string& line);
+  void close_text(File& f, const std::string& name);
+
+  io::OutputDir out_;  // first: destroyed last, after the files below are closed
   int nx_, ny_;
   std::size_t n_probes_;
-  std::string csv_;
-  std::vector<double> snap_t_;
-  std::vector<long> snap_step_;
-  std::vector<double> h_, pos_, nrm_;
+  std::size_t snapshots_ = 0;
+  File series_, snaps_;
+  std::string line_;
+  std::optional<NpyStreamWriter> h_, pos_, nrm_;
 };
 
-// Reads a result directory back (for compare and tests).
+// Reads a result directory back (for compare and tests), validating every
+// file before use (io/result_reader.cpp): meta.json (valid JSON, an object,
+// the scene fields compare uses of the right types), heights.npy (the .npy
+// checks of io/npy.hpp, shape [S, ny, nx] of a valid grid) and snapshots.csv
+// (the header "index,t,step", then S rows of a consecutive index, a finite
+// time and an integer step); a bad file throws ResultError naming the file,
+// the line where there is one, and what was expected.
+class ResultError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 struct ResultData {
   std::string dir;
   nlohmann::json meta;
