@@ -6,6 +6,9 @@
 
 namespace wavetank {
 
+// `s` with every byte that is not part of valid UTF-8 replaced by U+FFFD
+// (JSON holds only UTF-8: a path or an argument may hold anything).
+std::string valid_utf8(const std::string& s);
 // Set once by main() so every meta.json carries the exact command line.
 void set_command_line(int argc, char** argv);
 const std::string& command_line();

@@ -14,8 +14,11 @@
 #include <toml++/toml.h>
 
 #include "integrators/registry.hpp"
+#include "io/output_budget.hpp"
 #include "io/pgm.hpp"
+#include "io/provenance.hpp"
 #include "io/scene_keys.hpp"
+#include "io/toml_guard.hpp"
 #include "models/constraints.hpp"
 #include "models/registry.hpp"
 
@@ -116,6 +119,7 @@ KeyValue read_value(const toml::node& n, const Key<Target>& k, const std::string
     case KeyType::choice: {
       const auto v = n.value_exact<std::string>();
       if (!v) throw SceneError(key, "must be a string");
+      if (valid_utf8(*v) != *v) throw SceneError(key, "must be valid UTF-8 text");
       if (k.type == KeyType::choice) {
         bool ok = false;
         for (const auto& c : k.choices) ok = ok || c == *v;
@@ -207,6 +211,7 @@ std::vector<Spec> read_array(const toml::table& root, const KeyTable<Spec>& tabl
 // ---- overrides ----------------------------------------------------------------
 
 toml::node* override_parent(toml::table& root, const std::string& path, std::string& leaf) {
+  dotted_key_depth(path, path.size() > 60 ? path.substr(0, 60) + "..." : path);
   std::vector<std::string> parts;
   std::stringstream ss(path);
   for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
@@ -241,6 +246,7 @@ void apply_text_override(toml::table& root, const std::string& ov) {
   const std::string path = ov.substr(0, eq), value = ov.substr(eq + 1);
   // parse the value as TOML; a bare word becomes a string
   toml::table vt;
+  check_toml_nesting("v = " + value, path);
   try {
     vt = toml::parse("v = " + value);
   } catch (const toml::parse_error&) {
@@ -383,6 +389,7 @@ void validate_scene(const Scene& sc) {
   for (std::size_t k = 0; k < sc.record.snapshots.size(); ++k)
     need(sc.record.snapshots[k] >= 0 && sc.record.snapshots[k] <= sc.time.t_end * (1 + 1e-12),
          "record.snapshots[" + std::to_string(k) + "]", "must be within [0, t_end = " + fmt(sc.time.t_end) + "]");
+  check_timeline(sc);  // io/output_budget.hpp
   const double X = (p.nx - 1) * p.h, Y = (p.ny - 1) * p.h;
   for (std::size_t k = 0; k < sc.record.probes.size(); ++k) {
     const auto& q = sc.record.probes[k];
@@ -403,6 +410,10 @@ void validate_scene(const Scene& sc) {
 Scene parse_scene_with(const std::string& text, const std::string& source, const Overrides& typed,
                        const std::vector<std::string>& overrides) {
   toml::table root;
+  if (text.size() > kMaxSceneBytes)
+    throw SceneError(source, "is " + std::to_string(text.size()) + " bytes, more than a scene file may be (" +
+                                 std::to_string(kMaxSceneBytes) + ")");
+  check_toml_nesting(text, source);  // toml++ recurses on nesting: refused before it parses
   try {
     root = toml::parse(text, source);
   } catch (const toml::parse_error& e) {
@@ -420,11 +431,7 @@ Scene parse_scene(const std::string& text, const std::string& source, const std:
 }
 
 Scene load_scene_with(const std::string& path, const Overrides& typed, const std::vector<std::string>& overrides) {
-  std::ifstream in(path);
-  if (!in) throw SceneError(path, "cannot read scene file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_scene_with(ss.str(), path, typed, overrides);
+  return parse_scene_with(read_scene_text(path), path, typed, overrides);
 }
 
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
@@ -479,7 +486,7 @@ nlohmann::json scene_to_json(const Scene& sc) {
       if (const IntegratorInfo* info = find_integrator(sc.time.integrator)) keys_json(t, info->keys, sc);
     j[table.table] = t;
   }
-  j["source"] = sc.source;
+  j["source"] = valid_utf8(sc.source);  // a path may hold any bytes; JSON only UTF-8
   j["constraint"] = array_json(constraint_table(), sc.constraints);
   j["object"] = array_json(object_table(), sc.objects);
   j["disturbance"] = array_json(disturbance_table(), sc.disturbances);
