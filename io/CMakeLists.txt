@@ -4,7 +4,8 @@
 # wavetank may write and how (the path rules, the target lock, partial
 # directories and the atomic commit that never deletes or replaces anything
 # wavetank did not write); every writer goes through it.
-add_library(wavetank_io output_dir.cpp pgm.cpp scene_io.cpp scene_keys.cpp result.cpp result_writer.cpp npy.cpp provenance.cpp
+add_library(wavetank_io output_dir.cpp pgm.cpp scene_io.cpp scene_keys.cpp toml_guard.cpp result.cpp result_writer.cpp
+  result_reader.cpp npy.cpp provenance.cpp interrupt.cpp progress.cpp output_budget.cpp
   ${WAVETANK_BUILD_INFO_CPP})
 add_dependencies(wavetank_io wavetank_build_info)
 set_source_files_properties(${WAVETANK_BUILD_INFO_CPP} PROPERTIES GENERATED TRUE)

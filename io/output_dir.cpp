@@ -1,6 +1,8 @@
 // Output paths and atomic, exclusive, non-destructive writing (output_dir.hpp).
 #include "io/output_dir.hpp"
 
+#include "io/interrupt.hpp"
+
 #include <fcntl.h>
 #include <pwd.h>
 #include <signal.h>
@@ -349,7 +351,7 @@ void stamp_meta(const fs::path& root) {
     j["written_by"] = kWrittenBy;
     j["files"] = files;
     std::ofstream f(mp, std::ios::trunc);
-    f << j.dump(2) << "\n";
+    f << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     if (!f) throw std::runtime_error("cannot write " + mp.string());
   }
 }
@@ -590,6 +592,7 @@ std::string prepare_dir(const std::string& path, bool force) {
 
 OutputDir::OutputDir(const std::string& path, bool force)
     : shown_(path), target_(prepare_dir(path, force)), force_(force), lock_(target_, shown_) {
+  install_interrupt_handlers();  // from here SIGINT/SIGTERM unwind and remove the partial (interrupt.hpp)
   inspect_dir(shown_, target_, force_);  // again, under the lock: a run may have committed in between
   remove_stale_partials(target_);
   for (int attempt = 0;; ++attempt) {
@@ -635,6 +638,7 @@ std::string OutputDir::path(const std::string& rel) const {
 
 void OutputDir::commit() {
   if (!active_ || committed_) throw std::logic_error("OutputDir::commit: " + target_ + " already committed");
+  throw_if_interrupted();  // an interrupted run never commits
   stamp_meta(partial_);
   fs::remove(fs::path(partial_) / kPartialMarker);
   const Existing there = inspect_dir(shown_, target_, force_);  // may have changed while we ran
@@ -681,6 +685,7 @@ std::string prepare_file(const std::string& path, bool force, const FileKind& ki
 OutputFile::OutputFile(const std::string& path, bool force, FileKind kind)
     : shown_(path), target_(prepare_file(path, force, kind)), force_(force), kind_(std::move(kind)),
       lock_(target_, shown_) {
+  install_interrupt_handlers();
   inspect_file(shown_, target_, force_, kind_);
   remove_stale_temp_files(target_, kind_);
   for (int attempt = 0;; ++attempt) {
@@ -701,6 +706,7 @@ OutputFile::~OutputFile() {
 
 void OutputFile::commit() {
   if (committed_) throw std::logic_error("OutputFile::commit: " + target_ + " already committed");
+  throw_if_interrupted();
   const Existing there = inspect_file(shown_, target_, force_, kind_);
   if (there == Existing::none) {
     if (!rename_noreplace(temp_, target_))

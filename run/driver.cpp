@@ -1,5 +1,7 @@
 #include "run/driver.hpp"
 
+#include "io/progress.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -215,7 +217,10 @@ bool Driver<T>::advance_until(double t) {
     have_pending_ = false;
     if (clock_) fixed_segment(pending_seg_);
     else adaptive_event(pending_ev_);
+    // progress on a terminal, and where a run notices SIGINT/SIGTERM (io/progress.hpp)
+    io::run_progress(this, {t_, scene_.time.t_end, integ_.stats().steps, finished_});
   }
+  if (finished_) io::run_progress(this, {t_, scene_.time.t_end, integ_.stats().steps, true});
   return !finished_;
 }
 
