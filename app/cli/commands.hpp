@@ -9,17 +9,26 @@
 #include <vector>
 
 #include "io/output_dir.hpp"
+#include "models/keys.hpp"
 #include "models/scene.hpp"
 
 namespace wavetank {
 
 // Loads and validates a scene (integrator name and precision included); on
 // error prints "wavetank: scene error: KEY: problem" and returns false.
-bool load_checked(const std::string& path, const std::vector<std::string>& overrides, Scene& out);
+// `typed` (a flag's value: --dt, --integrator) is applied after the text
+// overrides, with no decimal round trip.
+bool load_checked(const std::string& path, const std::vector<std::string>& overrides, Scene& out,
+                  const Overrides& typed = {});
+// --max-output SIZE (io/output_budget.hpp): the bytes, or false after
+// printing why the text is not a size.
+bool parse_max_output(const std::string& text, double& bytes);
 // Runs a command body and maps what it throws to the exit statuses above:
 // SceneError -> "wavetank: scene error: KEY: ..." and 2; io::OutputRefused ->
-// "wavetank: refused: PATH: rule" and 2; any other exception ->
-// "wavetank: error: ..." and 1.
+// "wavetank: refused: PATH: rule" and 2; a bad input file (NpyError,
+// ResultError) -> "wavetank: bad file: FILE: ..." and 2; io::Interrupted
+// (SIGINT, SIGTERM) -> 128 + the signal, nothing written; any other
+// exception -> "wavetank: error: ..." and 1.
 int run_guarded(const std::function<int()>& body);
 // Opens a result directory under the output rules (io/output_dir.hpp) before
 // any work; on refusal prints "wavetank: refused: PATH: rule" and returns
@@ -28,12 +37,13 @@ std::optional<io::OutputDir> open_output_dir(const std::string& out, bool force)
 
 struct SimulateArgs {
   std::string scene;
-  std::vector<std::string> set;  // key=value overrides
-  std::string integrator;        // empty: the scene's
-  double dt = NAN, rtol = NAN, atol = NAN;  // NaN: the scene's
+  std::vector<std::string> set;            // key=value overrides
+  std::optional<std::string> integrator;   // none: the scene's (an empty name is refused)
+  std::optional<double> dt, rtol, atol;    // none: the scene's (NaN and infinities are refused)
   std::string out;
   bool force = false;  // replace an existing wavetank result at `out`
   bool quiet = false;
+  std::string max_output = "2GiB";  // refuse runs that would write more (io/output_budget.hpp)
 };
 int cmd_simulate(const SimulateArgs& a);
 int cmd_validate(const std::string& scene, const std::vector<std::string>& set);
@@ -60,6 +70,7 @@ struct ReferenceArgs {
   std::string spectrum = "phillips";
   double wind_speed = 5.0, wind_dir_deg = 0.0, fetch_m = 10000.0;
   unsigned long seed = 1;
+  std::string max_output = "2GiB";
 };
 int cmd_reference(const ReferenceArgs& a);
 // Prints (and with out non-empty writes CSV through io::OutputFile: a new

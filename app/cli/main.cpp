@@ -4,6 +4,7 @@
 
 #include "app/cli/commands.hpp"
 #include "app/view/view.hpp"
+#include "io/interrupt.hpp"
 #include "io/provenance.hpp"
 
 int main(int argc, char** argv) {
@@ -23,7 +24,10 @@ int main(int argc, char** argv) {
   s->add_option("--out", sim.out, "result directory (a new path, or a wavetank result to replace with --force)")
       ->required();
   s->add_flag("--force", sim.force, "replace an existing wavetank result at --out (never anything else)");
-  s->add_flag("--quiet", sim.quiet, "no progress line");
+  s->add_flag("--quiet", sim.quiet, "no progress line (there is none when stderr is not a terminal)");
+  s->add_option("--max-output", sim.max_output,
+                "refuse a run whose files would exceed SIZE (estimated from the scene; e.g. 500MB, 10GiB)")
+      ->capture_default_str();
 
   std::string vscene;
   std::vector<std::string> vset;
@@ -50,6 +54,8 @@ int main(int argc, char** argv) {
   r->add_option("--fetch", ref.fetch_m, "ocean (jonswap): fetch in metres");
   r->add_option("--seed", ref.seed, "ocean: random seed (std::mt19937_64)");
   r->add_flag("--quiet", ref.quiet, "no progress line");
+  r->add_option("--max-output", ref.max_output, "refuse a reference whose files would exceed SIZE")
+      ->capture_default_str();
 
   std::string ca, cb, cout_csv;
   bool cforce = false;
@@ -101,23 +107,31 @@ int main(int argc, char** argv) {
   vw->add_flag("--force", view.force, "replace an existing --screenshot PNG written by wavetank (never anything else)");
   vw->footer("keys: space pause, S step, R reset, A adaptive, W wireframe, B boundary kind, +/- bound, Esc quit");
 
+  auto dispatch = [&]() -> int {
+    if (s->parsed()) return cmd_simulate(sim);
+    if (v->parsed()) return cmd_validate(vscene, vset);
+    if (il->parsed()) return cmd_integrators(ijson);
+    if (ml->parsed()) return cmd_models(mjson);
+    if (kl->parsed()) return cmd_keys(kcheck, kupdate);
+    if (me->parsed()) return cmd_mesh(mresult, msnap, mout, mascii, mforce);
+    if (vw->parsed()) {
+      view.overlay = !no_overlay;
+      return cmd_view(view);
+    }
+    if (r->parsed()) return cmd_reference(ref);
+    if (c->parsed()) return cmd_compare(ca, cb, cout_csv, cforce);
+    return 2;
+  };
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 2;
   }
-  if (s->parsed()) return cmd_simulate(sim);
-  if (v->parsed()) return cmd_validate(vscene, vset);
-  if (il->parsed()) return cmd_integrators(ijson);
-  if (ml->parsed()) return cmd_models(mjson);
-  if (kl->parsed()) return cmd_keys(kcheck, kupdate);
-  if (me->parsed()) return cmd_mesh(mresult, msnap, mout, mascii, mforce);
-  if (vw->parsed()) {
-    view.overlay = !no_overlay;
-    return cmd_view(view);
+  try {
+    return dispatch();
+  } catch (const io::Interrupted& e) {  // SIGINT/SIGTERM noticed outside a run (io/interrupt.hpp)
+    std::cerr << "wavetank: " << e.what() << "; nothing written\n";
+    return e.exit_status();
   }
-  if (r->parsed()) return cmd_reference(ref);
-  if (c->parsed()) return cmd_compare(ca, cb, cout_csv, cforce);
-  return 2;
 }

@@ -14,6 +14,14 @@
 
 namespace wavetank {
 
+namespace {
+std::string shape_text(const std::vector<std::size_t>& shape) {
+  std::string s = "(";
+  for (std::size_t k = 0; k < shape.size(); ++k) s += (k ? ", " : "") + std::to_string(shape[k]);
+  return s + ")";
+}
+}  // namespace
+
 int cmd_mesh(const std::string& result, long snapshot, const std::string& out, bool ascii, bool force) {
   namespace fs = std::filesystem;
   // the output rules and the lock first: a refused --out costs no work
@@ -30,24 +38,33 @@ int cmd_mesh(const std::string& result, long snapshot, const std::string& out, b
     return 2;
   }
   return run_guarded([&] {
-    const NpyArray P = read_npy(pos_path);
+    // every header validated (io/npy.hpp) before anything is allocated; only the one frame is read
+    const NpyHeader P = read_npy_header(pos_path);
     if (P.shape.size() != 4 || P.shape[3] != 3)
-      throw std::runtime_error(pos_path + ": expected shape [S, ny, nx, 3]");
-    const long S = static_cast<long>(P.shape[0]);
-    if (snapshot < 0 || snapshot >= S) {
-      std::cerr << "wavetank: mesh: --snapshot " << snapshot << " is not in 0.." << S - 1 << "\n";
+      throw NpyError(pos_path + ": expected the shape [S, ny, nx, 3], found " + shape_text(P.shape));
+    const std::size_t ny = P.shape[1], nx = P.shape[2];
+    if (nx < 2 || ny < 2 || nx > (1u << 26) || ny > (1u << 26) || nx * ny > (1u << 26))
+      throw NpyError(pos_path + ": the grid " + std::to_string(nx) + " x " + std::to_string(ny) +
+                     " is not a wavetank grid (nx ny <= 2^26)");
+    const std::size_t S = P.shape[0];
+    if (snapshot < 0 || static_cast<std::size_t>(snapshot) >= S) {
+      std::cerr << "wavetank: mesh: --snapshot " << snapshot << " is not in 0.." << static_cast<long>(S) - 1
+                << " (" << pos_path << " holds " << S << " frames)\n";
       return 2;
     }
-    const int ny = static_cast<int>(P.shape[1]), nx = static_cast<int>(P.shape[2]);
-    const std::size_t frame = static_cast<std::size_t>(nx) * ny * 3;
-    const double* pos = P.data.data() + frame * static_cast<std::size_t>(snapshot);
-    NpyArray N;
-    const double* nrm = nullptr;
-    if (fs::exists(result + "/normals.npy")) {
-      N = read_npy(result + "/normals.npy");
-      if (N.data.size() == P.data.size()) nrm = N.data.data() + frame * static_cast<std::size_t>(snapshot);
+    const auto k = static_cast<std::size_t>(snapshot);
+    const std::vector<double> pos = read_npy_frames(pos_path, P, k, 1);
+    std::vector<double> nrm;
+    const std::string nrm_path = result + "/normals.npy";
+    if (fs::exists(nrm_path)) {
+      const NpyHeader N = read_npy_header(nrm_path);
+      if (N.shape != P.shape)
+        throw NpyError(nrm_path + ": its shape " + shape_text(N.shape) + " is not positions.npy's " +
+                       shape_text(P.shape));
+      nrm = read_npy_frames(nrm_path, N, k, 1);
     }
-    const PlyMesh mesh = make_ply_mesh(full_triangulation(nx, ny), pos, nrm);
+    const PlyMesh mesh = make_ply_mesh(full_triangulation(static_cast<int>(nx), static_cast<int>(ny)), pos.data(),
+                                       nrm.empty() ? nullptr : nrm.data());
     write_ply(file->temp_path(), mesh, !ascii);
     file->commit();
     std::cerr << "[mesh] snapshot " << snapshot << " of " << result << ": " << mesh.vertices() << " vertices, "

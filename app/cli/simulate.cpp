@@ -10,6 +10,9 @@
 #include "run/check.hpp"
 #include "run/driver.hpp"
 #include "run/meta.hpp"
+#include "io/interrupt.hpp"
+#include "io/output_budget.hpp"
+#include "io/progress.hpp"
 #include "io/result_writer.hpp"
 #include "io/scene_io.hpp"
 
@@ -35,27 +38,23 @@ int simulate_as(const Scene& sc, const SimulateArgs& a, io::OutputDir out) {
   return rep.status == RunStatus::completed ? 0 : 3;
 }
 
-std::vector<std::string> with_cli_overrides(const SimulateArgs& a) {
-  std::vector<std::string> ov = a.set;
-  if (!a.integrator.empty()) ov.push_back("time.integrator=\"" + a.integrator + "\"");
-  auto put = [&](const char* key, double v) {
-    if (std::isnan(v)) return;
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%s=%.17g", key, v);
-    ov.push_back(buf);
-  };
-  put("time.dt", a.dt);
-  put("time.rtol", a.rtol);
-  put("time.atol", a.atol);
+// The flags as typed overrides, after --set: a given value always reaches
+// the key table, which refuses NaN, infinities and an empty integrator name.
+Overrides flag_overrides(const SimulateArgs& a) {
+  Overrides ov;
+  if (a.integrator) ov.push_back({"time.integrator", *a.integrator});
+  if (a.dt) ov.push_back({"time.dt", *a.dt});
+  if (a.rtol) ov.push_back({"time.rtol", *a.rtol});
+  if (a.atol) ov.push_back({"time.atol", *a.atol});
   return ov;
 }
 
 }  // namespace
 
 // Loads and validates a scene; on error prints the message and returns false.
-bool load_checked(const std::string& path, const std::vector<std::string>& ov, Scene& out) {
+bool load_checked(const std::string& path, const std::vector<std::string>& ov, Scene& out, const Overrides& typed) {
   try {
-    out = load_scene(path, ov);
+    out = load_scene_with(path, typed, ov);
     check_runnable(out);
     return true;
   } catch (const SceneError& e) {
@@ -64,12 +63,27 @@ bool load_checked(const std::string& path, const std::vector<std::string>& ov, S
   }
 }
 
+bool parse_max_output(const std::string& text, double& bytes) {
+  if (parse_size(text, bytes)) return true;
+  std::cerr << "wavetank: --max-output: '" << text << "' is not a size (e.g. 2GiB, 500MB, 1e9)\n";
+  return false;
+}
+
 int cmd_simulate(const SimulateArgs& a) {
+  double max_output = 0;
+  if (!parse_max_output(a.max_output, max_output)) return 2;
   // the output rules and the lock first: a refused --out costs no work
   auto out = open_output_dir(a.out, a.force);
   if (!out) return 2;
   Scene sc;
-  if (!load_checked(a.scene, with_cli_overrides(a), sc)) return 2;
+  if (!load_checked(a.scene, a.set, sc, flag_overrides(a))) return 2;
+  try {
+    check_output_size(sc, max_output);
+  } catch (const SceneError& e) {
+    std::cerr << "wavetank: scene error: " << e.what() << "\n";
+    return 2;
+  }
+  io::enable_progress("simulate", a.quiet);
   return run_guarded([&] {
     return sc.precision == Precision::float32 ? simulate_as<float>(sc, a, std::move(*out))
                                               : simulate_as<double>(sc, a, std::move(*out));
@@ -96,6 +110,15 @@ int run_guarded(const std::function<int()>& body) {
   } catch (const io::OutputRefused& e) {
     std::cerr << "wavetank: refused: " << e.what() << "\n";
     return 2;
+  } catch (const io::Interrupted& e) {
+    std::cerr << "wavetank: " << e.what() << "; nothing written\n";
+    return e.exit_status();
+  } catch (const NpyError& e) {  // a bad input file
+    std::cerr << "wavetank: bad file: " << e.what() << "\n";
+    return 2;
+  } catch (const ResultError& e) {
+    std::cerr << "wavetank: bad result: " << e.what() << "\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "wavetank: error: " << e.what() << "\n";
     return 1;
@@ -105,7 +128,7 @@ int run_guarded(const std::function<int()>& body) {
 int cmd_validate(const std::string& scene, const std::vector<std::string>& set) {
   Scene sc;
   if (!load_checked(scene, set, sc)) return 2;
-  std::cout << scene_to_json(sc).dump(2) << "\n";
+  std::cout << scene_to_json(sc).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   return 0;
 }
 

@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <optional>
 
@@ -55,6 +56,7 @@ struct Live {
   void restart() {
     run_scene = scene;
     run_scene.time.t_end = std::max(scene.time.t_end, 1e5);
+    run_scene.time.max_steps = std::numeric_limits<long>::max();  // until the window closes
     run_scene.record.series_dt = 0;  // an event at every dt: the frames' stops
     run_scene.record.snapshots.clear();
     run_scene.record.probes.clear();
@@ -174,7 +176,28 @@ void on_mouse(GLFWwindow* w, int button, int action, int) {
 
 }  // namespace
 
+// The window's flags, before any window exists (GLFW asserts on a bad
+// size); false after naming the flag.
+static bool check_view_args(const ViewArgs& a) {
+  auto bad = [](const std::string& flag, const std::string& what) {
+    std::cerr << "wavetank: view: " << flag << ": " << what << "\n";
+    return false;
+  };
+  constexpr int kMaxSide = 16384;
+  if (a.width < 1 || a.width > kMaxSide)
+    return bad("--width", "must be in [1, " + std::to_string(kMaxSide) + "] pixels, got " + std::to_string(a.width));
+  if (a.height < 1 || a.height > kMaxSide)
+    return bad("--height", "must be in [1, " + std::to_string(kMaxSide) + "] pixels, got " + std::to_string(a.height));
+  if (!(std::isfinite(a.tau_px) && a.tau_px > 0)) return bad("--tau", "must be a finite number > 0 (pixels)");
+  if (a.frames < 0) return bad("--frames", "must be >= 0 (0 = until the window closes), got " + std::to_string(a.frames));
+  if (a.click_frame < 1) return bad("--click-frame", "must be >= 1, got " + std::to_string(a.click_frame));
+  for (double c : a.click)
+    if (!std::isfinite(c)) return bad("--click", "must be two finite pixel coordinates X,Y");
+  return true;
+}
+
 int cmd_view(const ViewArgs& a) {
+  if (!check_view_args(a)) return 2;
   // the output rules and the lock first: a refused --screenshot costs no work
   std::optional<io::OutputFile> shot;
   if (!a.screenshot.empty()) {
