@@ -4,13 +4,28 @@
 #include <cstring>
 #include <mutex>
 
+#include <unistd.h>
+
 namespace wavetank::io {
 
 namespace {
 
 volatile std::sig_atomic_t g_signal = 0;
 
-extern "C" void on_signal(int sig) { g_signal = sig; }  // SA_RESETHAND: the next one kills
+// The first signal sets the flag and arms the watchdog: a run stuck where it
+// does not look (one very long step segment, a library call) still ends
+// kGraceSeconds later, by the signal's default action. SA_RESETHAND: a
+// second signal of the same kind kills at once.
+extern "C" void on_signal(int sig) {
+  if (!g_signal) {
+    g_signal = sig;
+    alarm(kGraceSeconds);
+  }
+}
+extern "C" void on_watchdog(int) {
+  std::signal(g_signal, SIG_DFL);  // both async-signal-safe
+  std::raise(g_signal);
+}
 
 }  // namespace
 
@@ -28,6 +43,10 @@ void install_interrupt_handlers() {
     sa.sa_handler = on_signal;
     sa.sa_flags = SA_RESETHAND | SA_RESTART;
     sigemptyset(&sa.sa_mask);
+    struct sigaction wd = sa;
+    wd.sa_handler = on_watchdog;
+    struct sigaction old_alarm;
+    if (sigaction(SIGALRM, nullptr, &old_alarm) == 0 && old_alarm.sa_handler == SIG_DFL) sigaction(SIGALRM, &wd, nullptr);
     for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
       struct sigaction old;
       // a signal the caller ignores (nohup, a background job's SIGINT) stays ignored

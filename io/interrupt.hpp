@@ -5,12 +5,16 @@
 // run's partial directory and lock are removed, nothing appears at the
 // target, and the program exits 128 + the signal number. A second signal of
 // the same kind kills at once (the default action: then the partial
-// directory stays, marked, and the next run of the target removes it).
+// directory stays, marked, and the next run of the target removes it), and
+// so does a watchdog kGraceSeconds after the first, should the run not
+// look in time (inside one very long step segment or library call).
 #pragma once
 #include <stdexcept>
 #include <string>
 
 namespace wavetank::io {
+
+inline constexpr unsigned kGraceSeconds = 5;
 
 class Interrupted : public std::runtime_error {
  public:

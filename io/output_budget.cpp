@@ -12,6 +12,12 @@ namespace wavetank {
 namespace {
 constexpr double kBytesPerCell = 25;  // "%.17g" of a double and a comma, at most
 constexpr double kColumns = 13;       // t, step, energies (3), momenta (6), max/min height
+// A count as a whole number while it is one, else in exponent form.
+std::string count_text(double n) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, n < 1e15 ? "%.0f" : "%.4g", n);
+  return buf;
+}
 }  // namespace
 
 OutputEstimate estimate_output(const Scene& sc) {
@@ -36,16 +42,16 @@ void check_output_size(const Scene& sc, double max_bytes) {
   const bool series = e.series_bytes >= e.snapshot_bytes;
   if (series)
     std::snprintf(buf, sizeof buf,
-                  "the run would write about %s of series.csv (%.4g rows: t_end = %.6g every %s %.6g), more than "
+                  "the run would write about %s of series.csv (%s rows: t_end = %.6g every %s %.6g), more than "
                   "--max-output %s; record fewer rows (a larger record.series_dt) or raise --max-output",
-                  size_text(e.total_bytes()).c_str(), e.series_rows, sc.time.t_end,
+                  size_text(e.total_bytes()).c_str(), count_text(e.series_rows).c_str(), sc.time.t_end,
                   sc.record.series_dt > 0 ? "record.series_dt =" : "time.dt =",
                   sc.record.series_dt > 0 ? sc.record.series_dt : sc.time.dt, size_text(max_bytes).c_str());
   else
     std::snprintf(buf, sizeof buf,
-                  "the run would write about %s of snapshots (%.4g frames of %s), more than --max-output %s; "
+                  "the run would write about %s of snapshots (%s frames of %s), more than --max-output %s; "
                   "record fewer snapshots (or no record.positions / record.normals) or raise --max-output",
-                  size_text(e.total_bytes()).c_str(), e.frames, size_text(e.frame_bytes).c_str(),
+                  size_text(e.total_bytes()).c_str(), count_text(e.frames).c_str(), size_text(e.frame_bytes).c_str(),
                   size_text(max_bytes).c_str());
   throw SceneError(series ? "record.series_dt" : "record.snapshots", buf);
 }

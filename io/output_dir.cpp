@@ -583,6 +583,8 @@ void TargetLock::release() {
 namespace {
 // The rules before anything is created; then the parent directory.
 std::string prepare_dir(const std::string& path, bool force) {
+  // from here SIGINT/SIGTERM unwind: no lock or partial is ever left by them (interrupt.hpp)
+  install_interrupt_handlers();
   const std::string canon = resolve_target(path, false);
   inspect_dir(path, canon, force);
   make_parent(path, canon);
@@ -592,7 +594,6 @@ std::string prepare_dir(const std::string& path, bool force) {
 
 OutputDir::OutputDir(const std::string& path, bool force)
     : shown_(path), target_(prepare_dir(path, force)), force_(force), lock_(target_, shown_) {
-  install_interrupt_handlers();  // from here SIGINT/SIGTERM unwind and remove the partial (interrupt.hpp)
   inspect_dir(shown_, target_, force_);  // again, under the lock: a run may have committed in between
   remove_stale_partials(target_);
   for (int attempt = 0;; ++attempt) {
@@ -675,6 +676,7 @@ void OutputDir::commit() {
 
 namespace {
 std::string prepare_file(const std::string& path, bool force, const FileKind& kind) {
+  install_interrupt_handlers();
   const std::string canon = resolve_target(path, true);
   inspect_file(path, canon, force, kind);
   make_parent(path, canon);
@@ -685,7 +687,6 @@ std::string prepare_file(const std::string& path, bool force, const FileKind& ki
 OutputFile::OutputFile(const std::string& path, bool force, FileKind kind)
     : shown_(path), target_(prepare_file(path, force, kind)), force_(force), kind_(std::move(kind)),
       lock_(target_, shown_) {
-  install_interrupt_handlers();
   inspect_file(shown_, target_, force_, kind_);
   remove_stale_temp_files(target_, kind_);
   for (int attempt = 0;; ++attempt) {

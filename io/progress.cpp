@@ -25,6 +25,7 @@ struct State {
   double t0 = 0, t_last = 0;
   long steps0 = 0, steps_last = 0;
   bool shown = false;
+  double after_s = 0.5;  // WAVETANK_PROGRESS_AFTER: the first line after this long
 };
 State& state() {
   static State s;
@@ -53,6 +54,11 @@ void enable_progress(const std::string& label, bool quiet) {
   State& s = state();
   s.label = label;
   s.on = !quiet && ::isatty(STDERR_FILENO) == 1 && !(term && std::strcmp(term, "dumb") == 0);
+  if (const char* after = std::getenv("WAVETANK_PROGRESS_AFTER")) {
+    char* end = nullptr;
+    const double v = std::strtod(after, &end);
+    if (end != after && std::isfinite(v) && v >= 0) s.after_s = v;
+  }
 }
 
 bool progress_enabled() { return state().on; }
@@ -88,7 +94,7 @@ void run_progress(const void* run, const RunProgress& p) {
     return;
   }
   const double elapsed = std::chrono::duration<double>(now - s.start).count();
-  if (elapsed < 0.5 || std::chrono::duration<double>(now - s.last).count() < 0.25) return;
+  if (elapsed < s.after_s || (s.shown && std::chrono::duration<double>(now - s.last).count() < 0.25)) return;
   s.last = now;
   std::fprintf(stderr, "\r\033[K%s", progress_line(s.label, p, elapsed, s.t0, p.steps - s.steps0).c_str());
   std::fflush(stderr);

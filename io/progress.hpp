@@ -1,6 +1,7 @@
 // Progress of a run on a terminal: one line on stderr, redrawn at most four
-// times a second while a run lasts longer than half a second, erased when
-// it ends: steps, simulated time of t_end, steps per second, ETA. On when
+// times a second while a run lasts longer than half a second (or
+// $WAVETANK_PROGRESS_AFTER seconds), erased when it ends: steps, simulated
+// time of t_end, steps per second, ETA. On when
 // stderr is a terminal (and TERM is not "dumb") unless the program was
 // given --quiet; never in a pipe, a file or a test.
 //

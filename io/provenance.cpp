@@ -1,5 +1,6 @@
 #include "io/provenance.hpp"
 
+#include <omp.h>
 #include <unistd.h>
 
 #include <ctime>
@@ -91,6 +92,9 @@ nlohmann::json provenance() {
           {"host", host},
           {"cpu", cpu_model()},
           {"hardware_threads", std::thread::hardware_concurrency()},
+          // the kernels' threads (OMP_NUM_THREADS); results do not depend on it
+          // (tests/reliability/properties.py determinism)
+          {"openmp_threads", omp_get_max_threads()},
           {"date_utc", utc_now_iso()},
           {"command_line", command_line()}};
 }

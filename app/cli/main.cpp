@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
   r->add_option("--wind-speed", ref.wind_speed, "ocean: wind speed U10 in m/s");
   r->add_option("--wind-dir", ref.wind_dir_deg, "ocean: wind direction in degrees from +x");
   r->add_option("--fetch", ref.fetch_m, "ocean (jonswap): fetch in metres");
-  r->add_option("--seed", ref.seed, "ocean: random seed (std::mt19937_64)");
+  r->add_option("--seed", ref.seed, "ocean: random seed (std::mt19937_64)")->check(CLI::NonNegativeNumber);
   r->add_flag("--quiet", ref.quiet, "no progress line");
   r->add_option("--max-output", ref.max_output, "refuse a reference whose files would exceed SIZE")
       ->capture_default_str();
@@ -122,6 +122,18 @@ int main(int argc, char** argv) {
     if (c->parsed()) return cmd_compare(ca, cb, cout_csv, cforce);
     return 2;
   };
+  if (argc > 1 && argv[1][0] != '-') {  // CLI11 would only say "A subcommand is required"
+    std::string names;
+    bool known = false;
+    for (const auto* sub : app.get_subcommands({})) {
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+      known = known || sub->get_name() == argv[1];
+    }
+    if (!known) {
+      std::cerr << "wavetank: unknown command '" << argv[1] << "'; commands: " << names << "\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

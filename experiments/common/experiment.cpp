@@ -13,6 +13,8 @@
 #include <sstream>
 
 #include "experiments/common/source_root.hpp"
+#include "io/interrupt.hpp"
+#include "io/progress.hpp"
 #include "io/provenance.hpp"
 #include "io/scene_io.hpp"
 
@@ -56,6 +58,8 @@ Args parse_args(int argc, char** argv, const std::string& name, const std::strin
       ->type_name("DIR")
       ->default_str("REPO/results/" + name);
   app.add_flag("--force", a.force, "replace an existing wavetank result at DIR (swapped in atomically at the end)");
+  bool quiet = false;
+  app.add_flag("--quiet", quiet, "no progress line (there is none when stderr is not a terminal)");
   app.add_option("--root", a.root,
                  "repository root: scenes, plot scripts, results/ ($WAVETANK_SOURCE, else the source tree)")
       ->type_name("REPO")
@@ -88,6 +92,7 @@ Args parse_args(int argc, char** argv, const std::string& name, const std::strin
     std::cerr << name << ": " << e.what() << " (see --help)\n";
     std::exit(2);
   }
+  io::enable_progress(name, quiet);  // io/progress.hpp
   if (a.out.empty()) a.out = a.root + "/results/" + name;
   try {  // before any work: a refused --out costs nothing
     io::check_output_dir(a.out, a.force);
@@ -107,6 +112,9 @@ int guarded_main(const std::string& name, int argc, char** argv, int (*run)(int,
   } catch (const io::OutputRefused& e) {
     std::cerr << name << ": refused: " << e.what() << "\n";
     return 2;
+  } catch (const io::Interrupted& e) {  // SIGINT/SIGTERM: partial removed on the way out (io/interrupt.hpp)
+    std::cerr << name << ": " << e.what() << "; nothing written\n";
+    return e.exit_status();
   } catch (const std::exception& e) {
     std::cerr << name << ": error: " << e.what() << "\n";
     return 1;

@@ -1,8 +1,8 @@
 // What every experiment program shares: its command line (CLI11, kept to
 // experiment.cpp: --help with the defaults, --quick, --out DIR, --force,
-// --root REPO, --set KEY=VALUE and the experiment's own options), the guard
-// around its main (a scene error exits 2, any other error 1, never an
-// abort), its scenes (.toml files in its folder, varied by typed overrides),
+// --root REPO, --set KEY=VALUE, --quiet and the experiment's own options),
+// the guard around its main (a scene error exits 2, SIGINT/SIGTERM 128 + the
+// signal with nothing written, any other error 1, never an abort), its scenes (.toml files in its folder, varied by typed overrides),
 // an output directory written through io::OutputDir (io/output_dir.hpp: the
 // output rules, a lock for the whole run, this run's own
 // DIR.partial-<pid>-<random> renamed or swapped into place at the end, so a
