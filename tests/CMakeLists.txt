@@ -6,8 +6,9 @@ function(wavetank_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "WAVETANK_SOURCE=${PROJECT_SOURCE_DIR}")
 endfunction()
 
-# Output paths, the lock, partial directories and the commit (io/output_dir.hpp).
-wavetank_test(io_test io/output_dir_test.cpp io/pgm_test.cpp)
+# Output paths, the lock, partial directories and the commit (io/output_dir.hpp);
+# the .npy reader and streamed writer, the TOML guard, the output estimate.
+wavetank_test(io_test io/output_dir_test.cpp io/pgm_test.cpp io/npy_test.cpp io/scene_guard_test.cpp)
 
 wavetank_test(models_test
   models/spring_mass_test.cpp
@@ -71,3 +72,5 @@ wavetank_test(run_test run/constraint_schedule_test.cpp run/recording_test.cpp)
 # The dispersion experiment's GSL fit of the lattice to water.
 wavetank_test(experiments_test experiments/water_fit_test.cpp ${PROJECT_SOURCE_DIR}/experiments/dispersion/water_fit.cpp)
 target_link_libraries(experiments_test PRIVATE wavetank::reference GSL::gsl)
+# Bad-input catalogue, kill and concurrency, determinism, memory, progress.
+add_subdirectory(reliability)
