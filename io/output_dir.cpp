@@ -357,6 +357,19 @@ void stamp_meta(const fs::path& root) {
 }
 
 // Removes marked partials of `canon` left by dead runs; mentions the others.
+// A partial directory as a killed run leaves it before its marker is
+// complete: empty, or holding only a marker file without its last line.
+bool unfinished_partial(const fs::path& dir, const std::string& marker) {
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+    if (it->path().filename() != kPartialMarker) return false;
+  if (ec) return false;
+  const auto mst = fs::symlink_status(marker, ec);
+  if (!fs::exists(mst)) return true;
+  if (!fs::is_regular_file(mst) || fs::file_size(marker, ec) > 4096 || ec) return false;
+  return read_small(marker).find("\ntarget ") == std::string::npos;
+}
+
 void remove_stale_partials(const std::string& canon) {
   const fs::path target(canon);
   const std::string prefix = target.filename().string() + kPartialInfix;
@@ -379,6 +392,16 @@ void remove_stale_partials(const std::string& canon) {
       while (std::getline(in, line)) {
         if (line.rfind("pid ", 0) == 0) pid = std::atol(line.c_str() + 4);
         if (line.rfind("target ", 0) == 0) marked_target = line.substr(7);
+      }
+    }
+    if (marked_target.empty() && name_pid > 0 && name_pid != static_cast<long>(::getpid()) && !pid_alive(name_pid) &&
+        unfinished_partial(it->path(), marker)) {
+      // a run killed between making its partial and writing the marker: nothing in it to lose
+      fs::remove(marker, e2);
+      if (fs::remove(it->path(), e2) && !e2) {
+        std::cerr << "wavetank: removed stale partial directory " << p << " left by pid " << name_pid
+                  << " (killed before it was marked)\n";
+        continue;
       }
     }
     if (pid <= 0 || pid != name_pid || marked_target != canon) {

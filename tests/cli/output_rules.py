@@ -101,6 +101,13 @@ def fresh_result(name):
     return d
 
 
+def read_or_empty(path):
+    try:
+        return open(path).read()
+    except OSError:
+        return ""
+
+
 def wait_for(cond, what, limit=60.0):
     t0 = time.time()
     while not cond():
@@ -273,7 +280,10 @@ def killed_run_and_stale_partial():
     p = subprocess.Popen([CLI, "simulate", SCENE] + LONG + ["--out", d], cwd=CWD, env=ENV,
                          stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     partial_prefix = os.path.basename(d) + ".partial-%d-" % p.pid
-    wait_for(lambda: any(n.startswith(partial_prefix) for n in os.listdir(OUT)), "the run's partial directory")
+    # the marker, not only the directory: a kill between the two leaves an unmarked partial (removed as
+    # "killed before it was marked", io/output_dir.cpp), which is not what this case checks
+    wait_for(lambda: any(n.startswith(partial_prefix) and "\ntarget " in read_or_empty(os.path.join(OUT, n, ".wavetank-partial"))
+                         for n in os.listdir(OUT)), "the run's marked partial directory")
     p.send_signal(signal.SIGKILL)
     p.wait()
     check(not os.path.exists(d), "SIGKILL left a final directory")

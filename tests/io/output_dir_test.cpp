@@ -253,6 +253,30 @@ TEST_F(IoTest, StalePartialOfADeadRunIsRemovedUnmarkedOnesStay) {
   EXPECT_TRUE(fs::exists(other_target / kPartialMarker));
 }
 
+// A run killed between mkdir and writing its marker leaves an empty partial,
+// or one with an empty marker: removed; one holding anything else stays.
+TEST_F(IoTest, PartialKilledBeforeItsMarkerIsRemovedOnlyWhenEmpty) {
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ASSERT_GT(child, 0);
+  ::waitpid(child, nullptr, 0);
+  const fs::path target = fs::current_path() / "res";
+  const std::string stem = target.string() + ".partial-" + std::to_string(child) + "-";
+  const fs::path empty = stem + "0000000000000001", blank_marker = stem + "0000000000000002",
+                 with_data = stem + "0000000000000003";
+  fs::create_directories(empty);
+  put(blank_marker / kPartialMarker, "");
+  put(with_data / "keep.txt", "keep");
+  ::testing::internal::CaptureStderr();
+  { OutputDir out("res", false); }
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_FALSE(fs::exists(empty));
+  EXPECT_FALSE(fs::exists(blank_marker));
+  EXPECT_NE(err.find("removed stale partial directory " + empty.string()), std::string::npos) << err;
+  EXPECT_EQ(slurp(with_data / "keep.txt"), "keep");
+  EXPECT_NE(err.find("left " + with_data.string() + " in place"), std::string::npos) << err;
+}
+
 TEST_F(IoTest, PartialOfALiveRunIsLeftAlone) {
   const fs::path target = fs::current_path() / "res";
   // pid 1 is alive (init), and is never this target's writer
