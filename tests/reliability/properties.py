@@ -68,12 +68,12 @@ def determinism():
              ("cvode_bdf", []), ("arkode_erk_dormand_prince", []), ("gsl_rkf45", []),
              ("symplectic_euler", ["--set", 'model.precision="float"']),
              ("implicit_midpoint", ["--set", "grid.nx=12", "--set", "grid.ny=12",
-                                    "--set", "disturbance.0.center=[5.5, 5.5]"])]
-    for integ, extra in cases:
+                                    "--set", "disturbance.0.center=[5.5, 5.5]", "--set", "record.probes=[[5.0, 5.0]]"])]
+    for case, (integ, extra) in enumerate(cases):
         what = "simulate twice, %s %s" % (integ, " ".join(extra))
         outs = []
         for k in (1, 2):
-            d = os.path.join(WORK, "twice_%s_%d_%d" % (integ, len(extra), k))
+            d = os.path.join(WORK, "twice_%d_%s_%d" % (case, integ, k))
             run([CLI, "simulate", SCENE, "--integrator", integ, "--quiet", "--out", d] + small + extra, what=what)
             outs.append(d)
         same(outs[0], outs[1], what)
@@ -87,15 +87,15 @@ def determinism():
     # threads: 260 x 260 = 67600 nodes >= 2^16, where the kernels run on every thread
     big = ["--set", "grid.nx=260", "--set", "grid.ny=260", "--set", "disturbance.0.center=[100.0, 120.0]",
            "--set", "time.t_end=6.0", "--set", "record.snapshots=[0.0,2.0,6.0]", "--set", "record.normals=true"]
-    for integ, extra in (("symplectic_euler", []), ("symplectic_euler_fused", []), ("rk4", []),
+    for case, (integ, extra) in enumerate((("symplectic_euler", []), ("symplectic_euler_fused", []), ("rk4", []),
                          ("symplectic_euler", ["--set", 'model.precision="float"']),
                          ("symplectic_euler", ["--set", 'model.inv_sqrt="fast"']),
                          ("symplectic_euler_fused", ["--set", 'boundary.kind="vertical"', "--set", 'model.kind="height"',
-                                                     "--set", 'constraint=[{kind = "vertical", shape = "all"}]'])):
+                                                     "--set", 'constraint=[{kind = "vertical", shape = "all"}]']))):
         what = "1 and 2 OpenMP threads, %s %s" % (integ, " ".join(extra))
         outs = []
         for n in (1, 2):
-            d = os.path.join(WORK, "threads_%s_%d_%d" % (integ, len(extra), n))
+            d = os.path.join(WORK, "threads_%d_%s_%d" % (case, integ, n))
             p = run([CLI, "simulate", SCENE, "--integrator", integ, "--quiet", "--out", d] + big + extra,
                     env=dict(ENV, OMP_NUM_THREADS=str(n)), what=what)
             if p.returncode == 0 and ('"openmp_threads": %d' % n) not in open(os.path.join(d, "meta.json")).read():
