@@ -14,6 +14,25 @@ endif()
 
 option(WAVETANK_NATIVE "Build for this machine's CPU (-march=native)" ON)
 option(WAVETANK_TESTS "Build the test suite" ON)
+option(WAVETANK_SANITIZE "AddressSanitizer + UndefinedBehaviorSanitizer (the asan preset; ./wavetank test --sanitize)" OFF)
+option(WAVETANK_FUZZ "libFuzzer targets of the readers, ctest -L fuzz (clang only; the fuzz preset)" OFF)
+set(WAVETANK_FUZZ_SECONDS 60 CACHE STRING "how long each ctest fuzz run lasts")
+
+# ---- sanitizers: every target of the project, the tests too ------------------
+# float-cast-overflow is not in GCC's default -fsanitize=undefined set.
+# LeakSanitizer's one known report (inside libOSMesa) is suppressed by
+# cmake/lsan.supp, which ./wavetank test --sanitize passes in LSAN_OPTIONS.
+if(WAVETANK_SANITIZE OR WAVETANK_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fsanitize=float-cast-overflow -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(WAVETANK_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "WAVETANK_FUZZ needs clang (libFuzzer): cmake --preset fuzz")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # ---- dependencies (Debian 12 packages; see the wavetank script) -------------
 find_package(Eigen3 3.4 REQUIRED CONFIG)

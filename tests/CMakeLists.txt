@@ -74,3 +74,5 @@ wavetank_test(experiments_test experiments/water_fit_test.cpp ${PROJECT_SOURCE_D
 target_link_libraries(experiments_test PRIVATE wavetank::reference GSL::gsl)
 # Bad-input catalogue, kill and concurrency, determinism, memory, progress.
 add_subdirectory(reliability)
+# Fuzz targets of the scene, .npy and PGM readers: corpus replays here, libFuzzer runs under -L fuzz.
+add_subdirectory(fuzz)
