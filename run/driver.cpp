@@ -42,6 +42,8 @@ bool all_finite(const T* y, std::size_t n) {
   return true;
 }
 
+bool is_finite_double(double v) { return std::isfinite(v); }
+
 }  // namespace
 
 template <class T>
@@ -137,6 +139,16 @@ bool Driver<T>::process_event(double t, unsigned what, double requested, double 
     return false;
   }
   const Energy en = model_.energy(y);
+  // a finite state whose energy or momenta overflow is as unstable: nothing
+  // non-finite reaches the series (its plots) or meta.json
+  const Momentum mom = model_.momentum(y);
+  if (!std::isfinite(en.total()) || !std::all_of(mom.linear.begin(), mom.linear.end(), is_finite_double) ||
+      !std::all_of(mom.angular.begin(), mom.angular.end(), is_finite_double)) {
+    std::ostringstream m;
+    m << "unstable at step " << step << ", t = " << t << " (the energy or momentum overflowed)";
+    fail(RunStatus::unstable, m.str(), t);
+    return false;
+  }
   if (changed) e_ref_ = std::max(e_ref_, en.total() - e_rest_);
   if (scene_.time.energy_bound > 0 && en.total() > scene_.time.energy_bound) {
     std::ostringstream m;

@@ -1,5 +1,6 @@
 # Reliability: bad input never crashes, killed or concurrent runs never leave
-# a mixed result, runs are deterministic, memory stays flat, progress on a
+# a mixed result, runs are deterministic, a blow-up is recorded without NaNs,
+# memory stays flat, progress on a
 # terminal (tests/reliability/*.py: each file's docstring says what it checks).
 if(NOT Python3_Interpreter_FOUND)
   return()
@@ -20,7 +21,7 @@ set_tests_properties(reliability.key_cases PROPERTIES LABELS reliability)
 add_test(NAME reliability.kill COMMAND ${Python3_EXECUTABLE} ${_rel}/kill_test.py
   $<TARGET_FILE:wavetank-cli> ${_bin} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/kill)
 set_tests_properties(reliability.kill PROPERTIES TIMEOUT 900 LABELS reliability)
-foreach(check determinism memory progress)
+foreach(check determinism memory unstable progress)
   add_test(NAME reliability.${check} COMMAND ${Python3_EXECUTABLE} ${_rel}/properties.py ${check}
     $<TARGET_FILE:wavetank-cli> ${_bin} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/${check})
   set_tests_properties(reliability.${check} PROPERTIES TIMEOUT 900 LABELS reliability)

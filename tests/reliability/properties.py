@@ -13,6 +13,11 @@
                recording 10x more snapshot frames and series rows stays within
                a few MiB of the short run's (the frames go to disk as they
                come: heights.npy grows in the partial directory while it runs).
+  unstable     a run that blows up (a force kick, dt far past the stability
+               limit, so no automatic energy bound) exits 3, meta.json says
+               run.status "unstable", and no file holds a NaN or an infinity
+               (series.csv, snapshots.csv, every .npy): the energy overflowing
+               while the state is still finite stops it too.
   progress     `simulate` and an experiment draw a progress line (step,
                simulated time, steps/s, ETA) on a terminal (a pseudo-terminal
                here), and none with --quiet or when stderr is a pipe.
@@ -154,6 +159,37 @@ def memory():
         fail("heights.npy is %d bytes, expected 2001 frames of %d" % (size, frame))
 
 
+def unstable():
+    import array
+    import json
+    import math
+    d = os.path.join(WORK, "blowup")
+    args = [CLI, "simulate", SCENE, "--dt", "30", "--set", "time.t_end=300000.0", "--set", 'disturbance.0.kind="force"',
+            "--set", "disturbance.0.duration=30.0", "--set", "record.snapshots=[0.0,150000.0,300000.0]",
+            "--set", "record.series_dt=30.0", "--set", "record.normals=true", "--quiet", "--out", d]
+    p = subprocess.run(args, cwd=WORK, env=ENV, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=600)
+    if p.returncode != 3:
+        return fail("the blow-up run: exit %d, expected 3: %s" % (p.returncode, p.stderr[-500:]))
+    run_meta = json.load(open(os.path.join(d, "meta.json")))["run"]
+    if run_meta.get("status") != "unstable" or "unstable at step" not in run_meta.get("message", ""):
+        fail("meta.json does not record the instability: %s" % run_meta)
+    for f in ("series.csv", "snapshots.csv"):
+        text = open(os.path.join(d, f)).read().lower()
+        if "nan" in text or "inf" in text:
+            fail("%s holds a non-finite value" % f)
+    for f in sorted(os.listdir(d)):
+        if not f.endswith(".npy"):
+            continue
+        raw = open(os.path.join(d, f), "rb").read()  # float64 little-endian after the header (no numpy here)
+        n = int.from_bytes(raw[8:10], "little") + 10 if raw[6] == 1 else int.from_bytes(raw[8:12], "little") + 12
+        values = array.array("d", raw[n:])
+        if sys.byteorder != "little":
+            values.byteswap()
+        if not all(math.isfinite(v) for v in values):
+            fail("%s holds a non-finite value" % f)
+    print("unstable: %s" % run_meta.get("message"), flush=True)
+
+
 def on_terminal(args, env=None):
     """Runs args with stdout and stderr on a pseudo-terminal: (exit status, everything it printed)."""
     pid, fd = pty.fork()
@@ -200,7 +236,7 @@ def progress():
 
 shutil.rmtree(WORK, ignore_errors=True)
 os.makedirs(WORK)
-{"determinism": determinism, "memory": memory, "progress": progress}[CHECK]()
+{"determinism": determinism, "memory": memory, "unstable": unstable, "progress": progress}[CHECK]()
 print("%s: %d failures" % (CHECK, len(failures)))
 if not failures:
     shutil.rmtree(WORK, ignore_errors=True)
