@@ -1,6 +1,8 @@
 // Output paths and atomic, exclusive, non-destructive writing (output_dir.hpp).
 #include "io/output_dir.hpp"
 
+#include "io/interrupt.hpp"
+
 #include <fcntl.h>
 #include <pwd.h>
 #include <signal.h>
@@ -349,12 +351,25 @@ void stamp_meta(const fs::path& root) {
     j["written_by"] = kWrittenBy;
     j["files"] = files;
     std::ofstream f(mp, std::ios::trunc);
-    f << j.dump(2) << "\n";
+    f << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     if (!f) throw std::runtime_error("cannot write " + mp.string());
   }
 }
 
 // Removes marked partials of `canon` left by dead runs; mentions the others.
+// A partial directory as a killed run leaves it before its marker is
+// complete: empty, or holding only a marker file without its last line.
+bool unfinished_partial(const fs::path& dir, const std::string& marker) {
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+    if (it->path().filename() != kPartialMarker) return false;
+  if (ec) return false;
+  const auto mst = fs::symlink_status(marker, ec);
+  if (!fs::exists(mst)) return true;
+  if (!fs::is_regular_file(mst) || fs::file_size(marker, ec) > 4096 || ec) return false;
+  return read_small(marker).find("\ntarget ") == std::string::npos;
+}
+
 void remove_stale_partials(const std::string& canon) {
   const fs::path target(canon);
   const std::string prefix = target.filename().string() + kPartialInfix;
@@ -377,6 +392,16 @@ void remove_stale_partials(const std::string& canon) {
       while (std::getline(in, line)) {
         if (line.rfind("pid ", 0) == 0) pid = std::atol(line.c_str() + 4);
         if (line.rfind("target ", 0) == 0) marked_target = line.substr(7);
+      }
+    }
+    if (marked_target.empty() && name_pid > 0 && name_pid != static_cast<long>(::getpid()) && !pid_alive(name_pid) &&
+        unfinished_partial(it->path(), marker)) {
+      // a run killed between making its partial and writing the marker: nothing in it to lose
+      fs::remove(marker, e2);
+      if (fs::remove(it->path(), e2) && !e2) {
+        std::cerr << "wavetank: removed stale partial directory " << p << " left by pid " << name_pid
+                  << " (killed before it was marked)\n";
+        continue;
       }
     }
     if (pid <= 0 || pid != name_pid || marked_target != canon) {
@@ -581,6 +606,8 @@ void TargetLock::release() {
 namespace {
 // The rules before anything is created; then the parent directory.
 std::string prepare_dir(const std::string& path, bool force) {
+  // from here SIGINT/SIGTERM unwind: no lock or partial is ever left by them (interrupt.hpp)
+  install_interrupt_handlers();
   const std::string canon = resolve_target(path, false);
   inspect_dir(path, canon, force);
   make_parent(path, canon);
@@ -635,6 +662,7 @@ std::string OutputDir::path(const std::string& rel) const {
 
 void OutputDir::commit() {
   if (!active_ || committed_) throw std::logic_error("OutputDir::commit: " + target_ + " already committed");
+  throw_if_interrupted();  // an interrupted run never commits
   stamp_meta(partial_);
   fs::remove(fs::path(partial_) / kPartialMarker);
   const Existing there = inspect_dir(shown_, target_, force_);  // may have changed while we ran
@@ -671,6 +699,7 @@ void OutputDir::commit() {
 
 namespace {
 std::string prepare_file(const std::string& path, bool force, const FileKind& kind) {
+  install_interrupt_handlers();
   const std::string canon = resolve_target(path, true);
   inspect_file(path, canon, force, kind);
   make_parent(path, canon);
@@ -701,6 +730,7 @@ OutputFile::~OutputFile() {
 
 void OutputFile::commit() {
   if (committed_) throw std::logic_error("OutputFile::commit: " + target_ + " already committed");
+  throw_if_interrupted();
   const Existing there = inspect_file(shown_, target_, force_, kind_);
   if (there == Existing::none) {
     if (!rename_noreplace(temp_, target_))

@@ -1,5 +1,7 @@
 #include "run/driver.hpp"
 
+#include "io/progress.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -39,6 +41,8 @@ bool all_finite(const T* y, std::size_t n) {
     if (!std::isfinite(y[i])) return false;
   return true;
 }
+
+bool is_finite_double(double v) { return std::isfinite(v); }
 
 }  // namespace
 
@@ -135,6 +139,16 @@ bool Driver<T>::process_event(double t, unsigned what, double requested, double 
     return false;
   }
   const Energy en = model_.energy(y);
+  // a finite state whose energy or momenta overflow is as unstable: nothing
+  // non-finite reaches the series (its plots) or meta.json
+  const Momentum mom = model_.momentum(y);
+  if (!std::isfinite(en.total()) || !std::all_of(mom.linear.begin(), mom.linear.end(), is_finite_double) ||
+      !std::all_of(mom.angular.begin(), mom.angular.end(), is_finite_double)) {
+    std::ostringstream m;
+    m << "unstable at step " << step << ", t = " << t << " (the energy or momentum overflowed)";
+    fail(RunStatus::unstable, m.str(), t);
+    return false;
+  }
   if (changed) e_ref_ = std::max(e_ref_, en.total() - e_rest_);
   if (scene_.time.energy_bound > 0 && en.total() > scene_.time.energy_bound) {
     std::ostringstream m;
@@ -215,7 +229,10 @@ bool Driver<T>::advance_until(double t) {
     have_pending_ = false;
     if (clock_) fixed_segment(pending_seg_);
     else adaptive_event(pending_ev_);
+    // progress on a terminal, and where a run notices SIGINT/SIGTERM (io/progress.hpp)
+    io::run_progress(this, {t_, scene_.time.t_end, integ_.stats().steps, finished_});
   }
+  if (finished_) io::run_progress(this, {t_, scene_.time.t_end, integ_.stats().steps, true});
   return !finished_;
 }
 
