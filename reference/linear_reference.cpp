@@ -35,39 +35,6 @@ namespace {
 
 const char* side_key[4] = {"boundary.west", "boundary.east", "boundary.south", "boundary.north"};
 
-bool edge_fixed(const ModelParams& p, int i, int j) {
-  return (i == 0 && p.edge(Side::west) == EdgeKind::fixed) || (i == p.nx - 1 && p.edge(Side::east) == EdgeKind::fixed) ||
-         (j == 0 && p.edge(Side::south) == EdgeKind::fixed) || (j == p.ny - 1 && p.edge(Side::north) == EdgeKind::fixed);
-}
-
-// Index of the first explicit constraint that fixes a node the edges do not
-// fix (an island), or -1.
-int island_constraint(const Scene& sc) {
-  const auto& p = sc.params;
-  for (std::size_t c = 0; c < sc.constraints.size(); ++c) {
-    if (sc.constraints[c].kind != ConstraintKind::fixed) continue;
-    Scene one = sc;
-    one.constraints = {sc.constraints[c]};
-    const Constraints cons(p, one);
-    for (int k : cons.fixed_nodes())
-      if (!edge_fixed(p, k % p.nx, k / p.nx)) return static_cast<int>(c);
-  }
-  return -1;
-}
-
-// Transform of one axis for a kind, or false if none diagonalises it.
-bool axis_transform(EdgeKind a, EdgeKind b, ReferenceKind kind, AxisTransform& t) {
-  if (a == EdgeKind::periodic && b == EdgeKind::periodic) { t = AxisTransform::dft; return true; }
-  if (a == EdgeKind::fixed && b == EdgeKind::fixed) { t = AxisTransform::dst1; return true; }
-  if (a == EdgeKind::half_cell && b == EdgeKind::half_cell) { t = AxisTransform::dct1; return true; }
-  // continuum kinds: a vertical-only wall is a reflecting (Neumann) wall
-  // through the edge nodes, which the DCT-I represents exactly
-  const bool cont = kind == ReferenceKind::membrane || kind == ReferenceKind::water;
-  auto refl = [](EdgeKind e) { return e == EdgeKind::half_cell || e == EdgeKind::vertical; };
-  if (cont && refl(a) && refl(b)) { t = AxisTransform::dct1; return true; }
-  return false;
-}
-
 }  // namespace
 
 void check_linear_scene(const Scene& sc, ReferenceKind kind) {
@@ -102,7 +69,7 @@ void check_linear_scene(const Scene& sc, ReferenceKind kind) {
                          "water walls reflect with the same sign (physics.md s.6); a fixed edge has no water "
                          "analogue: use vertical, half_cell or periodic");
       AxisTransform t;
-      if (!axis_transform(a, b, kind, t))
+      if (!axis_transform(a, b, /*reflecting_walls=*/true, t))
         throw SceneError(side_key[2 * axis + 1], std::string("the ") + to_string(kind) +
                                                      " reference needs matching edges on an axis (got " +
                                                      to_string(a) + " and " + to_string(b) + ")");
@@ -115,20 +82,13 @@ void check_linear_scene(const Scene& sc, ReferenceKind kind) {
 }
 
 std::unique_ptr<ModalBasis> make_basis(const Scene& sc, ReferenceKind kind, bool force_eigen) {
-  const auto& p = sc.params;
+  // continuum kinds: a vertical-only wall is a reflecting (Neumann) wall
+  // through the edge nodes, which the DCT-I represents exactly
+  const bool walls = kind == ReferenceKind::membrane || kind == ReferenceKind::water;
   TransformLayout lay;
-  bool ok = !force_eigen && island_constraint(sc) < 0;
-  AxisTransform t[2];
-  for (int axis = 0; axis < 2 && ok; ++axis) ok = axis_transform(p.edges[2 * axis], p.edges[2 * axis + 1], kind, t[axis]);
-  if (!ok) return std::make_unique<EigenBasis>(sc);
-  lay.tx = t[0];
-  lay.ty = t[1];
-  lay.ox = lay.tx == AxisTransform::dst1 ? 1 : 0;
-  lay.oy = lay.ty == AxisTransform::dst1 ? 1 : 0;
-  lay.nxa = p.nx - 2 * lay.ox;
-  lay.nya = p.ny - 2 * lay.oy;
-  if (sc.precision == Precision::float32) return std::make_unique<TransformBasis<float>>(p, lay);
-  return std::make_unique<TransformBasis<double>>(p, lay);
+  if (force_eigen || !transform_layout(sc, walls, lay)) return std::make_unique<EigenBasis>(sc);
+  if (sc.precision == Precision::float32) return std::make_unique<TransformBasis<float>>(sc.params, lay);
+  return std::make_unique<TransformBasis<double>>(sc.params, lay);
 }
 
 LinearReference::LinearReference(const Scene& sc, ReferenceKind kind, const WaterMapping& water, bool force_eigen)

@@ -30,7 +30,58 @@ void axis_angles(AxisTransform t, int n, std::vector<double>& lat, std::vector<d
   }
 }
 
+bool edge_fixed(const ModelParams& p, int i, int j) {
+  return (i == 0 && p.edge(Side::west) == EdgeKind::fixed) || (i == p.nx - 1 && p.edge(Side::east) == EdgeKind::fixed) ||
+         (j == 0 && p.edge(Side::south) == EdgeKind::fixed) || (j == p.ny - 1 && p.edge(Side::north) == EdgeKind::fixed);
+}
+
 }  // namespace
+
+bool axis_transform(EdgeKind a, EdgeKind b, bool reflecting_walls, AxisTransform& t) {
+  if (a == EdgeKind::periodic && b == EdgeKind::periodic) { t = AxisTransform::dft; return true; }
+  if (a == EdgeKind::fixed && b == EdgeKind::fixed) { t = AxisTransform::dst1; return true; }
+  if (a == EdgeKind::half_cell && b == EdgeKind::half_cell) { t = AxisTransform::dct1; return true; }
+  auto refl = [](EdgeKind e) { return e == EdgeKind::half_cell || e == EdgeKind::vertical; };
+  if (reflecting_walls && refl(a) && refl(b)) { t = AxisTransform::dct1; return true; }
+  return false;
+}
+
+int island_constraint(const Scene& sc) {
+  const auto& p = sc.params;
+  for (std::size_t c = 0; c < sc.constraints.size(); ++c) {
+    if (sc.constraints[c].kind != ConstraintKind::fixed) continue;
+    Scene one = sc;
+    one.constraints = {sc.constraints[c]};
+    const Constraints cons(p, one);
+    for (int k : cons.fixed_nodes())
+      if (!edge_fixed(p, k % p.nx, k / p.nx)) return static_cast<int>(c);
+  }
+  return -1;
+}
+
+bool has_island(const ModelParams& p, const std::vector<int>& fixed_nodes) {
+  for (int k : fixed_nodes)
+    if (!edge_fixed(p, k % p.nx, k / p.nx)) return true;
+  return false;
+}
+
+bool transform_layout(const Scene& sc, bool reflecting_walls, TransformLayout& lay) {
+  return transform_layout(sc.params, island_constraint(sc) >= 0, reflecting_walls, lay);
+}
+
+bool transform_layout(const ModelParams& p, bool island, bool reflecting_walls, TransformLayout& lay) {
+  if (island) return false;
+  AxisTransform t[2];
+  for (int axis = 0; axis < 2; ++axis)
+    if (!axis_transform(p.edges[2 * axis], p.edges[2 * axis + 1], reflecting_walls, t[axis])) return false;
+  lay.tx = t[0];
+  lay.ty = t[1];
+  lay.ox = lay.tx == AxisTransform::dst1 ? 1 : 0;
+  lay.oy = lay.ty == AxisTransform::dst1 ? 1 : 0;
+  lay.nxa = p.nx - 2 * lay.ox;
+  lay.nya = p.ny - 2 * lay.oy;
+  return true;
+}
 
 template <class T>
 TransformBasis<T>::TransformBasis(const ModelParams& p, const TransformLayout& lay)

@@ -1,4 +1,9 @@
-// Bases that diagonalise the linear vertical lattice (physics.md s.2-3):
+// Bases that diagonalise the linear vertical lattice (physics.md s.2-3).
+// Built with wavetank_modal (fftw_plan, modal_basis, dispersion: models and
+// FFTW only), which both the references and the integrators (the
+// trigonometric method's exact linear propagator) link; the library
+// wavetank_reference sits above the driver and so cannot be below them.
+//
 // m_k u_k'' = sum_springs kt f (u_b - u_a), kt = c (1 - s), f the spring's
 // stiffness factor, fixed nodes held at 0. Per mode u = sum c_j phi_j,
 // c_j'' + g c_j' + lambda_j c_j = 0.
@@ -45,6 +50,21 @@ struct TransformLayout {
   AxisTransform tx = AxisTransform::dft, ty = AxisTransform::dft;
   int ox = 0, oy = 0, nxa = 0, nya = 0;
 };
+
+// The transform that diagonalises the vertical lattice on an axis with edges
+// (a, b): periodic -> DFT, fixed -> DST-I, half_cell -> DCT-I, and with
+// reflecting_walls (the continuum references) vertical-only edges as
+// reflecting walls -> DCT-I too; false when none does.
+bool axis_transform(EdgeKind a, EdgeKind b, bool reflecting_walls, AxisTransform& t);
+// Index of the first explicit constraint that fixes a node the edges do not
+// fix (an island), or -1.
+int island_constraint(const Scene& scene);
+// Whether any of these fixed nodes lies off the fixed edges (an island).
+bool has_island(const ModelParams& p, const std::vector<int>& fixed_nodes);
+// The layout of a grid whose edges a transform diagonalises and that has no
+// island; false otherwise (the eigen route or a Krylov method is needed).
+bool transform_layout(const ModelParams& p, bool island, bool reflecting_walls, TransformLayout& lay);
+bool transform_layout(const Scene& scene, bool reflecting_walls, TransformLayout& lay);
 
 template <class T>
 class TransformBasis final : public ModalBasis {
