@@ -19,7 +19,7 @@ option(WAVETANK_TESTS "Build the test suite" ON)
 find_package(Eigen3 3.4 REQUIRED CONFIG)
 find_package(SUNDIALS 6.4 REQUIRED CONFIG COMPONENTS
   cvode arkode nvecserial sunlinsolspgmr sunlinsoldense sunmatrixdense
-  sunmatrixsparse)
+  sunmatrixsparse sunlinsolklu)
 find_package(GSL 2.7 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3 fftw3f)

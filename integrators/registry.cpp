@@ -5,8 +5,12 @@
 #include "integrators/fused/fused_symplectic_euler.hpp"
 #include "integrators/gsl_adapters.hpp"
 #include "integrators/implicit_methods.hpp"
+#include "integrators/local_global.hpp"
 #include "integrators/sundials_adapters.hpp"
+#include "integrators/symplectic_compositions.hpp"
 #include "integrators/symplectic_euler.hpp"
+#include "integrators/trigonometric.hpp"
+#include "integrators/xpbd.hpp"
 
 namespace wavetank {
 
@@ -49,6 +53,33 @@ IntegratorInfo sundials(std::string name, int order, bool implicit, bool adaptiv
           [spec] { return make_sundials(spec); }, {}, max_n, {}};
 }
 
+// The options of the new methods: keys of the scene's [integrator] table.
+Options& options(Scene& s) { return s.integrator_options; }
+Key<Scene> int_option(const std::string& name, long long def, KeyRange range, const std::string& doc) {
+  return option_key<Scene>(name, KeyType::integer, options, def, range, doc);
+}
+Key<Scene> number_option(const std::string& name, double def, KeyRange range, const std::string& doc) {
+  return option_key<Scene>(name, KeyType::number, options, def, range, doc);
+}
+std::vector<Key<Scene>> xpbd_keys() {
+  return {int_option("substeps", XpbdDefaults::substeps, closed(1, 1e6), "substeps of dt / substeps per step"),
+          int_option("iterations", XpbdDefaults::iterations, closed(1, 1e6), "constraint sweeps per substep"),
+          number_option("spring_damping", XpbdDefaults::spring_damping, non_negative(),
+                        "XPBD damping beta along each spring (0: only the model's gamma, which enters as m + h gamma)")};
+}
+std::vector<Key<Scene>> trig_keys() {
+  return {option_key<Scene>("filter", KeyType::choice, options, std::string(TrigDefaults::filter), {},
+                            "filter pair (psi, phi) of the Gautschi-type method",
+                            {"hochbruck_lubich", "gautschi", "garcia_archilla", "hairer_lubich", "deuflhard"}),
+          option_key<Scene>("route", KeyType::choice, options, std::string(TrigDefaults::route), {},
+                            "matrix functions: auto (FFTW transforms where the edges allow, else Lanczos) or krylov",
+                            {"auto", "krylov"}),
+          number_option("krylov_tol", TrigDefaults::krylov_tol, {0, 1, true, true},
+                        "Lanczos: relative change between checks at which it stops"),
+          int_option("krylov_max", TrigDefaults::krylov_max, closed(4, 10000),
+                     "Lanczos: most steps per application (more is a failure)")};
+}
+
 // ERKStep with a named table: adaptive (embedded pair) and fixed-step variants
 void add_erk(std::vector<IntegratorInfo>& t, const std::string& name, int order, const std::string& table) {
   const int id = arkode_erk_table(table);
@@ -74,6 +105,12 @@ std::vector<IntegratorInfo> build_table() {
                          "Newton on v1 with sparse LDLT of M + dt gamma - dt^2 K (Eigen, pattern analysed once)"),
       own<ImplicitMidpoint>("implicit_midpoint", 2, true, true, true,
                             "Newton on the midpoint velocity, sparse LDLT of M + dt/2 gamma - dt^2/4 K (Eigen)"),
+      own<Yoshida4>("yoshida4", 4, false, true, true,
+                    "Yoshida / Forest-Ruth triple jump of Verlet, w1 = 1/(2 - 2^(1/3)); damping an exact "
+                    "drift-damping sub-flow; 3 forces a step"),
+      own<BlanesMoan4>("blanes_moan4", 4, false, true, true,
+                       "Blanes-Moan 2002 optimised RKN splitting SRKN_6^b; damping an exact drift-damping "
+                       "sub-flow; 6 forces a step"),
       sundials("cvode_adams", 12, true, true,
                "CVODE Adams-Moulton, variable order 1-12 (order = max); Newton + matrix-free SPGMR, exact J v",
                {"", SundialsKind::cvode_adams, SundialsLinSol::spgmr, -1, false}),
@@ -85,6 +122,54 @@ std::vector<IntegratorInfo> build_table() {
                    std::to_string(kDenseMaxUnknowns) + " unknowns)",
                {"", SundialsKind::cvode_bdf, SundialsLinSol::dense, -1, false}),
   };
+  // real-time graphics: XPBD and the local-global solver of fast mass-spring / projective dynamics
+  const std::string xpbd_limit =
+      "; as iterations -> inf: C + alpha~ lambda = 0 with M'(x - x~) = sum of grad C dlambda at the iterates, "
+      "i.e. backward Euler up to the bonds' turning during the iteration, O(hs^4) per substep (exact for linear "
+      "constraints)";
+  t.push_back(own<XpbdGaussSeidel>("xpbd", 1, true, false, true,
+                                   "XPBD, Gauss-Seidel over the springs, compliance 1/c, gamma as XPBD damping "
+                                   "(m + h gamma)" + xpbd_limit));
+  t.back().keys = xpbd_keys();
+  t.push_back(own<XpbdJacobi>("xpbd_jacobi", 1, true, false, true,
+                              "XPBD, Jacobi (all springs from the same x, denominators at their Gershgorin bound), "
+                              "compliance 1/c, gamma as XPBD damping (m + h gamma)" + xpbd_limit));
+  t.back().keys = xpbd_keys();
+  {
+    IntegratorInfo lg{"local_global", 1, true, false, false, true, "wavetank",
+                      "fast mass-spring / projective dynamics (Liu et al. 2013): local spring projections, "
+                      "global M' + h^2 L by sparse Cholesky factorised once per dt; as iterations -> inf exactly "
+                      "backward Euler",
+                      [] { return std::unique_ptr<Integrator<double>>(new LocalGlobal()); }, {}, 0, {}};
+    lg.keys = {int_option("iterations", LocalGlobalDefaults::iterations, closed(1, 1e6),
+                          "local-global iterations per step")};
+    t.push_back(std::move(lg));
+  }
+  // numerical analysis for oscillatory problems: the trigonometric method
+  {
+    IntegratorInfo tr{"gautschi", 2, false, false, false, true, "wavetank",
+                      "Gautschi-type trigonometric method (Hochbruck-Lubich filters) for x'' = -L x + g(x), L the "
+                      "lattice at rest by FFTW transforms or Lanczos, damping exact: exact in time for the linear "
+                      "lattice at any dt",
+                      [] { return std::unique_ptr<Integrator<double>>(new Trigonometric()); }, {}, 0, {}};
+    tr.keys = trig_keys();
+    tr.exact_linear = true;
+    t.push_back(std::move(tr));
+  }
+  // IMEX: ARKStep additive Runge-Kutta, springs implicit (sparse Jacobian, KLU), damping and forcing explicit
+  for (bool fixed : {false, true}) {
+    const std::string name = std::string("arkode_imex_ark436") + (fixed ? "_fixed" : "");
+    SundialsSpec spec{name, SundialsKind::arkode_imex, SundialsLinSol::klu,
+                      arkode_dirk_table("ARKODE_ARK436L2SA_DIRK_6_3_4"), fixed,
+                      arkode_erk_table("ARKODE_ARK436L2SA_ERK_6_3_4")};
+    IntegratorInfo r = sundials(name, 4, true, !fixed,
+                                std::string("ARKODE ARKStep IMEX ARK4(3)6L: springs implicit (Newton, sparse CSR "
+                                            "Jacobian, KLU), damping and external forces explicit") +
+                                    (fixed ? ", fixed step dt" : ", error-controlled"),
+                                spec);
+    r.second_order = true;
+    t.push_back(std::move(r));
+  }
   add_erk(t, "heun_euler", 2, "ARKODE_HEUN_EULER_2_1_2");
   add_erk(t, "bogacki_shampine", 3, "ARKODE_BOGACKI_SHAMPINE_4_2_3");
   add_erk(t, "zonneveld", 4, "ARKODE_ZONNEVELD_5_3_4");

@@ -28,6 +28,9 @@ struct IntegratorInfo {
   // there is refused naming it), stored in Scene::integrator_options and
   // handed to init() in IntegratorConfig::options.
   std::vector<Key<Scene>> keys;
+  // Exact in time for the linear lattice (the trigonometric method): its
+  // order shows only on a nonlinear problem.
+  bool exact_linear = false;
 };
 
 // Refuses, before any work, a scene this method cannot run (unknown name,

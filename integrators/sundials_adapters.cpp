@@ -6,7 +6,10 @@
 // The fixed-step ERK variants are driver-stepped: one ARK_ONE_STEP call per
 // step of the size the driver gives. Every SUNDIALS object has one RAII
 // owner; every return flag goes through check(); library messages are
-// captured by an error handler.
+// captured by an error handler. (Past 400 lines: one class drives every
+// SUNDIALS family so that each flag, counter and restart is handled in one
+// place.) The IMEX variant hands ARKStep the split of
+// integrators/imex_split.hpp and KLU the CSR Jacobian of its implicit part.
 #include "integrators/sundials_adapters.hpp"
 
 #include <arkode/arkode_arkstep.h>
@@ -15,9 +18,14 @@
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
+#include <sunlinsol/sunlinsol_klu.h>
 #include <sunlinsol/sunlinsol_spgmr.h>
 #include <sunmatrix/sunmatrix_dense.h>
+#include <sunmatrix/sunmatrix_sparse.h>
 
+#include "integrators/imex_split.hpp"
+
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -64,6 +72,13 @@ class SundialsIntegrator final : public Integrator<double> {
       return;
     }
     if (spec_.linsol == SundialsLinSol::dense) model.rhs_jacobian_triplets(t0, y, jx_);  // sized here, not while stepping
+    if (spec_.kind == SundialsKind::arkode_imex) {
+      if (!model.second_order()) {
+        setup_error_ = spec_.name + " splits the spring forces from the rest: it needs a second-order (x, v) model";
+        return;
+      }
+      split_.init(*model.second_order());
+    }
     create();
   }
 
@@ -73,12 +88,13 @@ class SundialsIntegrator final : public Integrator<double> {
     if (!spec_.fixed) return {OutcomeStatus::library_error, spec_.name + " is adaptive: the driver calls advance_to"};
     for (long q = 0; q < k; ++q) {
       if (h != h_fixed_) {
-        check(ERKStepSetFixedStep(mem_, h), "ERKStepSetFixedStep");
         h_fixed_ = h;
+        set_fixed();
       }
       last_msg_.clear();
       double tret = t;
-      const int flag = ERKStepEvolve(mem_, t + h, yv_.get(), &tret, ARK_ONE_STEP);
+      const int flag = spec_.kind == SundialsKind::arkode_erk ? ERKStepEvolve(mem_, t + h, yv_.get(), &tret, ARK_ONE_STEP)
+                                                               : ARKStepEvolve(mem_, t + h, yv_.get(), &tret, ARK_ONE_STEP);
       collect();
       if (flag < 0) return to_outcome(flag);
       t += h;
@@ -111,6 +127,7 @@ class SundialsIntegrator final : public Integrator<double> {
         flag = ERKStepEvolve(mem_, t_out, yv_.get(), &tret, ARK_NORMAL);
         break;
       case SundialsKind::arkode_dirk:
+      case SundialsKind::arkode_imex:
         ARKStepSetMaxNumSteps(mem_, left);
         ARKStepSetStopTime(mem_, t_out);
         flag = ARKStepEvolve(mem_, t_out, yv_.get(), &tret, ARK_NORMAL);
@@ -139,9 +156,11 @@ class SundialsIntegrator final : public Integrator<double> {
       case SundialsKind::cvode_bdf: flag = CVodeReInit(mem_, t_, yv_.get()); break;
       case SundialsKind::arkode_erk: flag = ERKStepReInit(mem_, rhs, t_, yv_.get()); break;
       case SundialsKind::arkode_dirk: flag = ARKStepReInit(mem_, nullptr, rhs, t_, yv_.get()); break;
+      case SundialsKind::arkode_imex: flag = ARKStepReInit(mem_, rhs_e, rhs_i, t_, yv_.get()); break;
     }
     if (flag < 0) setup_error_ = "ReInit failed (flag " + std::to_string(flag) + "): " + last_msg_;
-    if (spec_.fixed) check(ERKStepSetFixedStep(mem_, h_fixed_), "ERKStepSetFixedStep");
+    if (spec_.fixed) set_fixed();
+    if (spec_.kind == SundialsKind::arkode_imex) newton_tolerances();
   }
   double time() const override { return t_; }
 
@@ -149,6 +168,28 @@ class SundialsIntegrator final : public Integrator<double> {
   static int rhs(double t, N_Vector y, N_Vector ydot, void* ud) {
     auto* self = static_cast<SundialsIntegrator*>(ud);
     self->model_->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+    return 0;
+  }
+  static int rhs_i(double, N_Vector y, N_Vector ydot, void* ud) {
+    static_cast<SundialsIntegrator*>(ud)->split_.implicit_rhs(N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+    return 0;
+  }
+  static int rhs_e(double t, N_Vector y, N_Vector ydot, void* ud) {
+    static_cast<SundialsIntegrator*>(ud)->split_.explicit_rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+    return 0;
+  }
+  // f_I's Jacobian into J (CSR; ARKODE may pass a clone without the pattern,
+  // so the pattern is written every time)
+  static int sparse_jac(double, N_Vector y, N_Vector, SUNMatrix J, void* ud, N_Vector, N_Vector, N_Vector) {
+    auto* self = static_cast<SundialsIntegrator*>(ud);
+    auto& sp = self->split_;
+    if (SM_NNZ_S(J) < static_cast<sunindextype>(sp.nnz()) && SUNSparseMatrix_Reallocate(J, sp.nnz()) != 0) return -1;
+    sp.jacobian(N_VGetArrayPointer(y), self->jval_);
+    for (std::size_t i = 0; i < sp.row_ptr().size(); ++i) SM_INDEXPTRS_S(J)[i] = sp.row_ptr()[i];
+    for (std::size_t q = 0; q < sp.nnz(); ++q) {
+      SM_INDEXVALS_S(J)[q] = sp.col_idx()[q];
+      SM_DATA_S(J)[q] = self->jval_[q];
+    }
     return 0;
   }
   static int jtimes(N_Vector w, N_Vector Jw, double t, N_Vector y, N_Vector, void* ud, N_Vector) {
@@ -213,15 +254,54 @@ class SundialsIntegrator final : public Integrator<double> {
         check(ARKStepSetJacTimes(mem_, nullptr, jtimes), "ARKStepSetJacTimes");
         break;
       }
+      case SundialsKind::arkode_imex: {
+        mem_ = ARKStepCreate(rhs_e, rhs_i, t_, yv_.get(), ctx_.get());
+        if (!mem_) throw std::runtime_error("ARKStepCreate failed");
+        ARKStepSetErrHandlerFn(mem_, on_error, this);
+        check(ARKStepSetUserData(mem_, this), "ARKStepSetUserData");
+        check(ARKStepSetTableNum(mem_, static_cast<ARKODE_DIRKTableID>(spec_.table),
+                                 static_cast<ARKODE_ERKTableID>(spec_.etable)),
+              "ARKStepSetTableNum");
+        newton_tolerances();
+        make_linsol(N);
+        check(ARKStepSetLinearSolver(mem_, ls_.get(), A_.get()), "ARKStepSetLinearSolver");
+        check(ARKStepSetJacFn(mem_, sparse_jac), "ARKStepSetJacFn");
+        // Newton is stopped at 0.01 of the error test's tolerance, not the
+        // default 0.1: with the default, modified Newton on a matrix kept
+        // from an older step size stopped early enough that the error on the
+        // linear lattice was not monotone in rtol; fixed steps allow up to 10
+        // iterations (a failure there cannot shrink the step)
+        check(ARKStepSetNonlinConvCoef(mem_, 0.01), "ARKStepSetNonlinConvCoef");
+        if (spec_.fixed) check(ARKStepSetMaxNonlinIters(mem_, 10), "ARKStepSetMaxNonlinIters");
+        break;
+      }
     }
     if (spec_.fixed) set_fixed();
   }
+  // The error weights ARKStep's Newton test uses. Error-controlled: the
+  // scene's tolerances. Fixed step (no error control; the driver's cfg may
+  // carry none): the Newton correction is made small against the state,
+  // rtol 1e-9 and atol 1e-9 of its current largest component, renewed at
+  // every restart (a disturbance sets the scale).
+  void newton_tolerances() {
+    double rtol = cfg_.rtol, atol = cfg_.atol;
+    if (spec_.fixed) {
+      double ymax = 0;
+      for (std::size_t d = 0; d < n_; ++d) ymax = std::max(ymax, std::abs(y_[d]));
+      rtol = rtol > 0 ? rtol : 1e-9;
+      atol = atol > 0 ? atol : std::max(1e-9 * ymax, 1e-300);
+    }
+    check(ARKStepSStolerances(mem_, rtol, atol), "ARKStepSStolerances");
+  }
   void set_fixed() {
-    if (spec_.kind == SundialsKind::arkode_erk) check(ERKStepSetFixedStep(mem_, cfg_.dt), "ERKStepSetFixedStep");
-    if (spec_.kind == SundialsKind::arkode_dirk) check(ARKStepSetFixedStep(mem_, cfg_.dt), "ARKStepSetFixedStep");
+    if (spec_.kind == SundialsKind::arkode_erk) check(ERKStepSetFixedStep(mem_, h_fixed_), "ERKStepSetFixedStep");
+    else check(ARKStepSetFixedStep(mem_, h_fixed_), "ARKStepSetFixedStep");
   }
   void make_linsol(sunindextype N) {
-    if (spec_.linsol == SundialsLinSol::dense) {
+    if (spec_.linsol == SundialsLinSol::klu) {
+      A_.reset(SUNSparseMatrix(N, N, static_cast<sunindextype>(split_.nnz()), CSR_MAT, ctx_.get()));
+      ls_.reset(SUNLinSol_KLU(yv_.get(), A_.get(), ctx_.get()));
+    } else if (spec_.linsol == SundialsLinSol::dense) {
       A_.reset(SUNDenseMatrix(N, N, ctx_.get()));
       ls_.reset(SUNLinSol_Dense(yv_.get(), A_.get(), ctx_.get()));
     } else {
@@ -255,7 +335,8 @@ class SundialsIntegrator final : public Integrator<double> {
         ERKStepGetNumRhsEvals(mem_, &s.rhs_evals);
         ERKStepGetNumErrTestFails(mem_, &s.rejected);
         break;
-      case SundialsKind::arkode_dirk: {
+      case SundialsKind::arkode_dirk:
+      case SundialsKind::arkode_imex: {
         long fe = 0, lin_rhs = 0;
         ARKStepGetNumSteps(mem_, &s.steps);
         ARKStepGetNumRhsEvals(mem_, &fe, &nfi);
@@ -301,7 +382,8 @@ class SundialsIntegrator final : public Integrator<double> {
       case SundialsKind::cvode_adams:
       case SundialsKind::cvode_bdf: CVodeFree(&mem_); break;
       case SundialsKind::arkode_erk: ERKStepFree(&mem_); break;
-      case SundialsKind::arkode_dirk: ARKStepFree(&mem_); break;
+      case SundialsKind::arkode_dirk:
+      case SundialsKind::arkode_imex: ARKStepFree(&mem_); break;
     }
     mem_ = nullptr;
     ls_.reset();
@@ -318,6 +400,8 @@ class SundialsIntegrator final : public Integrator<double> {
   std::size_t n_ = 0;
   double h_fixed_ = 0;                      // the fixed step ERKStep holds
   std::vector<Eigen::Triplet<double>> jx_;  // Jacobian triplets, reused
+  ImexSplit split_;                         // IMEX: the split and its CSR Jacobian
+  std::vector<double> jval_;                // IMEX: the Jacobian's values, reused
   IntegratorStats base_;
   std::string last_msg_, setup_error_;
   // declaration order = reverse destruction order: the context outlives the rest
@@ -341,12 +425,14 @@ int arkode_erk_table(const std::string& id) {
   if (id == "ARKODE_DORMAND_PRINCE_7_4_5") return ARKODE_DORMAND_PRINCE_7_4_5;
   if (id == "ARKODE_VERNER_8_5_6") return ARKODE_VERNER_8_5_6;
   if (id == "ARKODE_FEHLBERG_13_7_8") return ARKODE_FEHLBERG_13_7_8;
+  if (id == "ARKODE_ARK436L2SA_ERK_6_3_4") return ARKODE_ARK436L2SA_ERK_6_3_4;
   throw std::invalid_argument("unknown ERK table " + id);
 }
 
 int arkode_dirk_table(const std::string& id) {
   if (id == "ARKODE_SDIRK_5_3_4") return ARKODE_SDIRK_5_3_4;
   if (id == "ARKODE_SDIRK_2_1_2") return ARKODE_SDIRK_2_1_2;
+  if (id == "ARKODE_ARK436L2SA_DIRK_6_3_4") return ARKODE_ARK436L2SA_DIRK_6_3_4;
   throw std::invalid_argument("unknown DIRK table " + id);
 }
 
