@@ -14,9 +14,8 @@
 //                    (periodic -> DFT, fixed -> DST-I, half_cell -> DCT-I; no
 //                    island): the modal basis of reference/modal_basis.hpp,
 //                    per mode f(h^2 (lambda_m - shift)), exact at any h; its
-//                    eigenvalues are checked against L at start (a model
-//                    whose linearisation differs, e.g. the fast 1/l, falls
-//                    back to the Krylov block);
+//                    eigenvalues are checked against L on a random field at
+//                    start (a mismatch falls back to the Krylov block);
 //   Krylov block     every other free component: Lanczos in the M inner
 //                    product with full reorthogonalisation, f(L) w ~=
 //                    |w|_M Q_m f(T_m) e_1, dimension m grown until the

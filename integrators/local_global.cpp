@@ -45,8 +45,11 @@ void LocalGlobal::allocate() {
 }
 
 LocalGlobal::Factor* LocalGlobal::factor_for(double h) {
+  // the driver's steps are t_land + k dt: a last step of a segment can be dt
+  // up to rounding (1 ulp); a matrix for h (1 + 1e-12) differs from the one
+  // for h by less than its own factorisation's round-off, so it is reused
   for (auto& f : cache_)
-    if (f->h == h) return f.get();
+    if (std::abs(f->h - h) <= 1e-12 * h) return f.get();
   auto f = std::make_unique<Factor>();
   f->h = h;
   f->mprime.assign(nd_, 1.0);

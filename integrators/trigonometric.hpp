@@ -5,7 +5,10 @@
 // (integrators/linear_functions.hpp), beta = gamma / m the damping rate
 // (uniform on free components) and a_c = (f(x) + f_ext(t)) / m the model's
 // conservative acceleration; g is the nonlinear remainder (and the external
-// force), O(|x|^3) for the vertical lattice.
+// force), O(|x|^3) for the vertical lattice. L is the model's exact-1/l
+// Jacobian at rest; with the paper's fast 1/l (model.inv_sqrt = "fast") the
+// forces differ from it by the approximation's ~1e-3 relative error, which g
+// then carries: still second order, no longer exact on the linear lattice.
 // Damping is exact in the linear part: with x(t_n + tau) = e^{-beta tau / 2}
 // y(tau) the equation becomes y'' + Omega^2 y = G(tau) with
 // Omega^2 = L - beta^2/4 and G = e^{beta tau/2} g(e^{-beta tau/2} y), the

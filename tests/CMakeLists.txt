@@ -61,12 +61,16 @@ wavetank_test(integrators_test
   integrators/conservation_test.cpp
   integrators/registry_test.cpp
   integrators/cross_library_test.cpp
-  integrators/fused_adapter_test.cpp)
+  integrators/fused_adapter_test.cpp
+  integrators/trigonometric_test.cpp
+  integrators/real_time_methods_test.cpp)
+# the trigonometric method is judged against the exact lattice (LinearReference)
+target_link_libraries(integrators_test PRIVATE wavetank::reference)
 # The scene key table of experiments/scenes/README.md is the generated one.
 add_test(NAME cli.scene_keys_readme COMMAND $<TARGET_FILE:wavetank-cli> keys --check
   ${PROJECT_SOURCE_DIR}/experiments/scenes/README.md)
 # The driver: the same problem for every method (constraint schedule).
-wavetank_test(run_test run/constraint_schedule_test.cpp run/recording_test.cpp)
+wavetank_test(run_test run/constraint_schedule_test.cpp run/recording_test.cpp run/frame_rate_test.cpp)
 # The dispersion experiment's GSL fit of the lattice to water.
 wavetank_test(experiments_test experiments/water_fit_test.cpp ${PROJECT_SOURCE_DIR}/experiments/dispersion/water_fit.cpp)
 target_link_libraries(experiments_test PRIVATE wavetank::reference GSL::gsl)

@@ -84,7 +84,9 @@ TEST_P(Symplectic, EnergyStaysBoundedOverALongRun) {
   EXPECT_NEAR(e_end / e0, 1.0, 0.5);
 }
 
-INSTANTIATE_TEST_SUITE_P(Own, Symplectic, ::testing::Values("symplectic_euler", "velocity_verlet", "implicit_midpoint"),
+INSTANTIATE_TEST_SUITE_P(Own, Symplectic,
+                         ::testing::Values("symplectic_euler", "velocity_verlet", "implicit_midpoint", "yoshida4",
+                                           "blanes_moan4"),
                          [](const auto& p) { return p.param; });
 
 TEST(NonSymplectic, ForwardEulerEnergyGrows) {
@@ -153,7 +155,8 @@ direction = [0.3, 0.2, 1.0]
 
 INSTANTIATE_TEST_SUITE_P(Own, Momentum,
                          ::testing::Values("forward_euler", "symplectic_euler", "velocity_verlet", "rk4",
-                                           "backward_euler", "implicit_midpoint"),
+                                           "backward_euler", "implicit_midpoint", "yoshida4", "blanes_moan4", "xpbd",
+                                           "xpbd_jacobi", "local_global", "gautschi"),
                          [](const auto& p) { return p.param; });
 
 }  // namespace
