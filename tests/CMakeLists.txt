@@ -12,7 +12,8 @@ wavetank_test(io_test io/output_dir_test.cpp io/pgm_test.cpp)
 wavetank_test(models_test
   models/spring_mass_test.cpp
   models/scene_test.cpp
-  models/model_physics_test.cpp)
+  models/model_physics_test.cpp
+  models/water_features_test.cpp)
 
 # The command-line program end to end: bad input exits 2 and writes nothing.
 add_test(NAME cli.bad_input COMMAND ${CMAKE_COMMAND}
@@ -50,7 +51,7 @@ if(WAVETANK_NATIVE)
   set_tests_properties(kernels.avx2_build PROPERTIES SKIP_REGULAR_EXPRESSION "PORTABLE_TEST_SKIPPED" TIMEOUT 1200)
 endif()
 wavetank_test(reference_test reference/lattice_test.cpp reference/nonlinear_test.cpp reference/water_test.cpp
-  reference/lattice_dispersion_test.cpp)
+  reference/lattice_dispersion_test.cpp reference/water_waves_test.cpp)
 target_link_libraries(reference_test PRIVATE wavetank::reference)
 add_test(NAME cli.reference_compare COMMAND ${CMAKE_COMMAND}
   -DCLI=$<TARGET_FILE:wavetank-cli> -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_ref
