@@ -49,6 +49,7 @@ CaseResult run_case(const Problem& p, const std::string& integrator, const CaseC
   cfg.rtol = c.rtol;
   cfg.atol = c.atol;
   cfg.max_steps = c.max_steps;
+  cfg.options = sc.integrator_options;  // the scene's [integrator] keys
   std::vector<double> walls;
   SnapshotHeights<double> snaps;
   for (int rep = 0; rep < c.max_reps; ++rep) {

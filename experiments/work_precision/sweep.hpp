@@ -7,6 +7,7 @@
 //   phase_lag_t      = (lattice only) tau minimising ||z(T) - z_ref(T - tau)||,
 //                      the simulation's time lag; residual_after_shift is the
 //                      rel L2 left after that shift (amplitude/shape error).
+// The method's options are the problem scene's [integrator] keys.
 // wall_s: the driver's time inside advance_to (stepping, Jacobians, solves);
 // model construction, init and recording are excluded.
 #pragma once
