@@ -69,6 +69,9 @@ class NewtonVelocity {
     for (std::size_t d = 0; d < nd; ++d) diag_[d] = slot(int(d), int(d));
     ldlt_.analyzePattern(A_);
     tol_ = std::max(1e-10, 100.0 * std::numeric_limits<T>::epsilon());
+    const ModelParams& p = m.params();
+    const double force_scale = p.c * p.h * (4 + (p.diagonals ? 4 * std::sqrt(2.0) : 0));
+    roundoff_accel_ = 16 * std::numeric_limits<T>::epsilon() * force_scale / *std::min_element(mass_.begin(), mass_.end());
   }
 
   // Solves for u given (t*, x0, v0, s) in the state buffers x, v; leaves u in
@@ -94,7 +97,10 @@ class NewtonVelocity {
       for (std::size_t d = 0; d < nd; ++d) {
         const double F = double(u_[d]) - double(v0_[d]) - s * double(a_[d]);
         rhs_[Eigen::Index(d)] = free_[d] ? -mass_[d] * F : 0.0;
-        unorm = std::max(unorm, std::abs(double(u_[d])));
+        // the residual's own scale: the velocity, or the step's velocity
+        // change s a where the velocity passes through zero (a standing
+        // mode at its turning point has u ~ 0 everywhere)
+        unorm = std::max(unorm, std::max(std::abs(double(u_[d])), std::abs(s * double(a_[d]))));
       }
       du_ = ldlt_.solve(rhs_);
       ++st.lin_iters;
@@ -105,7 +111,10 @@ class NewtonVelocity {
         dn = std::max(dn, std::abs(du_[Eigen::Index(d)]));
       }
       if (!std::isfinite(dn)) break;
-      if (dn <= tol_ * (unorm + std::numeric_limits<double>::min())) {
+      // converged: relative to the velocity scale, or below the residual's
+      // roundoff (the springs' forces, up to c h per spring, cancel to eps
+      // of that), which a decayed motion's tol |u| can fall under
+      if (dn <= tol_ * unorm + s * roundoff_accel_) {
         factored_ = false;
         return true;
       }
@@ -156,6 +165,7 @@ class NewtonVelocity {
   Eigen::SparseMatrix<double> A_;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
   double tol_ = 1e-10;
+  double roundoff_accel_ = 0;  // the accelerations' roundoff scale (velocity per unit s)
   bool factored_ = false;
 };
 
