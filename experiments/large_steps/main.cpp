@@ -205,13 +205,14 @@ int run(int argc, char** argv) {
   exp::progress(kName, "(e) artificial damping: energy loss per period of one lattice mode");
   const int mode_p = 2;
   const double mode_A = 1e-3, mode_periods = a.quick ? 4 : 8;
+  const int j_damp = -3;  // from omega dt well below 1, where the dissipative methods' loss starts to fall
   exp::Table td({"integrator", "dt", "mode_p", "omega", "omega_dt", "periods", "status", "message",
                  "energy_ratio", "energy_loss_per_period"});
   std::vector<std::pair<std::string, std::vector<double>>> losses;  // per method, over dt
   double be_omega = NAN;
   for (const auto& m : kDamping) {
     std::vector<double> l;
-    for (int j = 0; j <= j_max; ++j) {
+    for (int j = j_damp; j <= j_max; ++j) {
       const double dt = 0.4 * std::ldexp(1.0, j);
       const DampingResult d = damping(a, m, dt, sz.n, mode_p, mode_A, mode_periods);
       td.row().add(m).add(dt).add(mode_p).add(d.omega).add(d.omega * dt).add(d.periods).add(d.status)
@@ -277,7 +278,8 @@ int run(int argc, char** argv) {
     if (m == "backward_euler") {
       const double th = be_omega * 0.4;
       const double want = 1 - std::pow(1 + th * th, -2 * kPi / th);
-      check(std::abs(l.front() / want - 1) < 1e-3, "(e) backward Euler at dt 0.4 loses " + fmt(l.front()) +
+      const double at_paper = l[static_cast<std::size_t>(-j_damp)];  // dt = 0.4
+      check(std::abs(at_paper / want - 1) < 1e-3, "(e) backward Euler at dt 0.4 loses " + fmt(at_paper) +
                                                        " per period, its closed form " + fmt(want));
     }
   }

@@ -91,8 +91,12 @@ for p in problems:
         notes.append("%s: no method reached it" % TITLE[p])
         continue
     m = ls["method"][b]
-    notes.append("%s: %s at dt %g (%.3g s per time unit; its largest step within the target %g)" % (
-        TITLE[p], m, ls["dt"][b], ls["wall_per_simulated_s"][b], largest(p, m)))
+    within = np.where((ls["problem"] == p) & ok & (ls["err_final_rel_l2"] <= target))[0]
+    big = within[np.argmax(ls["dt"][within])]
+    notes.append("%s: cheapest %s at dt %g (%.3g s per time unit; its largest step within the target %g), "
+                 "largest step within the target %s at dt %g (%.3g s per time unit)" % (
+                     TITLE[p], m, ls["dt"][b], ls["wall_per_simulated_s"][b], largest(p, m), ls["method"][big],
+                     ls["dt"][big], ls["wall_per_simulated_s"][big]))
 stable = {}
 for m in methods:
     sel = (ls["method"] == m) & ok & (ls["problem"] == "stiff_c10000")
@@ -110,9 +114,12 @@ rep = {
          "finding": "The method that reaches the paper's accuracy at the least cost per simulated time, per "
                     "problem: " + "; ".join(notes) + "."},
         {"file": "damping.png",
-         "finding": "Energy lost per period of one lattice mode at omega dt %.2g ... %.2g: %s." % (
+         "finding": "Energy lost per period of one lattice mode at omega dt %.2g ... %.2g: %s" % (
              odt.min(), odt.max(), ", ".join("%s %.2g ... %.2g" % (m, v.min(), v.max())
-                                             for m, v in loss_at.items() if len(v)))},
+                                             for m, v in loss_at.items() if len(v))) +
+                    "; the mode's energy grew 100-fold or the run failed: %s." % (
+             ", ".join("%s at dt %s" % (m, " ".join("%g" % t for t in dm["dt"][(dm["integrator"] == m) & ~dok]))
+                       for m in dict.fromkeys(dm["integrator"]) if ((dm["integrator"] == m) & ~dok).any()) or "none")},
     ],
 }
 write_report(d, rep)

@@ -142,6 +142,33 @@ TEST(Registry, NamesAreUniqueAndPropertiesConsistent) {
   EXPECT_THROW(make_integrator<double>("no_such_method"), std::invalid_argument);
 }
 
+TEST(Registry, SecondOrderSplitsAreRefusedOnAFirstOrderModelNamingTheKey) {
+  // every model of this tree is second order, so the refusal is asked of the
+  // check itself with a first-order model's answer (the driver's check.cpp
+  // passes the model's own): each split is refused, naming time.integrator
+  const Scene sc = constrained_scene("xpbd");
+  long refused = 0;
+  for (const auto& i : integrator_registry()) {
+    if (!i.second_order) {
+      EXPECT_NO_THROW(check_integrator_for(&i, i.name, sc, 6 * sc.params.nodes(), false)) << i.name;
+      continue;
+    }
+    try {
+      check_integrator_for(&i, i.name, sc, 6 * sc.params.nodes(), false);
+      ADD_FAILURE() << i.name << " was not refused on a first-order model";
+    } catch (const SceneError& e) {
+      EXPECT_EQ(e.key(), "time.integrator") << i.name;
+      EXPECT_NE(std::string(e.what()).find(i.name), std::string::npos) << e.what();
+      ++refused;
+    }
+  }
+  // the splits of Integrators II are among them
+  for (const char* n : {"yoshida4", "blanes_moan4", "xpbd", "xpbd_jacobi", "local_global", "gautschi",
+                        "arkode_imex_ark436", "arkode_imex_ark436_fixed"})
+    EXPECT_TRUE(find_integrator(n) && find_integrator(n)->second_order) << n;
+  EXPECT_GE(refused, 8);
+}
+
 TEST(Failure, DenseJacobianOnALargeGridIsRefusedAsAnOutcome) {
   // 30 x 30 full model: 5400 unknowns > 2400, a 222 MiB dense matrix
   for (const char* name : {"cvode_bdf_dense", "gsl_msbdf", "gsl_bsimp"}) {
