@@ -56,6 +56,7 @@ struct Method {
   std::string name;
   double dt;      // fixed step, or the adaptive methods' initial-step hint
   double dt_adv;  // simulated time per benchmark iteration
+  bool factorises = false;  // a sparse factorisation a step or a dt: only up to 100 x 100 (budget)
 };
 
 // Fixed-step methods: 10 steps per iteration (the driver advances between
@@ -69,6 +70,11 @@ const std::vector<Method>& methods() {
       {"velocity_verlet", 0.4, 4.0},  {"rk4", 0.4, 4.0},
       {"forward_euler", 0.05, 0.5},   {"cvode_bdf", 0.4, 4.0},
       {"arkode_erk_dormand_prince", 0.4, 4.0}, {"gsl_rk8pd", 0.4, 4.0},
+      // Integrators II (issue 18): the splittings, the real-time methods, the trigonometric one, IMEX
+      {"yoshida4", 0.4, 4.0},         {"blanes_moan4", 0.4, 4.0},
+      {"xpbd", 0.4, 4.0},             {"xpbd_jacobi", 0.4, 4.0},
+      {"local_global", 0.4, 4.0, true}, {"gautschi", 0.4, 4.0},
+      {"arkode_imex_ark436_fixed", 0.4, 4.0, true},
   };
   return m;
 }
@@ -218,6 +224,7 @@ void register_all(const std::vector<int>& sizes, double min_time, int adaptive_m
     for (int N : sizes) {
       for (const auto& me : methods()) {
         if (adaptive(me.name) && N > adaptive_max) continue;  // seconds per step there: budget
+        if (me.factorises && N > 100) continue;
         const std::string base = std::string("BM_Step/") + mk + "/" + me.name + "/";
         benchmark::RegisterBenchmark((base + "double/" + std::to_string(N)).c_str(),
                                      [mk = std::string(mk), me, N](benchmark::State& s) { bm_step<double>(s, mk, me, N); })
