@@ -56,7 +56,7 @@ struct Method {
   std::string name;
   double dt;      // fixed step, or the adaptive methods' initial-step hint
   double dt_adv;  // simulated time per benchmark iteration
-  bool factorises = false;  // a sparse factorisation a step or a dt: only up to 100 x 100 (budget)
+  int max_n = 0;  // largest grid side it runs at (0: every size); the report's time budget
 };
 
 // Fixed-step methods: 10 steps per iteration (the driver advances between
@@ -72,9 +72,11 @@ const std::vector<Method>& methods() {
       {"arkode_erk_dormand_prince", 0.4, 4.0}, {"gsl_rk8pd", 0.4, 4.0},
       // Integrators II (issue 18): the splittings, the real-time methods, the trigonometric one, IMEX
       {"yoshida4", 0.4, 4.0},         {"blanes_moan4", 0.4, 4.0},
-      {"xpbd", 0.4, 4.0},             {"xpbd_jacobi", 0.4, 4.0},
-      {"local_global", 0.4, 4.0, true}, {"gautschi", 0.4, 4.0},
-      {"arkode_imex_ark436_fixed", 0.4, 4.0, true},
+      // 20 sweeps a step, a sparse solve a step (factorised once per dt, or per
+      // Newton iteration), transforms a step: seconds per iteration at 512^2
+      {"xpbd", 0.4, 4.0, 256},        {"xpbd_jacobi", 0.4, 4.0, 256},
+      {"local_global", 0.4, 4.0, 100}, {"gautschi", 0.4, 4.0, 256},
+      {"arkode_imex_ark436_fixed", 0.4, 4.0, 100},
   };
   return m;
 }
@@ -224,7 +226,7 @@ void register_all(const std::vector<int>& sizes, double min_time, int adaptive_m
     for (int N : sizes) {
       for (const auto& me : methods()) {
         if (adaptive(me.name) && N > adaptive_max) continue;  // seconds per step there: budget
-        if (me.factorises && N > 100) continue;
+        if (me.max_n && N > me.max_n) continue;
         const std::string base = std::string("BM_Step/") + mk + "/" + me.name + "/";
         benchmark::RegisterBenchmark((base + "double/" + std::to_string(N)).c_str(),
                                      [mk = std::string(mk), me, N](benchmark::State& s) { bm_step<double>(s, mk, me, N); })
