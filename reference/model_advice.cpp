@@ -53,12 +53,12 @@ const std::vector<WaterSetup>& water_setups() {
        "pre-tensioned lattice with c0 = sqrt(g d) (the water mapping), the paper's method",
        [](const Scene& b, double h) { return with(spring_mass(b, h, kS), "symplectic_euler"); }},
       {"wave equation 5-pt", "wave_equation", "velocity_verlet", "c = sqrt(g d), 5-point Laplacian",
-       [](const Scene&, double) { return with({{"model.stencil", 5LL}}, "velocity_verlet"); }},
+       [](const Scene&, double) { return with({{"model.laplacian", std::string("five_point")}}, "velocity_verlet"); }},
       {"wave equation 9-pt", "wave_equation", "velocity_verlet", "c = sqrt(g d), isotropic 9-point Laplacian",
-       [](const Scene&, double) { return with({{"model.stencil", 9LL}}, "velocity_verlet"); }},
+       [](const Scene&, double) { return with({{"model.laplacian", std::string("nine_point")}}, "velocity_verlet"); }},
       {"iWave kernel P=6", "iwave", "velocity_verlet", "Tessendorf's convolution kernel, finite-depth dispersion",
        [](const Scene&, double) {
-         return with({{"model.operator", std::string("kernel")}, {"model.kernel_size", 6LL},
+         return with({{"model.operator", std::string("kernel")}, {"model.P", 6LL},
                       {"model.dispersion", std::string("finite_depth")}},
                      "velocity_verlet");
        }},
@@ -68,7 +68,7 @@ const std::vector<WaterSetup>& water_setups() {
                      "velocity_verlet");
        }},
       {"shallow water", "shallow_water", "ssp_rk3", "nonlinear SWE, finite volumes, hydrostatic reconstruction",
-       [](const Scene&, double) { return with({}, "ssp_rk3"); }, 0.4},
+       [](const Scene&, double) { return with({}, "ssp_rk3"); }, 0.9},
   };
   return v;
 }
@@ -102,10 +102,20 @@ double stable_dt(const Scene& sc, const WaterSetup& setup, double t_sample, std:
     dt_max = symplectic_euler_dt_bound(omega_max_squared(*m), 0.0);
     r << " x 2/omega_max";
   } else {
-    double dmax = 0;
+    // a finite-volume model's positivity bound dt s_max (1/dx + 1/dy) <= 1/2
+    // (models/shallow_water.hpp), s_max the fastest signal: sqrt(g (d + |eta|))
+    // over the initial surface, twice that where a step (a dam break) starts
+    // a dry or shallow front, whose speed reaches 2 sqrt(g h_left)
+    double dmax = 0, emax = 0;
     for (double d : depth_field(sc)) dmax = std::max(dmax, d);
-    dt_max = sc.params.h / std::sqrt(sc.water.g * dmax);
-    r << " x h/sqrt(g d_max)";
+    bool step = false;
+    for (const auto& d : sc.disturbances) {
+      emax = std::max(emax, std::abs(d.amplitude));
+      step = step || d.kind == DisturbanceKind::step;
+    }
+    const double s_max = (step ? 2.0 : 1.0) * std::sqrt(sc.water.g * (dmax + emax));
+    dt_max = sc.params.h / (4 * s_max);
+    r << " x h/(4 s_max), s_max = " << (step ? "2 " : "") << "sqrt(g (d_max + |eta|_max))";
   }
   if (rule) *rule = r.str();
   const double dt = setup.step_fraction * dt_max;
@@ -169,8 +179,9 @@ ErrorPrediction predict_error(const Scene& sc, const WaterSetup& setup, double d
   if (!info.omega) return {nan, "the model states no dispersion relation"};
   if (sc.bathymetry.kind != BathymetryKind::flat) return {nan, "non-flat bathymetry: no modal prediction"};
   for (const auto& d : sc.disturbances)
-    if (d.t != 0 || d.kind == DisturbanceKind::force || d.direction[0] != 0 || d.direction[1] != 0)
-      return {nan, "only vertical position/velocity disturbances at t = 0 are predicted"};
+    if (d.t != 0 || (d.kind != DisturbanceKind::position && d.kind != DisturbanceKind::velocity) ||
+        d.direction[0] != 0 || d.direction[1] != 0)
+      return {nan, "only vertical position/velocity disturbances at t = 0 are predicted (a step, a force: no)"};
   const auto& p = sc.params;
   int type[2];  // 0 Fourier, 1 cosine (walls through the edge nodes), 2 sine (fixed)
   for (int ax = 0; ax < 2; ++ax) {

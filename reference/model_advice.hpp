@@ -35,9 +35,10 @@ struct WaterSetup {
   std::string note;        // what the configuration means
   // Overrides for a scene whose grid step is h (metres): the model's keys.
   std::function<Overrides(const Scene& base, double h)> overrides;
-  // Fraction of the linear stability limit it steps at (second-order models:
-  // 2 / omega_max of the assembled operator; first-order ones: the CFL limit
-  // h / sqrt(g d_max)).
+  // Fraction of the limit it steps at (second-order models: the linear
+  // stability limit 2 / omega_max of the assembled operator; first-order
+  // finite volumes: the positivity bound h / (4 s_max), s_max the fastest
+  // signal speed of the scene).
   double step_fraction = 0.5;
 };
 const std::vector<WaterSetup>& water_setups();

@@ -19,7 +19,10 @@ namespace {
 
 const char* edge_list(const ModelFeatures& f, std::string& buf) {
   buf.clear();
-  for (auto e : f.edges) buf += (buf.empty() ? "" : ",") + std::string(to_string(e));
+  for (auto e : f.edges) {
+    if (!buf.empty()) buf += ',';
+    buf += to_string(e);
+  }
   return buf.c_str();
 }
 

@@ -23,6 +23,7 @@
 #include <chrono>
 #include <cmath>
 #include <algorithm>
+#include <functional>
 #include <map>
 
 #include "experiments/common/experiment.hpp"
@@ -31,6 +32,7 @@
 #include "models/registry.hpp"
 #include "models/water.hpp"
 #include "reference/cauchy_poisson.hpp"
+#include "reference/dam_break.hpp"
 #include "reference/linear_reference.hpp"
 #include "reference/model_advice.hpp"
 #include "run/check.hpp"
@@ -47,16 +49,42 @@ struct SceneCase {
   std::vector<double> h, h_quick;  // grid steps (metres)
   double t_quick;                  // t_end of --quick
   std::vector<std::array<double, 2>> probes;  // metres (nodes on every grid)
-  bool shoaling = false;  // measured by its amplitude profile (shoaling.hpp), not against linear_reference
+  // how it is measured: against exact linear water (linear_reference), by
+  // its amplitude profile (shoaling.hpp), or against a dam-break solution
+  enum class Measure { linear_water, shoaling, dam_break } measure = Measure::linear_water;
 };
+using Measure = SceneCase::Measure;
 
 const std::vector<SceneCase>& cases() {
   static const std::vector<SceneCase> c = {
       {"open_water.toml", {0.25, 0.125, 0.0625}, {0.25, 0.125}, 0.6, {{8.0, 8.0}, {9.5, 8.0}, {10.0, 10.0}}},
       {"basin.toml", {0.25, 0.125, 0.0625}, {0.25, 0.125}, 4.0, {{3.0, 4.0}, {6.0, 4.0}, {8.0, 8.0}}},
-      {"shoaling.toml", {0.1, 0.05, 0.025}, {0.1}, 36.0, {}, true},
+      {"shoaling.toml", {0.1, 0.05, 0.025}, {0.1}, 36.0, {}, Measure::shoaling},
+      {"dam_break_wet.toml", {0.05, 0.025, 0.0125}, {0.05, 0.025}, 0.6, {{6.0, 0.0}}, Measure::dam_break},
+      {"dam_break_dry.toml", {0.05, 0.025, 0.0125}, {0.05, 0.025}, 0.6, {{6.0, 0.0}}, Measure::dam_break},
   };
   return c;
+}
+
+// A run through the one driver with a sampling callback; the wall time
+// excludes the callback (the reference's evaluation and the measurement).
+struct Timed {
+  exp::FieldRunResult r;
+  double wall = 0;
+};
+Timed timed_run(const Scene& sc, double sample_dt, double t_end,
+                const std::function<void(double, const Model<double>&, const double*)>& fn) {
+  double cb_s = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  Timed out;
+  out.r = exp::run_fields<double>(sc, sample_dt, t_end, [&](double t, const Model<double>& m, const double* y) {
+    const auto c0 = std::chrono::steady_clock::now();
+    fn(t, m, y);
+    cb_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
+    return true;
+  });
+  out.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - cb_s;
+  return out;
 }
 
 struct Errors {
@@ -87,7 +115,7 @@ int run(int argc, char** argv) {
     const Scene base = exp::own_scene(a, cs.file);  // listed in meta.json; each setup reloads it
     const std::string path = a.root + "/experiments/" + kName + "/scenes/" + cs.file;
     const double t_end = a.quick ? cs.t_quick : base.time.t_end;
-    const double t_sample = cs.shoaling ? base.wavemakers.at(0).period / 16 : t_end / 4;
+    const double t_sample = cs.measure == Measure::shoaling ? base.wavemakers.at(0).period / 16 : t_end / 4;
     for (const double h : a.quick ? cs.h_quick : cs.h) {
       for (const auto& v : water_setups()) {
         exp::progress(kName, base.name + ": " + v.label + ", h = " + fmt(h) + " m");
@@ -107,7 +135,10 @@ int run(int argc, char** argv) {
         std::string rule;
         double dt = 0;
         try {
-          sc = setup_scene(path, v, h, {{"time.t_end", t_end}}, a.set);
+          Overrides extra = {{"time.t_end", t_end}};
+          if (cs.measure == Measure::dam_break)  // the dam on a cell face of this grid
+            extra.push_back({"disturbance.0.center", std::vector<double>{5.0 - 0.5 * h, 0.0}});
+          sc = setup_scene(path, v, h, extra, a.set);
           check_runnable(sc);
           dt = stable_dt(sc, v, t_sample, &rule);
           sc.time.dt = dt;
@@ -118,19 +149,53 @@ int run(int argc, char** argv) {
         const int nx = sc.params.nx, ny = sc.params.ny;
         row.add(nx).add(ny).add(long(nx) * ny);
         const ErrorPrediction pred = predict_error(sc, v, dt);
-        if (cs.shoaling) {
+        if (cs.measure == Measure::dam_break) {
+          const auto& d = sc.disturbances.at(0);
+          DamBreak db;
+          db.g = sc.water.g;
+          db.h_left = sc.bathymetry.depth;
+          db.h_right = sc.bathymetry.depth + d.amplitude;
+          db.x0 = d.center[0];
+          std::vector<double> z(sc.params.nodes());
+          Errors err;
+          const auto [r, wall] = timed_run(sc, t_sample, t_end, [&](double t, const Model<double>& m, const double* y) {
+            if (t <= 0) return;
+            m.heights(y, z.data());
+            double e1 = 0, r1 = 0, e2 = 0;
+            for (int i = 0; i < nx; ++i) {
+              const double x = i * h, hm = db.h_left + z[i], hr = db.at(x, t).h;
+              e1 += std::abs(hm - hr);
+              e2 += (hm - hr) * (hm - hr);
+              r1 += std::abs(hr);
+              if (std::abs(x - cs.probes[0][0]) < 0.5 * h) err.probe = std::max(err.probe, std::abs(hm - hr));
+            }
+            err.rel_l2 = std::max(err.rel_l2, e1 / r1);
+            err.rms = std::max(err.rms, std::sqrt(e2 / nx));
+          });
+          const bool ok = r.status == "completed";
+          const double nan = std::nan("");
+          row.add(dt).add(rule).add(t_end).add(r.steps).add(wall).add(wall / t_end)
+              .add(r.steps > 0 ? wall / (double(r.steps) * sc.params.nodes()) * 1e9 : nan)
+              .add(ok ? err.rel_l2 : nan).add(ok ? err.rms : nan).add(ok ? err.probe : nan).add(db.h_left)
+              .add(pred.err_rel_l2)
+              .add(std::string(db.h_right > 0 ? "Stoker" : "Ritter") +
+                   " dam break (reference/dam_break): relative L1 error of the depth h along the channel, the "
+                   "larger at t_end/4 .. t_end")
+              .add(r.status).add(r.message);
+          if (ok) {
+            err_by_h[{base.name, v.label}].push_back(err.rel_l2);
+            ran.push_back({base.name, v.label, h, err.rel_l2, pred.err_rel_l2, wall / t_end});
+          }
+          check(ok || r.status == "unstable", base.name + " " + v.label + " h " + fmt(h) + " ran (" + r.status +
+                                                  ": " + r.message + ")");
+          exp::progress(kName, "  dt " + fmt(dt) + ", " + std::to_string(r.steps) + " steps, " + fmt(wall) +
+                                   " s, L1 depth error " + fmt(err.rel_l2));
+          continue;
+        }
+        if (cs.measure == Measure::shoaling) {
           models_exp::ShoalingProbe probe(sc);
-          const auto t0 = std::chrono::steady_clock::now();
-          double cb_s = 0;
-          const auto r = exp::run_fields<double>(sc, probe.sample_dt(), t_end,
-                                                 [&](double t, const Model<double>& m, const double* y) {
-                                                   const auto c0 = std::chrono::steady_clock::now();
-                                                   probe.sample(t, m, y);
-                                                   cb_s += std::chrono::duration<double>(
-                                                               std::chrono::steady_clock::now() - c0).count();
-                                                   return true;
-                                                 });
-          const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - cb_s;
+          const auto [r, wall] = timed_run(sc, probe.sample_dt(), t_end, [&](double t, const Model<double>& m,
+                                                                          const double* y) { probe.sample(t, m, y); });
           const bool ok = r.status == "completed";
           const auto res = probe.result();
           const double nan = std::nan("");
@@ -178,10 +243,8 @@ int run(int argc, char** argv) {
           probe_idx.push_back(static_cast<std::size_t>(std::lround(p[1] / h)) * nx +
                               static_cast<std::size_t>(std::lround(p[0] / h)));
         Errors err;
-        double amplitude = 0, cb_s = 0;
-        const auto t0 = std::chrono::steady_clock::now();
-        const auto r = exp::run_fields<double>(sc, t_sample, t_end, [&](double t, const Model<double>& m, const double* y) {
-          const auto c0 = std::chrono::steady_clock::now();
+        double amplitude = 0;
+        const auto [r, wall] = timed_run(sc, t_sample, t_end, [&](double t, const Model<double>& m, const double* y) {
           m.heights(y, z.data());
           ref.state_at(t, zr.data(), vr.data());
           double e2 = 0, r2 = 0, wsum = 0;
@@ -197,10 +260,7 @@ int run(int argc, char** argv) {
             err.rms = std::max(err.rms, std::sqrt(e2 / wsum));
             for (auto q : probe_idx) err.probe = std::max(err.probe, std::abs(z[q] - zr[q]));
           }
-          cb_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
-          return true;
         });
-        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - cb_s;
         const bool ok = r.status == "completed";
         const double nan = std::nan("");
         row.add(dt).add(rule).add(t_end).add(r.steps).add(wall).add(wall / t_end)
@@ -263,6 +323,11 @@ int run(int argc, char** argv) {
       check(std::abs(r.measured - r.predicted) <= 0.01 * r.predicted + 1e-3,
             r.scene + " " + r.label + " h " + fmt(r.h) + ": measured error " + fmt(r.measured) +
                 " equals the prediction from its dispersion relation " + fmt(r.predicted));
+  // the dam breaks: a consistent, positive scheme converges in L1 to the
+  // weak solution (first order at the shock or dry front: the error falls)
+  for (const char* s : {"dam_break_wet", "dam_break_dry"})
+    if (const auto e = errs(s, "shallow water"); !e.empty())
+      check(decreasing(e), std::string(s) + ": the shallow-water L1 error falls as h falls");
   // dispersive scene: a non-dispersive model cannot match exact dispersion
   {
     const auto we = errs("open_water", "wave equation 5-pt"), iw = errs("open_water", "iWave spectral");
