@@ -1,7 +1,7 @@
 // 1/sqrt(x): exact, or the paper's fast approximation (bit-trick seed plus
 // Newton-Raphson refinement y <- y (1.5 - 0.5 x y^2)). The approximation errs
 // low after refinement, which acts like a too-short rest length (hidden
-// pre-tension, physics.md section 5); results say which one was used.
+// pre-tension, docs/theory.md section 5); results say which one was used.
 // The one place of the seed's magic constants and of the Newton step: the
 // clear model (runtime step count), the reference's dispersion relation and
 // the SIMD kernels (compile-time count, models/kernels/spring_formula.hpp)

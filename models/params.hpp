@@ -1,7 +1,7 @@
 // Parameters of the spring-mass water surface (paper, "Model" and Table 1):
 // an nx x ny grid of step h, uniform node mass m, spring stiffness c, damping
 // gamma; side springs and (optionally) both cell diagonals; rest length
-// s * rest geometry (s = 1 is the paper, s < 1 pre-tension, physics.md s.2).
+// s * rest geometry (s = 1 is the paper, s < 1 pre-tension, docs/theory.md s.2).
 #pragma once
 #include <array>
 #include <string>
@@ -12,7 +12,7 @@ namespace wavetank {
 
 // What an edge does. half_cell is the vertical-only edge with a mirror plane
 // through the edge nodes: edge nodes carry half mass (corners a quarter) and
-// edge-parallel springs half stiffness, which makes DCT-I exact (physics.md s.3).
+// edge-parallel springs half stiffness, which makes DCT-I exact (docs/theory.md s.3).
 // absorbing is a reflecting (vertical-only) wall behind a sponge layer of
 // width boundary.sponge_width in which waves are damped (models/water.hpp).
 enum class EdgeKind { fixed, vertical, periodic, half_cell, absorbing };

@@ -1,4 +1,4 @@
-// Circular waves from a Gaussian hump at rest (Cauchy-Poisson, physics.md s.6):
+// Circular waves from a Gaussian hump at rest (Cauchy-Poisson, docs/theory.md s.6):
 //   eta0(r) = A exp(-r^2 / (2 R^2)),  its Hankel transform
 //   eta0_hat(k) = int_0^inf eta0(r) J0(k r) r dr = A R^2 exp(-k^2 R^2 / 2),
 //   eta(r, t) = int_0^inf k eta0_hat(k) J0(k r) cos(omega(k) t) dk,

@@ -1,4 +1,4 @@
-// Dispersion relations, for references, plots and fits (physics.md s.2, s.6).
+// Dispersion relations, for references, plots and fits (docs/theory.md s.2, s.6).
 // Pre-tensioned lattice, transverse stiffness per spring kt = c (1 - s):
 //   with diagonals:  omega^2 = (2 kt / m) (4 - Cx - Cy - 2 Cx Cy)
 //   sides only:      omega^2 = (2 kt / m) (2 - Cx - Cy)
@@ -9,7 +9,7 @@
 // Continuum membrane: omega = c0 |k|.
 // Water (linear gravity-capillary, depth d): omega^2 = (g k + sigma/rho k^3) tanh(k d).
 // Sides and diagonals with their own stiffness (the rest state of the paper's
-// stretch c (1 - L/l) with an approximate 1/l, physics.md s.5):
+// stretch c (1 - L/l) with an approximate 1/l, docs/theory.md s.5):
 //   m omega^2 = k_side (4 - 2 Cx - 2 Cy) + k_diag (4 - 4 Cx Cy),
 //   c0^2 = h^2 (k_side + 2 k_diag) / m.
 // Symplectic Euler on q'' = -omega^2 q has the exact discrete frequency
@@ -53,7 +53,7 @@ LatticeDispersion lattice_dispersion(const ModelParams& p);
 
 // Rest-state s_eff = s |D| * (approximate 1/l)(|D|^2) of a spring of rest
 // bond length |D| under the paper's stretch c (1 - L/l): an approximate 1/l
-// that errs low makes s_eff < s, a hidden pre-tension (physics.md s.5).
+// that errs low makes s_eff < s, a hidden pre-tension (docs/theory.md s.5).
 template <class T>
 double effective_s(const ModelParams& p, double bond_length) {
   const T l2 = static_cast<T>(bond_length * bond_length);

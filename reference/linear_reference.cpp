@@ -65,7 +65,7 @@ void check_linear_scene(const Scene& sc, ReferenceKind kind) {
   if (spring_kind && p.s >= 1.0)
     throw SceneError("model.s", "s = " + std::to_string(p.s) + ": a linear " + to_string(kind) +
                                     " reference needs pre-tension s < 1. With s = 1 (the paper) the springs have no "
-                                    "linear vertical stiffness (physics.md s.1): vertical waves exist only through "
+                                    "linear vertical stiffness (docs/theory.md s.1): vertical waves exist only through "
                                     "the cubic nonlinearity and their speed depends on the amplitude; s > 1 "
                                     "compresses the springs (negative stiffness)");
   if (kind == ReferenceKind::membrane || kind == ReferenceKind::water) {
@@ -73,7 +73,7 @@ void check_linear_scene(const Scene& sc, ReferenceKind kind) {
       const EdgeKind a = p.edges[2 * axis], b = p.edges[2 * axis + 1];
       if (kind == ReferenceKind::water && (a == EdgeKind::fixed || b == EdgeKind::fixed))
         throw SceneError(side_key[a == EdgeKind::fixed ? 2 * axis : 2 * axis + 1],
-                         "water walls reflect with the same sign (physics.md s.6); a fixed edge has no water "
+                         "water walls reflect with the same sign (docs/theory.md s.6); a fixed edge has no water "
                          "analogue: use vertical, half_cell or periodic");
       AxisTransform t;
       if (!axis_transform(a, b, /*reflecting_walls=*/true, t))

@@ -1,5 +1,5 @@
 // Linear references on the scene's grid, evaluated at any time without
-// stepping (physics.md s.2, s.3, s.6):
+// stepping (docs/theory.md s.2, s.3, s.6):
 //   lattice   exact solution of the linearised pre-tensioned lattice
 //             (s < 1), per mode c'' + g c' + lambda c = 0 in closed form;
 //   scheme    the exact per-mode solution of the paper's symplectic Euler on

@@ -1,4 +1,4 @@
-// Bases that diagonalise the linear vertical lattice (physics.md s.2-3).
+// Bases that diagonalise the linear vertical lattice (docs/theory.md s.2-3).
 // Built with wavetank_modal (fftw_plan, modal_basis, dispersion: models and
 // FFTW only), which both the references and the integrators (the
 // trigonometric method's exact linear propagator) link; the library

@@ -1,5 +1,5 @@
 // Per-mode time evolution of  q'' + g q' + lambda q = 0  (g = gamma/m, lambda
-// = omega^2 >= 0), physics.md s.3. With a = g/2 and x = lambda - a^2:
+// = omega^2 >= 0), docs/theory.md s.3. With a = g/2 and x = lambda - a^2:
 //   q(t) = e^{-a t} [ q0 C + (v0 + a q0) S ]
 //   v(t) = e^{-a t} [ v0 C - (a v0 + lambda q0) S ]
 // where C = cos(sqrt(x) t), S = sin(sqrt(x) t)/sqrt(x) (under-damped, x > 0),

@@ -1,5 +1,5 @@
 // Circular waves from a Gaussian hump at rest (Cauchy-Poisson problem,
-// physics.md s.6) on a periodic n x n grid, s = 0.8, gamma 0: the spring-mass
+// docs/theory.md s.6) on a periodic n x n grid, s = 0.8, gamma 0: the spring-mass
 // simulation (symplectic Euler), the exact linear lattice (LinearReference
 // "lattice") and linear water (LinearReference "water", metres and seconds
 // through the gravity_shallow fit: metres_per_h = L, seconds per unit T) on

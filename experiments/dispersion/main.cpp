@@ -1,8 +1,8 @@
 // dispersion: omega(k) measured from standing modes of the spring-mass model
-// against the pre-tensioned lattice theory (physics.md s.2), its membrane
-// limit and real water (physics.md s.6) mapped to grid units at one
+// against the pre-tensioned lattice theory (docs/theory.md s.2), its membrane
+// limit and real water (docs/theory.md s.6) mapped to grid units at one
 // wavelength; and, for the paper's s = 1, the amplitude dependence that rules
-// out any linear dispersion relation (physics.md s.1).
+// out any linear dispersion relation (docs/theory.md s.1).
 // Method: periodic nx x nx grid, initial position u_z = A cos(kx X + ky Y), at
 // rest, gamma = 0; the mode amplitude q(t) = sum u_z cos(k.X) / sum cos^2 is
 // recorded every step; Omega = pi (n - 1) / (t_n - t_1) from its n zero

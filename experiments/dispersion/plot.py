@@ -259,7 +259,7 @@ report = {
          "measured": "s = 1: frequency proportional to amplitude (no linear dispersion); s < 1: lattice dispersion, "
                      "within 10 %% of gravity-capillary water only for k h in [%.2f, %.2f] when matched at %g h"
                      % (wband[0], wband[1], wm["match_wavelength_h"]),
-         "against": "lattice theory (physics.md s.2), omega^2 = (g k + sigma k^3/rho) tanh(k d)"},
+         "against": "lattice theory (docs/theory.md s.2), omega^2 = (g k + sigma k^3/rho) tanh(k d)"},
         {"claim": "The spring grid can stand in for water (contrasted with spectral ocean synthesis)",
          "paper": "spring model preferred to spectral methods for interaction",
          "measured": "best two-parameter fit within 5 %% of water for %.3g-%.3g m at depth %g m (L = %.3g m/h); "

@@ -1,4 +1,4 @@
-// Least-squares fit of the pre-tensioned lattice to real water (physics.md
+// Least-squares fit of the pre-tensioned lattice to real water (docs/theory.md
 // s.2, s.6). Along the grid axis the lattice with diagonals has
 //   omega^2 = 6 kappa (1 - cos(k L)),   kappa = c (1 - s) / m,
 // (sides only: 2 kappa (1 - cos(k L))) with L metres per grid step h and

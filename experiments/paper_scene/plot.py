@@ -109,7 +109,7 @@ report = {
         {"file": "fig4_fixed_shore_heights.png",
          "finding": "Fig. 4 setting (s = 1): the kick lifts a plateau whose rim spreads outward (front radius %.1f h at "
                     "t = %g); the surface never dips below %.2g: no linear vertical stiffness, so no oscillating "
-                    "ripple (physics.md s.1)." % (front_radius("fig4_fixed_shore"), t_end, np.min(H4))},
+                    "ripple (docs/theory.md s.1)." % (front_radius("fig4_fixed_shore"), t_end, np.min(H4))},
         {"file": "fig4_fixed_shore_profile.png",
          "finding": "Centre profile: a flat-topped hump with a steep rim moving out, max height %.2f." % f4["max_height"]},
         {"file": "fig5_explosion_side.png",

@@ -1,4 +1,4 @@
-// Front of a spreading disturbance (physics.md s.7): along a ray from the
+// Front of a spreading disturbance (docs/theory.md s.7): along a ray from the
 // source node, the outermost node whose |height| reaches a threshold
 // (a fraction of the largest |height| on the grid at that time), with the
 // crossing placed by linear interpolation towards the next node outward.

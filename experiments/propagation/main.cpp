@@ -4,7 +4,7 @@
 // over radii [r_lo, r_stop], the run stops when the front reaches r_stop,
 // before any wall). Groups of cases:
 //   isotropy   axis vs diagonal, diagonals on/off, s = 1 and s = 0.9;
-//   amplitude  s = 1 (no linear vertical stiffness, physics.md s.1): speed
+//   amplitude  s = 1 (no linear vertical stiffness, docs/theory.md s.1): speed
 //              against amplitude, with Table 1 damping and without; a
 //              velocity kick A scales u ~ sqrt(A), t ~ 1/sqrt(A) in the
 //              cubic limit, so undamped speed ~ A^(1/2);

@@ -1,4 +1,4 @@
-// The image method of physics.md s.7 for a pulse meeting a straight wall at
+// The image method of docs/theory.md s.7 for a pulse meeting a straight wall at
 // the west edge (x = 0, node column i = 0) of a y-periodic strip:
 //   walled run  W: nx_w x ny, west = the edge under test, east fixed (far),
 //   free run    F: nx_f x ny periodic, same source (walled node i = free node i + off),

@@ -1,6 +1,6 @@
 // Island shadow and moving-object wake runs (island_wake.hpp).
 // The pulse is made right-moving in the long-wave limit: u = A g(x - x0),
-// v = -c0 du/dx with c0 = h sqrt(3 c (1-s) / m) (physics.md s.2), so only a
+// v = -c0 du/dx with c0 = h sqrt(3 c (1-s) / m) (docs/theory.md s.2), so only a
 // small dispersive remnant runs west.
 #include "experiments/reflection/island_wake.hpp"
 

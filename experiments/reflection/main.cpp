@@ -1,6 +1,6 @@
 // reflection: a pulse meets a wall. Reflection coefficient, sign and fit
 // residual of fixed, vertical-only and half-cell edges by the image method
-// (physics.md s.7; image_method.hpp), for a plane pulse (normal incidence)
+// (docs/theory.md s.7; image_method.hpp), for a plane pulse (normal incidence)
 // and a round pulse (all angles), both mirror planes; the paper's s = 1
 // against amplitude; an island's shadow and a moving sphere's wake
 // (island_wake.hpp). Model: full 3-D spring-mass grid, m 4, c 7, exact 1/l,

@@ -186,7 +186,7 @@ report = {
                                                          s1r.min() if s1.any() else np.nan,
                                                          s1r.max() if s1.any() else np.nan,
                                                          s1res.max() if s1.any() else np.nan),
-         "against": "image method (physics.md s.7): walled vs free + R x mirrored run"},
+         "against": "image method (docs/theory.md s.7): walled vs free + R x mirrored run"},
         {"claim": "Vertical-only edges model a pool wall",
          "paper": "water runs along the walls",
          "measured": "R = %+.4f with the mirror plane h/2 outside (real water walls reflect with R = +1)"

@@ -1,6 +1,6 @@
 // stability: the largest stable dt of every fixed-step integrator, and of
 // the paper's symplectic Euler against stiffness, mass and damping beside the
-// analytic bound of physics.md s.4; hard cases (explosion, all nodes
+// analytic bound of docs/theory.md s.4; hard cases (explosion, all nodes
 // vertical-only, very stiff springs, float against double, fast against exact
 // 1/l); a long undamped run with energy and modified-energy drift; and
 // whether the explosion's folding persists as dt falls (physics, not a

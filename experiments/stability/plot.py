@@ -15,7 +15,7 @@ fig, axes = plt.subplots(1, 3, figsize=(10, 3.2), constrained_layout=True)
 for ax, param in zip(axes, ["c", "m", "gamma"]):
     sel = sw["sweep"] == param
     x = sw[param][sel]
-    ax.plot(x, sw["dt_bound_analytic"][sel], "-", color="0.3", label="analytic bound (physics.md s.4)")
+    ax.plot(x, sw["dt_bound_analytic"][sel], "-", color="0.3", label="analytic bound (docs/theory.md s.4)")
     ax.plot(x, sw["dt_max_measured"][sel], "o", color="C1", label="measured (bisection)")
     ax.axhline(0.4, color="C3", ls=":", lw=1, label="paper's dt = 0.4")
     ax.set_xlabel(param)

@@ -1,5 +1,5 @@
 // superposition: two Gaussian velocity kicks whose rings cross. Runs A, B and
-// A+B and measures the linearity residual on the heights (physics.md s.7)
+// A+B and measures the linearity residual on the heights (docs/theory.md s.7)
 //   R(t) = ||z_AB - z_A - z_B||_2 / ||z_A + z_B||_2
 // against time and kick amplitude for
 //   (a) the paper's full model, s = 1;

@@ -1,7 +1,7 @@
 // The three work-precision problems and their references.
 //  lattice   (a) linearised pre-tensioned lattice (s = 0.8, periodic, kick
 //            amplitude A = 1e-4): exact reference LinearReference kind
-//            lattice (closed-form per mode, physics.md s.2-3) at any time.
+//            lattice (closed-form per mode, docs/theory.md s.2-3) at any time.
 //            The model's cubic nonlinearity is measured against kind scheme
 //            (exact for symplectic Euler on the linear lattice): it scales as
 //            A^2 and sets this problem's error floor.

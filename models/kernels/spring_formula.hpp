@@ -4,7 +4,7 @@
 // Spring a -> b, rest bond D (in the plane), displacement difference
 // d = u_b - u_a, r = D + d, l = |r|, rest length L = s |D|. Force on a
 // (Hooke, eq. 1):  f_a = c (l - L) r / l = coef r,  f_b = -f_a, with
-//   stable:  l - L = (2 D.d + |d|^2) / (l + |D|) + (1 - s)|D|   (no cancellation, physics.md s.5)
+//   stable:  l - L = (2 D.d + |d|^2) / (l + |D|) + (1 - s)|D|   (no cancellation, docs/theory.md s.5)
 //   paper:   coef  = c (1 - L / l)                               (the paper's own rewrite)
 // 1/l exact, or the paper's bit-trick seed + k Newton steps
 // (models/inv_sqrt.hpp). Stiffness d f_a / d r = c [ (1 - L/l) I + (L/l) e e^T ],

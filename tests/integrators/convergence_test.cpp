@@ -43,7 +43,7 @@ double run_error(const std::string& name, IntegratorConfig cfg, double t_end = 1
 
 TEST(LinearMode, ModelAccelerationIsMinusOmegaSquaredTimesTheMode) {
   // Checks the exact solution's premise: each plane wave is an eigenvector
-  // of the model's (linearised) operator with the physics.md s.2 omega^2.
+  // of the model's (linearised) operator with the docs/theory.md s.2 omega^2.
   const Scene sc = LinearModeProblem::scene(0.0);
   auto model = make_second_order_model<double>(sc);
   const int N = LinearModeProblem::n * LinearModeProblem::n;

@@ -1,5 +1,5 @@
 // An exactly solvable problem for convergence orders: the pre-tensioned
-// periodic lattice (s < 1, physics.md s.2) in the height model, started from
+// periodic lattice (s < 1, docs/theory.md s.2) in the height model, started from
 // two plane-wave modes at rest at tiny amplitude. Per mode
 //   m q'' + gamma q' + m omega^2 q = 0,
 //   omega^2 = (2 c (1-s) / m) (4 - Cx - Cy - 2 Cx Cy),

@@ -175,7 +175,7 @@ TEST(ApproxArithmetic, OneFusedStepWithinTheSummedBound) {
 // The estimate-only spring formula against the exact one: within 3 e0 of the
 // condition scale, and really coarser than the Newton-refined one (else the
 // mode would be mislabelled); at rest the paper's stretch keeps a pre-tension
-// of at most c e0 |D| / |D| = c e0 (physics.md, section 5).
+// of at most c e0 |D| / |D| = c e0 (docs/theory.md, section 5).
 TEST(ApproxArithmetic, EstimateSpringsWithinTheEstimateBound) {
   for (const bool paper : {false, true}) {
     const Scene sc = test::scene_from("[grid]\nnx = 8\nny = 8\n", {paper ? "model.stretch=\"paper\"" : "model.stretch=\"stable\"",

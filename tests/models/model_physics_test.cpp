@@ -203,7 +203,7 @@ amplitude = 0.2
 }
 
 TEST(Dynamics, UnstableRunIsReportedNotWrittenAsNaN) {
-  // dt far beyond the stability bound theta^2 < 4 - 2 beta of physics.md s.4
+  // dt far beyond the stability bound theta^2 < 4 - 2 beta of docs/theory.md s.4
   auto sc = scene_from(R"(
 [grid]
 nx = 16

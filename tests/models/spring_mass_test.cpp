@@ -186,7 +186,7 @@ TEST(InvSqrt, FastInverseSquareRootErrsLowWithinKnownBounds) {
   EXPECT_LT(worst2, 5e-6);
 }
 
-// physics.md s.1 and s.5: the paper's springs have no linear vertical
+// docs/theory.md s.1 and s.5: the paper's springs have no linear vertical
 // stiffness, so a small lift d of one node gives a force ~ d^3 (doubling d
 // multiplies it by 8); the fast 1/l in the paper's (1 - L/l) form errs low,
 // which is hidden pre-tension: a linear force (doubling d doubles it).

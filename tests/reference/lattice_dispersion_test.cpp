@@ -1,6 +1,6 @@
 // The lattice dispersion of reference/dispersion.hpp against the model
 // itself: on a periodic pre-tensioned grid at rest, a vertical plane wave w is
-// an eigenvector of d a / d x with eigenvalue -omega^2(k) (physics.md s.2),
+// an eigenvector of d a / d x with eigenvalue -omega^2(k) (docs/theory.md s.2),
 // for every wavevector of the grid, with and without diagonals.
 #include <gtest/gtest.h>
 
@@ -48,7 +48,7 @@ TEST(LatticeTheory, GroupVelocityNeverExceedsC0) {
   p.s = 0.9;
   const auto L = lattice_dispersion(p);
   EXPECT_NEAR(L.c0(), std::sqrt(3 * 7.0 * 0.1 / 4.0), 1e-14);
-  // physics.md s.2: max |v_g| is c0 (reached as k -> 0); grid search tolerance 1e-9 relative
+  // docs/theory.md s.2: max |v_g| is c0 (reached as k -> 0); grid search tolerance 1e-9 relative
   EXPECT_LE(L.max_group_speed(200), L.c0() * (1 + 1e-9));
   // axis: omega = 2 (c0/h) sin(k h / 2), so v_g = c0 cos(k h / 2)
   double vx, vy;

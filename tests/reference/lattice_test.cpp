@@ -36,7 +36,7 @@ double axis_angle(const std::string& b, int p, int n) {
 }
 
 // The model's Jacobian at rest maps each transform mode to -omega^2(k) times
-// itself, with and without diagonals: the derivation of physics.md s.2 and
+// itself, with and without diagonals: the derivation of docs/theory.md s.2 and
 // the exactness of DFT / DST-I / DCT-I for these edges.
 TEST(LatticeReference, ModesAreEigenvectorsOfTheModelJacobian) {
   for (const char* b : {"periodic", "fixed", "half_cell"})
