@@ -22,8 +22,24 @@ agree = csv_rows(read_csv(os.path.join(d, "advise_agreement.csv")))
 LEVELS = sorted({r["error_level_rel_l2"] for r in cheap}, reverse=True)
 
 
-fig, axes = plt.subplots(1, len(scenes), figsize=(5.2 * len(scenes), 4.2), constrained_layout=True, squeeze=False)
-for ax, s in zip(axes[0], scenes):
+ncol = min(3, len(scenes))
+nrow = (len(scenes) + ncol - 1) // ncol
+fig, axes = plt.subplots(nrow, ncol, figsize=(5.4 * ncol, 4.2 * nrow), constrained_layout=True, squeeze=False)
+for ax in axes.flat[len(scenes):]:
+    ax.set_visible(False)
+
+
+def error_label(scene):
+    """The y axis says what the error is measured against (models.csv's error_against)."""
+    ag = next((r["error_against"] for r in ran if r["scene"] == scene), "")
+    if "shoaling" in ag:
+        return "max relative amplitude error against linear shoaling K_s"
+    if "dam break" in ag:
+        return "relative L1 depth error against %s" % ag.split(" ")[0]
+    return "relative l2 error against exact linear water"
+
+
+for ax, s in zip(axes.flat, scenes):
     for q, v in enumerate(variants):
         pts = sorted([r for r in ran if r["scene"] == s and r["variant"] == v], key=lambda r: -r["h"])
         if not pts:
@@ -38,7 +54,7 @@ for ax, s in zip(axes[0], scenes):
     amp = [r["amplitude_m"] for r in ran if r["scene"] == s]
     ax.set_title("%s (peak %.2g m)" % (s, max(amp) if amp else np.nan))
     ax.set_xlabel("wall seconds per simulated second (1 thread, double)")
-    ax.set_ylabel("relative l2 error against exact linear water")
+    ax.set_ylabel(error_label(s), fontsize=8)
     ax.legend(fontsize=6)
 fig.suptitle("Model-precision: each model at three grid steps, max error over t = k t_end/4; step: a fixed "
              "fraction of each model's stability limit", fontsize=8)

@@ -79,6 +79,11 @@ else:
         hs = sorted({float(r["h"]) for r in rows if r["scene"] == scene}, reverse=True)
         h_file = hs[0]  # the scene file's own grid is the coarsest the experiment runs
         meas = {r["variant"]: r for r in rows if r["scene"] == scene and float(r["h"]) == h_file}
+        if not any(s.get("predicted_err_rel_l2") is not None for s in setups.values()):
+            # wave makers, sponges, bathymetry, steps: advise predicts nothing, and says so
+            check(all(s.get("prediction") for s in setups.values() if s["supported"]),
+                  "%s: no prediction, each supported setup says why" % scene)
+            continue
         for v, r in meas.items():
             s = setups.get(v)
             if not s or not s["supported"] or v.startswith("shallow water"):
