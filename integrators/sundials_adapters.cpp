@@ -1,4 +1,5 @@
-// SUNDIALS adapters. The state is the caller's buffer wrapped by
+// SUNDIALS adapters (one file over the ~400-line guide: CVODE and ARKODE share
+// one wrapper class, its callbacks and its linear-solver set-up). The state is the caller's buffer wrapped by
 // N_VMake_Serial (no copy); y' = F(t, y) is the model's rhs and its Jacobian
 // (for a second-order model [[0, I], [d a/d x, -C]], C = diag(gamma / m) on
 // free dofs) goes to SPGMR as the model's exact product rhs_jac_vec and to the

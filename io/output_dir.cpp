@@ -1,4 +1,8 @@
 // Output paths and atomic, exclusive, non-destructive writing (output_dir.hpp).
+// One file on purpose (over the ~400-line guide): the path rules, the lock,
+// the marked partials, the commit by rename/exchange and the manifests are
+// one protocol whose invariants (never delete what wavetank did not write)
+// are easier to audit read together than split across files.
 #include "io/output_dir.hpp"
 
 #include "io/interrupt.hpp"

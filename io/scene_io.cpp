@@ -3,7 +3,9 @@
 // finite; integers as 64-bit before narrowing) and bound; anything not
 // declared is an unknown key. Cross-key rules (snapshots within t_end, probes
 // inside the grid, paired periodic edges, what the model supports, node-level
-// constraint consistency) are checked by validate_scene.
+// constraint consistency) are checked by validate_scene. One file over the
+// ~400-line guide: the reader, the validation and the JSON echo walk the same
+// key tables and share their helpers.
 #include "io/scene_io.hpp"
 
 #include <cmath>

@@ -1,4 +1,6 @@
 // Per-step cost of the paper's spring-mass step against grid size N x N
+// (one file over the ~400-line guide: every kernel row shares the fixtures,
+// the counters and the interleaved repetitions that make its ratios fair)
 // (fixed edges, Table 1 parameters, central velocity kick, dt 0.4):
 //   textbook   AoS double spring-list baseline (textbook.hpp)
 //   reference  clear forces (reference_spring_forces) + symplectic Euler loop

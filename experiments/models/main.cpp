@@ -1,22 +1,27 @@
 // models: which surface model reaches which error at what cost, per water
-// scene, against exact water. Every model of the registry (experiments/
-// models/variants.cpp: how each is configured, with which integrator and
-// step rule) runs each scene at three or more grid steps through the one
-// driver; its surface elevation is compared with the scene's exact
-// reference at four sample times:
-//   open_water  Cauchy-Poisson hump in finite depth, periodic tank; exact
-//               linear water by Fourier synthesis of the sampled initial
-//               surface (reference/linear_reference, kind water), checked
-//               against the Hankel-transform solution (reference/
-//               cauchy_poisson) at the centre;
-//   basin       a hump in a closed shallow basin: the same synthesis over the
-//               basin's seiche modes (cosine transform, walls through the
-//               edge nodes).
-// Errors (metres and relative): the full-field l2 error divided by the
-// reference's l2 norm, the RMS error, the largest error at the probes; each
-// the largest over the sample times. Cost: wall seconds of the run (stepping
-// and the driver, not the reference) per simulated second, and per
-// node-step; double precision, one thread, the same run.
+// scene, against exact references. Every model of the registry, configured
+// by one setup table (reference/model_advice.cpp: its keys, the integrator
+// that suits it, its step rule), runs each scene at three grid steps through
+// the one driver:
+//   open_water    Cauchy-Poisson hump in finite depth, periodic tank; exact
+//                 linear water by Fourier synthesis of the sampled initial
+//                 surface (reference/linear_reference, kind water), checked
+//                 against the Hankel-transform solution (reference/
+//                 cauchy_poisson) at the centre;
+//   basin         a hump in a closed shallow basin: the same synthesis over
+//                 the seiche modes (cosine transform, walls through the edge
+//                 nodes);
+//   shoaling      a wave train up a slope: amplitude by harmonic fit against
+//                 the linear shoaling coefficient (shoaling.hpp);
+//   dam_break_*   Stoker (wet) and Ritter (dry) dam breaks: the relative L1
+//                 depth error (reference/dam_break).
+// Linear-water errors (metres and relative), the largest over t = k t_end/4:
+// the trapezoid-rule l2 error over the reference's l2 norm, the RMS error,
+// the largest error at the probes; beside them the error advise predicts.
+// Cost: wall seconds of the run (stepping and the driver, not the reference
+// or the measurement) per simulated second and per node-step; double
+// precision, one thread. (Slightly over the ~400-line guide: the three
+// measurements share the loop, the setup table and the row format.)
 #include <omp.h>
 
 #include <array>
