@@ -19,9 +19,10 @@
 // the trapezoid-rule l2 error over the reference's l2 norm, the RMS error,
 // the largest error at the probes; beside them the error advise predicts.
 // Cost: wall seconds of the run (stepping and the driver, not the reference
-// or the measurement) per simulated second and per node-step; double
-// precision, one thread. (Slightly over the ~400-line guide: the three
-// measurements share the loop, the setup table and the row format.)
+// or the measurement; the fastest of three runs) per simulated second and per
+// node-step; double precision, one thread. (Slightly over the ~400-line
+// guide: the three measurements share the loop, the setup table and the row
+// format.)
 #include <omp.h>
 
 #include <array>
@@ -71,24 +72,32 @@ const std::vector<SceneCase>& cases() {
   return c;
 }
 
-// A run through the one driver with a sampling callback; the wall time
-// excludes the callback (the reference's evaluation and the measurement).
+// A run through the one driver with a sampling callback (the measurement),
+// then `reps - 1` more runs of the same steps without it; the wall time is
+// the fastest, each excluding the callback's own time.
 struct Timed {
   exp::FieldRunResult r;
   double wall = 0;
 };
+int g_reps = 1;  // --quick: 1, default: 3 (set in run)
 Timed timed_run(const Scene& sc, double sample_dt, double t_end,
                 const std::function<void(double, const Model<double>&, const double*)>& fn) {
-  double cb_s = 0;
-  const auto t0 = std::chrono::steady_clock::now();
   Timed out;
-  out.r = exp::run_fields<double>(sc, sample_dt, t_end, [&](double t, const Model<double>& m, const double* y) {
-    const auto c0 = std::chrono::steady_clock::now();
-    fn(t, m, y);
-    cb_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
-    return true;
-  });
-  out.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - cb_s;
+  out.wall = INFINITY;
+  for (int rep = 0; rep < g_reps; ++rep) {
+    double cb_s = 0;
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto r = exp::run_fields<double>(sc, sample_dt, t_end, [&](double t, const Model<double>& m, const double* y) {
+      if (rep > 0) return true;
+      const auto c0 = std::chrono::steady_clock::now();
+      fn(t, m, y);
+      cb_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
+      return true;
+    });
+    out.wall = std::min(out.wall, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - cb_s);
+    if (rep == 0) out.r = r;
+    if (r.status != "completed") break;  // an unstable run is not timed again
+  }
   return out;
 }
 
@@ -103,6 +112,7 @@ int run(int argc, char** argv) {
   exp::Output out(a);
   exp::Checks check(kName);
   omp_set_num_threads(1);
+  g_reps = a.quick ? 1 : 3;
   exp::Table tab({"scene", "variant", "model", "integrator", "precision", "h", "nx", "ny", "nodes", "dt", "step_rule",
                   "t_end", "steps", "wall_s", "cost_s_per_sim_s", "ns_per_node_step", "err_rel_l2", "err_rms_m",
                   "err_probe_max_m", "amplitude_m", "predicted_err_rel_l2", "error_against", "status", "reason"});
@@ -406,8 +416,9 @@ int run(int argc, char** argv) {
                     "max over t = k t_end/4 (k = 1..4) of ||eta - eta_ref||_2 / ||eta_ref||_2, the l2 norm the "
                     "trapezoid rule over the tank (edge nodes of a walled axis weigh 1/2); RMS in metres with the "
                     "same weights; probes: max |eta - eta_ref| at the scene's probes"},
-                   {"cost_definition", "wall seconds of the run without the reference's evaluation, per simulated "
-                                       "second; one thread, double"}});
+                   {"cost_definition", "wall seconds of the run without the reference's evaluation, the fastest "
+                                       "of " + std::to_string(g_reps) + " runs, per simulated second; one thread, "
+                                       "double"}});
   return exp::finish(a, out, check);
 }
 
