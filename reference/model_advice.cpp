@@ -263,7 +263,10 @@ ErrorPrediction predict_error(const Scene& sc, const WaterSetup& setup, double d
     if (!std::isfinite(eq)) return {nan, "the model's omega is not finite on this grid"};
     e = std::max(e, eq);
   }
-  return {e, "linear modes of the tank, the model's omega through " + setup.integrator + "'s per-mode map"};
+  const bool fixed = type[0] == 2 || type[1] == 2;
+  return {e, "linear modes of the tank, the model's omega through " + setup.integrator + "'s per-mode map" +
+                 (fixed ? std::string("; fixed edges are no water wall: compared with linear water held at 0 there")
+                        : std::string())};
 }
 
 namespace {
