@@ -164,6 +164,26 @@ int run(int argc, char** argv) {
         const int nx = sc.params.nx, ny = sc.params.ny;
         row.add(nx).add(ny).add(long(nx) * ny);
         const ErrorPrediction pred = predict_error(sc, v, dt);
+        // the rest of the row, the run's entry for the tables and checks, its progress line
+        auto record = [&](const Timed& t, const Errors& err, double amplitude, const std::string& against,
+                          const std::string& what) {
+          const auto& r = t.r;
+          const bool ok = r.status == "completed";
+          const double nan = std::nan("");
+          row.add(dt).add(rule).add(t_end).add(r.steps).add(t.wall).add(t.wall / t_end)
+              .add(r.steps > 0 ? t.wall / (double(r.steps) * sc.params.nodes()) * 1e9 : nan)
+              .add(ok ? err.rel_l2 : nan).add(ok ? err.rms : nan).add(ok ? err.probe : nan).add(amplitude)
+              .add(pred.err_rel_l2).add(against).add(r.status).add(r.message);
+          if (ok) {
+            err_by_h[{base.name, v.label}].push_back(err.rel_l2);
+            ran.push_back({base.name, v.label, h, err.rel_l2, pred.err_rel_l2, t.wall / t_end});
+          }
+          check(ok || r.status == "unstable", base.name + " " + v.label + " h " + fmt(h) + " ran (" + r.status +
+                                                  ": " + r.message + ")");
+          exp::progress(kName, "  dt " + fmt(dt) + ", " + std::to_string(r.steps) + " steps, " + fmt(t.wall) +
+                                   " s, " + what + " " + fmt(err.rel_l2));
+          return ok;
+        };
         if (cs.measure == Measure::dam_break) {
           const auto& d = sc.disturbances.at(0);
           DamBreak db;
@@ -173,7 +193,7 @@ int run(int argc, char** argv) {
           db.x0 = d.center[0];
           std::vector<double> z(sc.params.nodes());
           Errors err;
-          const auto [r, wall] = timed_run(sc, t_sample, t_end, [&](double t, const Model<double>& m, const double* y) {
+          const Timed run = timed_run(sc, t_sample, t_end, [&](double t, const Model<double>& m, const double* y) {
             if (t <= 0) return;
             m.heights(y, z.data());
             double e1 = 0, r1 = 0, e2 = 0;
@@ -187,51 +207,27 @@ int run(int argc, char** argv) {
             err.rel_l2 = std::max(err.rel_l2, e1 / r1);
             err.rms = std::max(err.rms, std::sqrt(e2 / nx));
           });
-          const bool ok = r.status == "completed";
-          const double nan = std::nan("");
-          row.add(dt).add(rule).add(t_end).add(r.steps).add(wall).add(wall / t_end)
-              .add(r.steps > 0 ? wall / (double(r.steps) * sc.params.nodes()) * 1e9 : nan)
-              .add(ok ? err.rel_l2 : nan).add(ok ? err.rms : nan).add(ok ? err.probe : nan).add(db.h_left)
-              .add(pred.err_rel_l2)
-              .add(std::string(db.h_right > 0 ? "Stoker" : "Ritter") +
-                   " dam break (reference/dam_break): relative L1 error of the depth h along the channel, the "
-                   "larger at t_end/4 .. t_end")
-              .add(r.status).add(r.message);
-          if (ok) {
-            err_by_h[{base.name, v.label}].push_back(err.rel_l2);
-            ran.push_back({base.name, v.label, h, err.rel_l2, pred.err_rel_l2, wall / t_end});
-          }
-          check(ok || r.status == "unstable", base.name + " " + v.label + " h " + fmt(h) + " ran (" + r.status +
-                                                  ": " + r.message + ")");
-          exp::progress(kName, "  dt " + fmt(dt) + ", " + std::to_string(r.steps) + " steps, " + fmt(wall) +
-                                   " s, L1 depth error " + fmt(err.rel_l2));
+          record(run, err, db.h_left,
+                 std::string(db.h_right > 0 ? "Stoker" : "Ritter") +
+                     " dam break (reference/dam_break): relative L1 error of the depth h along the channel, the "
+                     "larger at t_end/4 .. t_end",
+                 "L1 depth error");
           continue;
         }
         if (cs.measure == Measure::shoaling) {
           models_exp::ShoalingProbe probe(sc);
-          const auto [r, wall] = timed_run(sc, probe.sample_dt(), t_end, [&](double t, const Model<double>& m,
-                                                                          const double* y) { probe.sample(t, m, y); });
-          const bool ok = r.status == "completed";
+          const Timed run = timed_run(sc, probe.sample_dt(), t_end, [&](double t, const Model<double>& m,
+                                                                     const double* y) { probe.sample(t, m, y); });
           const auto res = probe.result();
-          const double nan = std::nan("");
-          row.add(dt).add(rule).add(t_end).add(r.steps).add(wall).add(wall / t_end)
-              .add(r.steps > 0 ? wall / (double(r.steps) * sc.params.nodes()) * 1e9 : nan)
-              .add(ok ? res.err_rel : nan).add(ok ? res.err_rms : nan).add(ok ? res.err_shelf_m : nan)
-              .add(res.a_inc).add(pred.err_rel_l2)
-              .add("linear shoaling coefficient K_s(d(x)) (reference/water_waves): max |A/A_inc - K_s|/K_s over "
-                   "the slope and shelf, A by a harmonic fit over the last two periods")
-              .add(r.status).add(r.message);
-          if (ok) {
-            err_by_h[{base.name, v.label}].push_back(res.err_rel);
-            ran.push_back({base.name, v.label, h, res.err_rel, pred.err_rel_l2, wall / t_end});
+          const bool ok =
+              record(run, {res.err_rel, res.err_rms, res.err_shelf_m}, res.a_inc,
+                     "linear shoaling coefficient K_s(d(x)) (reference/water_waves): max |A/A_inc - K_s|/K_s over "
+                     "the slope and shelf, A by a harmonic fit over the last two periods",
+                     "amplitude error");
+          if (ok)
             for (std::size_t i = 0; i < res.x.size(); ++i)
               prof.row().add(base.name).add(v.label).add(h).add(res.x[i]).add(res.amplitude[i])
                   .add(res.amplitude[i] / res.a_inc).add(res.ks[i]);
-          }
-          check(ok || r.status == "unstable", base.name + " " + v.label + " h " + fmt(h) + " ran (" + r.status +
-                                                  ": " + r.message + ")");
-          exp::progress(kName, "  dt " + fmt(dt) + ", " + std::to_string(r.steps) + " steps, " + fmt(wall) +
-                                   " s, amplitude error " + fmt(res.err_rel));
           continue;
         }
         WaterMapping wm;
@@ -259,7 +255,7 @@ int run(int argc, char** argv) {
                               static_cast<std::size_t>(std::lround(p[0] / h)));
         Errors err;
         double amplitude = 0;
-        const auto [r, wall] = timed_run(sc, t_sample, t_end, [&](double t, const Model<double>& m, const double* y) {
+        const Timed run = timed_run(sc, t_sample, t_end, [&](double t, const Model<double>& m, const double* y) {
           m.heights(y, z.data());
           ref.state_at(t, zr.data(), vr.data());
           double e2 = 0, r2 = 0, wsum = 0;
@@ -276,22 +272,10 @@ int run(int argc, char** argv) {
             for (auto q : probe_idx) err.probe = std::max(err.probe, std::abs(z[q] - zr[q]));
           }
         });
-        const bool ok = r.status == "completed";
-        const double nan = std::nan("");
-        row.add(dt).add(rule).add(t_end).add(r.steps).add(wall).add(wall / t_end)
-            .add(r.steps > 0 ? wall / (double(r.steps) * sc.params.nodes()) * 1e9 : nan)
-            .add(ok ? err.rel_l2 : nan).add(ok ? err.rms : nan).add(ok ? err.probe : nan).add(amplitude).add(pred.err_rel_l2)
-            .add("exact linear water (Fourier synthesis over the tank's modes) at t = k t_end/4, k = 1..4")
-            .add(r.status).add(r.message);
-        if (ok) {
-          err_by_h[{base.name, v.label}].push_back(err.rel_l2);
-          ran.push_back({base.name, v.label, h, err.rel_l2, pred.err_rel_l2, wall / t_end});
-        }
-        check(ok || r.status == "unstable", base.name + " " + v.label + " h " + fmt(h) + " ran (" + r.status + ": " +
-                                                r.message + ")");
+        const bool ok = record(run, err, amplitude,
+                               "exact linear water (Fourier synthesis over the tank's modes) at t = k t_end/4, k = 1..4",
+                               "rel l2 error");
         check(!ok || std::isfinite(err.rel_l2), base.name + " " + v.label + " h " + fmt(h) + ": a finite error");
-        exp::progress(kName, "  dt " + fmt(dt) + ", " + std::to_string(r.steps) + " steps, " + fmt(wall) +
-                                 " s, rel l2 error " + fmt(err.rel_l2));
         // the synthesis against the Hankel-transform solution at the hump's
         // centre (open water): aliasing of the sampled hump is below
         // exp(-pi^2 R^2 / (2 h^2)) and the periodic images have not arrived
