@@ -54,3 +54,9 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME experiments.readme_table COMMAND ${Python3_EXECUTABLE}
     ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_table.py ${PROJECT_SOURCE_DIR})
 endif()
+# No measured number typed into a README: each is held by a results/*/report.json
+# or is an input of the method (tests/docs/readme_numbers.py says which count).
+if(Python3_Interpreter_FOUND)
+  add_test(NAME docs.readme_numbers COMMAND ${Python3_EXECUTABLE}
+    ${PROJECT_SOURCE_DIR}/tests/docs/readme_numbers.py ${PROJECT_SOURCE_DIR} $<TARGET_FILE:wavetank-cli>)
+endif()
