@@ -62,11 +62,24 @@ def footer(fig, meta):
     p = meta.get("provenance", {})
     txt = "wavetank {}  |  {}  |  {}  |  {}".format(
         str(p.get("git_revision", "?"))[:12], p.get("compiler", "?"), p.get("cpu", "?"), p.get("date_utc", "?"))
-    fig.text(0.01, 0.005, txt, fontsize=6, color="0.4", ha="left", va="bottom")
+    fig._wavetank_footer = txt  # drawn by save(), below everything else on the figure
+
+
+def _draw_footer(fig):
+    """The provenance line under the lowest artist of the figure (tick labels,
+    axis labels, colour bars), so it never overlaps them."""
+    txt = getattr(fig, "_wavetank_footer", None)
+    if not txt:
+        return
+    bb = fig.get_tightbbox(fig.canvas.get_renderer())
+    y0 = bb.y0 / fig.get_figheight()  # inches -> figure fraction (may be below 0)
+    fig.text(0.01, y0 - 0.01, txt, fontsize=6, color="0.4", ha="left", va="top")
+    fig._wavetank_footer = None
 
 
 def save(fig, d, name):
-    """PNG and SVG side by side."""
+    """PNG and SVG side by side (the provenance footer drawn first)."""
+    _draw_footer(fig)
     fig.savefig(os.path.join(d, name + ".png"), bbox_inches="tight")
     fig.savefig(os.path.join(d, name + ".svg"), bbox_inches="tight")
     plt.close(fig)

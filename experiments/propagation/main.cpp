@@ -13,6 +13,7 @@
 //   inv_sqrt   s = 1, tiny amplitude: exact 1/l against the paper's fast 1/l
 //              with the paper's stretch c (1 - L/l) (hidden pre-tension).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -68,8 +69,15 @@ Scene case_scene(const exp::Args& a, const Setup& S, const Case& c) {
                          {"disturbance.0.amplitude", c.amp}});
 }
 
+// The front thresholds beside the headline 10 % one (threshold sensitivity),
+// and the crest: where |height| peaks along the axis (the envelope's peak).
+constexpr std::array<double, 3> kOtherThresholds = {0.05, 0.2, 0.5};
+
 struct Sample {
   double t, r_axis, r_diag, max_abs;
+  std::array<double, kOtherThresholds.size()> r_axis_thr{};  // axis fronts at kOtherThresholds
+  double r_crest = NAN;                                         // axis radius of the largest |height|
+  double min_z = NAN;                                           // lowest height on the grid (a trough?)
 };
 
 struct CaseResult {
@@ -80,16 +88,49 @@ struct CaseResult {
   exp::LineFit axis, diag;
 };
 
-exp::LineFit fit_front(const std::vector<Sample>& s, bool diagonal, const Setup& S) {
+// measure: -2 the diagonal 10 % front, -1 the axis 10 % front, 0.. the axis
+// front at kOtherThresholds[measure], kOtherThresholds.size() the crest.
+double measure_of(const Sample& q, int measure) {
+  if (measure == -2) return q.r_diag;
+  if (measure == -1) return q.r_axis;
+  if (measure < static_cast<int>(kOtherThresholds.size())) return q.r_axis_thr[measure];
+  return q.r_crest;
+}
+
+exp::LineFit fit_measure(const std::vector<Sample>& s, int measure, const Setup& S) {
   std::vector<double> t, r;
   for (const auto& q : s) {
-    const double v = diagonal ? q.r_diag : q.r_axis;
+    const double v = measure_of(q, measure);
     if (std::isfinite(v) && v >= S.r_lo && v <= S.r_stop) {
       t.push_back(q.t);
       r.push_back(v);
     }
   }
   return exp::fit_line(t, r);
+}
+
+exp::LineFit fit_front(const std::vector<Sample>& s, bool diagonal, const Setup& S) {
+  return fit_measure(s, diagonal ? -2 : -1, S);
+}
+
+// The crest along the axis ray: the node of largest |height|, refined by the
+// parabola through it and its neighbours (NaN when the peak is the source node).
+double crest_radius(const std::vector<double>& z, int n, int ic, double h) {
+  int best = -1;
+  double mx = 0;
+  for (int q = 0; ic + q < n; ++q) {
+    const double v = std::abs(z[static_cast<std::size_t>(ic) * n + ic + q]);
+    if (v > mx) {
+      mx = v;
+      best = q;
+    }
+  }
+  if (best <= 0) return NAN;
+  if (ic + best + 1 >= n) return best * h;
+  const double a = std::abs(z[static_cast<std::size_t>(ic) * n + ic + best - 1]), b = mx,
+               c = std::abs(z[static_cast<std::size_t>(ic) * n + ic + best + 1]);
+  const double den = a - 2 * b + c;
+  return (best + (den < 0 ? 0.5 * (a - c) / den : 0.0)) * h;
 }
 
 // The front of one height field (the definition shared by simulation and reference).
@@ -99,7 +140,12 @@ Sample sample_of(double t, const std::vector<double>& z, const Setup& S, double 
   double mx = 0;
   for (double v : z) mx = std::max(mx, std::abs(v));
   const double thr = S.threshold * mx;
-  return {t, exp::front_radius(z, n, n, ic, ic, axis, h, thr), exp::front_radius(z, n, n, ic, ic, diag, h, thr), mx};
+  Sample q{t, exp::front_radius(z, n, n, ic, ic, axis, h, thr), exp::front_radius(z, n, n, ic, ic, diag, h, thr), mx};
+  for (std::size_t k = 0; k < kOtherThresholds.size(); ++k)
+    q.r_axis_thr[k] = exp::front_radius(z, n, n, ic, ic, axis, h, kOtherThresholds[k] * mx);
+  q.r_crest = crest_radius(z, n, ic, h);
+  q.min_z = *std::min_element(z.begin(), z.end());
+  return q;
 }
 
 template <class T>
@@ -193,7 +239,11 @@ int run(int argc, char** argv) {
     S.r_stop = 22;
   }
   const auto cases = make_cases(a.quick);
-  exp::Table fronts({"case", "t", "r_axis", "r_diag", "max_abs_height"});
+  exp::Table fronts({"case", "t", "r_axis", "r_diag", "max_abs_height", "r_axis_thr0.05", "r_axis_thr0.2",
+                     "r_axis_thr0.5", "r_crest_axis", "min_height"});
+  // every front measure's speed over the same fit band (threshold sensitivity, the crest)
+  exp::Table measures({"group", "case", "s", "amplitude", "gamma", "measure", "threshold_of_max", "n_fit",
+                       "speed_axis", "speed_axis_se", "c0_theory", "speed_over_c0"});
   exp::Table summary({"group", "case", "s", "diagonals", "amplitude", "gamma", "inv_sqrt", "stretch", "precision",
                       "integrator", "dt", "grid", "status", "message", "t_stop", "steps", "n_fit_axis",
                       "speed_axis", "speed_axis_se", "intercept_axis", "rms_axis", "n_fit_diag", "speed_diag",
@@ -227,8 +277,21 @@ int run(int argc, char** argv) {
                                  ? (c.precision == "float" ? effective_s<float>(sc.params, std::sqrt(2.0))
                                                            : effective_s<double>(sc.params, std::sqrt(2.0)))
                                  : c.s;
-    for (const auto& q : r.samples) fronts.row().add(c.name).add(q.t).add(q.r_axis).add(q.r_diag).add(q.max_abs);
+    for (const auto& q : r.samples) {
+      auto& fr = fronts.row().add(c.name).add(q.t).add(q.r_axis).add(q.r_diag).add(q.max_abs);
+      for (double v : q.r_axis_thr) fr.add(v);
+      fr.add(q.r_crest).add(q.min_z);
+    }
     const double c0 = L.c0();
+    for (int mk = -1; mk <= static_cast<int>(kOtherThresholds.size()); ++mk) {
+      const auto f = fit_measure(r.samples, mk, S);
+      const bool crest = mk == static_cast<int>(kOtherThresholds.size());
+      const double thr_of = mk == -1 ? S.threshold : crest ? NAN : kOtherThresholds[mk];
+      measures.row().add(c.group).add(c.name).add(c.s).add(c.amp).add(c.gamma)
+          .add(crest ? "crest" : "threshold").add(thr_of).add(static_cast<long>(f.n))
+          .add(f.ok() ? f.slope : NAN).add(f.ok() ? f.slope_se : NAN).add(c0)
+          .add(f.ok() && c0 > 0 ? f.slope / c0 : NAN);
+    }
     // group speed at k sigma = 2 along the axis: the e^-2 point of the kick's spectrum
     double vbx = 0, vby = 0;
     L.group_velocity(2.0 / S.sigma, 0.0, vbx, vby);
@@ -295,6 +358,7 @@ int run(int argc, char** argv) {
     if (status != "completed") rows.back().r.axis = exp::LineFit{};  // never used as a speed
   }
   fronts.write(out.path("fronts.csv"));
+  measures.write(out.path("front_measures.csv"));
   fronts_exact.write(out.path("fronts_exact.csv"));
   summary.write(out.path("summary.csv"));
   snaps.write(out.path("snapshots.csv"));

@@ -208,6 +208,59 @@ if scases:
     fig.suptitle("Height snapshots (%s)" % "; ".join("%s: %s" % (c, label(by[c])) for c in scases), fontsize=6)
     footer(fig, meta)
     save(fig, d, "snapshots")
+# 6. front measures: threshold sensitivity and the crest; s = 1 collapse -----------------------
+MEAS = read_csv(os.path.join(d, "front_measures.csv"))
+meas_rows = csv_rows(MEAS) if MEAS else []
+
+
+def measure_name(r):
+    return "crest" if r["measure"] == "crest" else "%g%%" % (100 * r["threshold_of_max"])
+
+
+fig, axes = plt.subplots(1, 2, figsize=(11, 4), constrained_layout=True)
+ax = axes[0]
+thr_sorted = sorted(set(r["threshold_of_max"] for r in meas_rows if r["measure"] != "crest"))
+names = ["%g%%" % (100 * t) for t in thr_sorted] + (["crest"] if any(r["measure"] == "crest" for r in meas_rows) else [])
+xpos = {n: k for k, n in enumerate(names)}
+for k, r0 in enumerate(pt):
+    rs = [r for r in meas_rows if r["case"] == r0["case"] and np.isfinite(r["speed_over_c0"])]
+    ax.plot([xpos[measure_name(r)] for r in rs], [r["speed_over_c0"] for r in rs], "o-", color="C%d" % (k % 10),
+            ms=4, lw=1, label="s = %g" % r0["s"])
+ax.axhline(1, color="k", lw=0.8)
+ax.set_xticks(range(len(names)))
+ax.set_xticklabels(names)
+ax.set_xlabel("front measure: threshold (fraction of max|z|), or the crest (peak |z|)")
+ax.set_ylabel("axis speed / c0 (c0 = max group speed)")
+ax.set_title("s < 1, A = 1e-3: speed of each front measure over the same fit band", fontsize=8)
+ax.legend(fontsize=7, ncol=2)
+# s = 1, undamped: r against t sqrt(A) (the cubic-limit similarity: u(t; A) = sqrt(A) U(t sqrt(A)))
+ax = axes[1]
+collapse = []
+und_rows = sorted([r for r in amp if r["gamma"] == 0 and ok(r)], key=lambda r: r["amplitude"])
+if und_rows:
+    tb, rb, _ = front(und_rows[0]["case"])
+    mb = np.isfinite(rb)
+    taub, rbb = tb[mb] * np.sqrt(und_rows[0]["amplitude"]), rb[mb]
+for k, r in enumerate(und_rows):
+    t, ra, _ = front(r["case"])
+    m = np.isfinite(ra)
+    tau = t[m] * np.sqrt(r["amplitude"])
+    ax.plot(tau, ra[m], "-", color=cmap(k / max(1, len(und_rows) - 1)), lw=1.2, label="A = %g" % r["amplitude"])
+    # rms distance to the smallest kick's curve over the shared tau range, radii in the fit band
+    lo, hi = max(tau.min(), taub.min()), min(tau.max(), taub.max())
+    sel = (tau >= lo) & (tau <= hi) & (ra[m] >= setup["r_fit_lo"])
+    if k > 0 and sel.sum() >= 3:
+        diff = ra[m][sel] - np.interp(tau[sel], taub, rbb)
+        collapse.append((r["amplitude"], float(np.sqrt(np.mean(diff ** 2)))))
+ax.axhspan(setup["r_fit_lo"], setup["r_stop"], color="0.92", zorder=0)
+ax.set_xlabel("t sqrt(A)  (time x sqrt of kick amplitude)")
+ax.set_ylabel("axis front radius (h)")
+ax.set_title("s = 1, gamma = 0: fronts against t sqrt(A) (the cubic-limit similarity)", fontsize=8)
+ax.legend(fontsize=7)
+fig.suptitle("Front measures and the s = 1 similarity\n" + SUB, fontsize=7)
+footer(fig, meta)
+save(fig, d, "front_measures")
+
 print("propagation plots written")
 
 # ---- findings -----------------------------------------------------------------------------
@@ -226,6 +279,37 @@ p5, pse5, _ = law.get(0.05, (np.nan, np.nan, np.nan))
 und = sorted([r for r in amp if r["gamma"] == 0 and ok(r)], key=lambda r: r["amplitude"])
 p_small = (np.log(und[1]["speed_axis"] / und[0]["speed_axis"]) / np.log(und[1]["amplitude"] / und[0]["amplitude"])
            if len(und) >= 2 else np.nan)
+# the amplitude law in windows: local exponents between neighbouring kicks and a
+# fit over the small kicks alone (A <= 0.5), where the cubic limit should hold
+local_p = [(np.sqrt(a["amplitude"] * b["amplitude"]),
+            np.log(b["speed_axis"] / a["speed_axis"]) / np.log(b["amplitude"] / a["amplitude"]))
+           for a, b in zip(und, und[1:])]
+small = [r for r in und if r["amplitude"] <= 0.5]
+if len(small) >= 2:
+    ps, _ = np.polyfit(np.log([r["amplitude"] for r in small]), np.log([r["speed_axis"] for r in small]), 1)
+else:
+    ps = np.nan
+damped = sorted([r for r in amp if r["gamma"] > 0], key=lambda r: r["amplitude"])
+pt_meas = [r for r in meas_rows if r["group"] == "pretension" and np.isfinite(r["speed_over_c0"])]
+
+
+def meas_range(name):
+    v = [r["speed_over_c0"] for r in pt_meas if measure_name(r) == name]
+    return (min(v), max(v)) if v else (np.nan, np.nan)
+
+
+# the lowest height each case reaches over its samples (every sample_dt), relative to its largest |height|
+low = {}
+for c in dict.fromkeys(F["case"]):
+    m = F["case"] == c
+    if "min_height" in F and m.any():
+        low[c] = (float(np.nanmin(F["min_height"][m])), float(np.nanmax(F["max_abs_height"][m])))
+
+
+def low_txt(c):
+    return "%.2g (%.2g of its peak)" % (low[c][0], low[c][0] / low[c][1]) if c in low else "n/a"
+
+
 seq_th = 1 - (7.0 * (1 - rr("fast_paper_double", "s_eff_side")) + 2 * 7.0 * (1 - rr("fast_paper_double", "s_eff_diag"))) / (3 * 7.0)
 checks = meta.get("checks", [])
 report = {
@@ -242,7 +326,19 @@ report = {
                     "speed %.3f h/t at A = %g against %.3f at A = %g (undamped)."
                     % (p0, pse0, p_small, p5, pse5, und[0]["speed_axis"] if und else np.nan,
                        und[0]["amplitude"] if und else np.nan, und[-1]["speed_axis"] if und else np.nan,
-                       und[-1]["amplitude"] if und else np.nan)},
+                       und[-1]["amplitude"] if und else np.nan)
+                    + " Over the small kicks alone (A <= 0.5) p = %.3f; local exponents between neighbouring kicks: %s "
+                      "(the law bends towards 1/2 as A falls: the large kicks leave the cubic limit). With damping "
+                      "the front decelerates and its radius tends to a limit, so the damped p is a property of the "
+                      "fit window (t <= %g), not a law." % (ps, ", ".join("%.3f at A ~ %.2g" % (q, a) for a, q in local_p),
+                                                              damped[0]["t_stop"] if damped else np.nan)},
+        {"file": "front_measures.png",
+         "finding": "s < 1, A = 1e-3, speed / c0 of each front measure over the same fit band: %s; the crest (peak "
+                    "|z| on the axis) %.3f..%.3f. The lower the threshold the further ahead of the packet the "
+                    "front sits. s = 1 undamped, r against t sqrt(A): rms distance to the A = %g curve %s."
+                    % ("; ".join("%s %.3f..%.3f" % ((n,) + meas_range(n)) for n in names if n != "crest"),
+                       meas_range("crest")[0], meas_range("crest")[1], und[0]["amplitude"] if und else np.nan,
+                       ", ".join("%.2f h at A = %g" % (q, a) for a, q in collapse))},
         {"file": "speed_vs_pretension.png",
          "finding": "s < 1, A = 1e-3: measured front speed / c0 = %.3f..%.3f over s = %g..%g (the 10%%-threshold "
                     "front runs ~1%% ahead of c0 = max group speed as the leading edge widens); diagonal within "
@@ -266,14 +362,19 @@ report = {
                        rr("fast_paper_double", "c0_theory"), rr("fast_paper_double", "s_equivalent_measured"), seq_th,
                        rr("fast_stable_double", "final_r_axis"))},
         {"file": "snapshots.png",
-         "finding": "Snapshots: s = 1 lifts a flat plateau with a steep rim and no trough; s = 0.9 and the fast-1/l "
-                    "s = 1 lattice both radiate an oscillating ring with a trough behind it (a linear wave)."},
+         "finding": "Snapshots: s = 1 lifts a plateau with a steep rim; s = 0.9 and the fast-1/l s = 1 lattice radiate "
+                    "a ring. Lowest height over all samples: s = 1 (A = 1) %s, s = 0.9 %s, fast 1/l %s. A positive "
+                    "velocity kick on a 2-D linear wave equation stays non-negative (its Riemann function is "
+                    "positive), so the absence of a trough is no evidence about the vertical stiffness; the "
+                    "amplitude dependence of the speed is." % (low_txt("s1_a1_diag_on"), low_txt("s0.9_diag_on"),
+                                                             low_txt("fast_paper_double"))},
     ],
     "claims": [
         {"claim": "A point disturbance makes circular waves",
          "paper": "circular waves (Figs. 4, 6)",
-         "measured": "s = 1 (paper): a plateau rim whose speed depends on the kick, ~A^%.2f undamped, A^%.2f "
-                     "with gamma = 0.05; diagonal %+.0f%% vs axis at A = 1" % (p0, p5, 100 * aniso("s1_a1_diag_on")),
+         "measured": "s = 1 (paper): a plateau rim whose speed depends on the kick, ~A^%.2f undamped over A <= 0.5 "
+                     "(%.2f over all kicks); with gamma = 0.05 a decelerating front; diagonal %+.0f%% vs axis at "
+                     "A = 1" % (ps, p0, 100 * aniso("s1_a1_diag_on")),
          "against": "front fits, %dx%d, symplectic Euler dt = 0.4, double" % (setup["grid"], setup["grid"])},
         {"claim": "Approximate 1/sqrt (Newton-Raphson) is a safe 2x speed-up",
          "paper": "used for speed, effect on the physics not discussed",
