@@ -27,7 +27,12 @@ struct Tracker {
   double first_fold_t = -1;
   double max_horizontal = 0;
   double zmax = -1e300, zmin = 1e300, e0 = NAN, e1 = NAN;
-  std::vector<double> z, pos;
+  // Symplectic Euler (kick, then drift) conserves the modified energy
+  // H~ = H + (dt/2) v . f(x) to O(dt^2), not H (docs/theory.md s.4): H
+  // oscillates by O(dt) about it. Tracked beside H at every series row.
+  double dt = 0, em0 = NAN, e_rise = 0, em_rise = 0;
+  exp::Table* energy = nullptr;  // t, H, H~ per series row
+  std::vector<double> z, pos, force;
   bool observe(const Sample<double>& s) {
     if (s.what & (kSeries | kEnd)) {
       z.resize(s.model.nodes());
@@ -37,6 +42,18 @@ struct Tracker {
       zmin = std::min(zmin, *mn);
       if (std::isnan(e0)) e0 = s.energy.total();
       e1 = s.energy.total();
+      if (const auto* so = s.model.second_order()) {
+        const std::size_t nd = so->ndof();
+        force.resize(nd);
+        so->spring_forces(s.y, force.data());
+        double vf = 0;
+        for (std::size_t d = 0; d < nd; ++d) vf += s.y[nd + d] * force[d];
+        const double em = e1 + 0.5 * dt * vf;
+        if (std::isnan(em0)) em0 = em;
+        e_rise = std::max(e_rise, e1 / e0 - 1);
+        em_rise = std::max(em_rise, em / em0 - 1);
+        if (energy) energy->row().add(s.t).add(e1).add(em);
+      }
     }
     if (!(s.what & kSnapshot)) return true;
     pos.resize(3 * s.model.nodes());
@@ -65,7 +82,8 @@ int run(int argc, char** argv) {
                                    {"fig6_all_vertical", "paper_fig6_crossing.toml", "Fig. 6"}};
   exp::Table table({"case", "figure", "integrator", "precision", "dt", "status", "message", "steps", "wall_step_s",
                     "ms_per_step", "max_height", "min_height", "energy_initial", "energy_final",
-                    "max_folded_triangles", "first_fold_t", "max_horizontal_displacement"});
+                    "max_folded_triangles", "first_fold_t", "max_horizontal_displacement",
+                    "energy_max_rise", "modified_energy_max_rise"});
   exp::Checks check(kName);
   for (std::size_t c = 0; c < cases.size(); ++c) {
     const auto& cs = cases[c];
@@ -82,6 +100,9 @@ int run(int argc, char** argv) {
     ResultRecorder<double> rec(sc, *model, w);
     Tracker tr;
     tr.p = sc.params;
+    tr.dt = sc.time.dt;
+    exp::Table energy({"t", "energy", "modified_energy"});
+    tr.energy = &energy;
     CallbackObserver<double> track([&](const Sample<double>& s) { return tr.observe(s); });
     Tee<double> both({&rec, &track});
     const RunReport rep = run_observed<double>(sc, *model, *integ, cfg, &both);
@@ -91,7 +112,8 @@ int run(int argc, char** argv) {
         .add(to_string(rep.status)).add(rep.message).add(rep.steps).add(rep.wall_step_s)
         .add(rep.steps ? 1e3 * rep.wall_step_s / rep.steps : NAN)
         .add(tr.zmax).add(tr.zmin).add(tr.e0).add(tr.e1).add(tr.max_folded).add(tr.first_fold_t)
-        .add(tr.max_horizontal);
+        .add(tr.max_horizontal).add(tr.e_rise).add(tr.em_rise);
+    energy.write(out.path("energy_" + cs.name + ".csv"));
     check(rep.status == RunStatus::completed, cs.name + " completes at the paper's dt = 0.4");
     if (cs.name == "fig4_fixed_shore") {
       check(tr.max_folded == 0, "Fig. 4 disturbance keeps the surface single-valued");

@@ -69,15 +69,18 @@ if os.path.exists(os.path.join(cd, "positions.npy")):
     footer(fig, meta)
     save(fig, d, "fig5_explosion_side")
 
-# energy against time for every case
-fig, ax = plt.subplots(figsize=(6.5, 3.2))
-for case in cases:
-    s = read_csv(os.path.join(d, case, "series.csv"))
-    ax.semilogy(s["t"], s["energy_total"], label=case)
-ax.set_xlabel("t")
-ax.set_ylabel("total energy (kinetic + spring)")
-ax.set_title("Energy under the paper's damping gamma = 0.05 (symplectic Euler, dt = 0.4)")
-ax.legend()
+# energy against time for every case: H and the modified energy H~ = H + (dt/2) v.f(x),
+# which symplectic Euler conserves (to O(dt^2)) when undamped and which damping only lowers
+fig, ax = plt.subplots(figsize=(7, 3.6))
+for k, case in enumerate(cases):
+    en = read_csv(os.path.join(d, "energy_%s.csv" % case))
+    ax.semilogy(en["t"], en["energy"], "-", color="C%d" % k, lw=1.2, label="%s: H" % case)
+    ax.semilogy(en["t"], en["modified_energy"], "--", color="C%d" % k, lw=1, label="%s: H~ (modified)" % case)
+ax.set_xlabel("t (time units)")
+ax.set_ylabel("energy (mass x h^2 / time^2)")
+ax.set_title("Energy H and modified energy H~ = H + (dt/2) v.f, gamma = 0.05, symplectic Euler, dt = 0.4",
+             fontsize=8)
+ax.legend(fontsize=6, ncol=3, loc="upper center", bbox_to_anchor=(0.5, -0.16))
 footer(fig, meta)
 save(fig, d, "energy")
 print("paper_scene plots written")
@@ -108,8 +111,10 @@ report = {
     "figures": [
         {"file": "fig4_fixed_shore_heights.png",
          "finding": "Fig. 4 setting (s = 1): the kick lifts a plateau whose rim spreads outward (front radius %.1f h at "
-                    "t = %g); the surface never dips below %.2g: no linear vertical stiffness, so no oscillating "
-                    "ripple (docs/theory.md s.1)." % (front_radius("fig4_fixed_shore"), t_end, np.min(H4))},
+                    "t = %g); the lowest height over all series rows (one per step) is %.2g (series.csv, min_height; %.2g in the %d "
+                    "snapshots). That is no evidence about the vertical stiffness (a positive kick on a linear 2-D "
+                    "wave equation stays non-negative too); the amplitude dependence of the front speed is "
+                    "(propagation)." % (front_radius("fig4_fixed_shore"), t_end, f4["min_height"], np.min(H4), H4.shape[0])},
         {"file": "fig4_fixed_shore_profile.png",
          "finding": "Centre profile: a flat-topped hump with a steep rim moving out, max height %.2f." % f4["max_height"]},
         {"file": "fig5_explosion_side.png",
@@ -119,8 +124,13 @@ report = {
          "finding": "Fig. 6 all vertical-only: two rings meet, pile up where they overlap and run on outward; horizontal displacement stays exactly %g."
                     % f6["max_horizontal_displacement"]},
         {"file": "energy.png",
-         "finding": "Energy decays from %.3g to %.3g (Fig. 4) under gamma = 0.05 at dt = 0.4; all three runs are stable."
-                    % (f4["energy_initial"], f4["energy_final"])},
+         "finding": "Energy decays from %.3g to %.3g (Fig. 4) under gamma = 0.05 at dt = 0.4; all three runs are "
+                    "stable. The explosion's energy H first rises by %.1f%% although the run is damped: symplectic Euler "
+                    "conserves the modified energy H~ = H + (dt/2) v.f(x), not H, and H~ never exceeds its initial "
+                    "value (largest rise %.2g in the explosion, %.2g over all cases); H oscillates about it by O(dt)."
+                    % (f4["energy_initial"], f4["energy_final"], 100 * f5["energy_max_rise"],
+                       f5["modified_energy_max_rise"], max(f4["modified_energy_max_rise"], f5["modified_energy_max_rise"],
+                                                           f6["modified_energy_max_rise"]))},
     ],
     "claims": [
         {"claim": "Table 1 parameters (h 1, m 4, c 7, gamma 0.05, dt 0.4) animate the surface stably",
@@ -129,8 +139,9 @@ report = {
          "against": "run status of symplectic Euler, double, 50 x 50"},
         {"claim": "A velocity disturbance makes circular waves (Fig. 4)",
          "paper": "circular waves, reflected by the fixed shore",
-         "measured": "a lifted plateau spreading at front radius %.1f h by t = %g; no trough (s = 1 has no linear "
-                     "vertical stiffness)" % (front_radius("fig4_fixed_shore"), t_end),
+         "measured": "a lifted plateau spreading at front radius %.1f h by t = %g (the missing linear vertical "
+                     "stiffness shows in the amplitude-dependent front speed: propagation)"
+                     % (front_radius("fig4_fixed_shore"), t_end),
          "against": "heights.npy of the Fig. 4 scene"},
         {"claim": "A large disturbance gives a non-single-valued profile (Fig. 5)",
          "paper": "yes, looks like an underwater explosion",
