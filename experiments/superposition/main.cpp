@@ -19,6 +19,7 @@
 #include "experiments/common/experiment.hpp"
 #include "experiments/common/field_run.hpp"
 #include "experiments/common/fit.hpp"
+#include "experiments/propagation/front.hpp"
 #include "io/npy.hpp"
 #include "io/scene_io.hpp"
 
@@ -43,6 +44,7 @@ struct Setup {
   double tau_end = 80;   // s = 1: t_end = tau_end / sqrt(A)
   double t_lin = 40;     // s < 1: t_end
   int samples = 200;
+  double travel = 24;    // "equal travel": ring A's front this far from its source (3 half_sep)
 };
 
 // Run A (which = 1: the kick west of the centre), B (2: east) or A+B (3):
@@ -70,15 +72,40 @@ Scene kick_scene(const exp::Args& a, const Setup& S, const Case& c, double amp, 
 
 using Frames = std::vector<std::vector<double>>;
 
-exp::FieldRunResult run_one(const Scene& sc, double sample_dt, double t_end, Frames& frames,
-                            const std::function<void(std::size_t, const std::vector<double>&)>& also = {}) {
+// Heights and vertical velocities of every sample (the state is component-major:
+// [x; v], the vertical component last, or the only one in the heights-only model).
+struct Fields {
+  Frames z, vz;
+};
+
+exp::FieldRunResult run_one(const Scene& sc, double sample_dt, double t_end, Fields& fr,
+                            const std::function<void(std::size_t)>& also = {}) {
   std::vector<double> z(static_cast<std::size_t>(sc.params.nodes()));
   return exp::run_fields<double>(sc, sample_dt, t_end, [&](double, const Model<double>& m, const double* x) {
     m.heights(x, z.data());
-    if (also) also(frames.size(), z);
-    frames.push_back(z);
+    fr.z.push_back(z);
+    const auto* so = m.second_order();
+    const std::size_t n = m.nodes(), off = so->ndof() + (so->components() == 1 ? 0 : 2 * n);
+    fr.vz.emplace_back(x + off, x + off + n);
+    if (also) also(fr.z.size() - 1);
     return true;
   });
+}
+
+// ||ab - a - b|| / ||a + b|| over the nodes (i, j) with |i - c| <= w and |j - c| <= w
+// (w < 0: every node); NaN where a + b vanishes there.
+double residual(const std::vector<double>& ab, const std::vector<double>& a, const std::vector<double>& b, int n,
+                double c, double w) {
+  double num = 0, den = 0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      if (w >= 0 && (std::abs(i - c) > w || std::abs(j - c) > w)) continue;
+      const std::size_t q = static_cast<std::size_t>(j) * n + i;
+      const double lin = a[q] + b[q];
+      num += (ab[q] - lin) * (ab[q] - lin);
+      den += lin * lin;
+    }
+  return den > 0 ? std::sqrt(num / den) : NAN;
 }
 
 int run(int argc, char** argv) {
@@ -94,6 +121,7 @@ int run(int argc, char** argv) {
     S.tau_end = 50;
     S.t_lin = 25;
     S.samples = 60;
+    S.travel = 18;
     a1 = {0.03, 0.1, 0.3};
     a09 = {1e-3, 1e-2, 0.1};
   }
@@ -102,15 +130,20 @@ int run(int argc, char** argv) {
       {"all_vertical_s1", "(b) s = 1, all nodes vertical-only (paper Fig. 6)", 1.0, true, a1, true},
       {"full_s0.9", "(c) full model, s = 0.9 (pre-tensioned)", 0.9, false, a09, false}};
   const std::vector<double> gammas = {0.0, 0.05};
-  exp::Table series({"case", "gamma", "amplitude", "t", "tau", "residual", "norm_sum"});
+  // residual: heights, whole grid; residual_overlap: heights in the window |x - c|, |y - c| <= half_sep
+  // between the sources, where the rings cross; residual_velocity: vertical velocities, whole grid
+  exp::Table series({"case", "gamma", "amplitude", "t", "tau", "residual", "norm_sum", "residual_overlap",
+                     "residual_velocity"});
   exp::Table summary({"case", "description", "s", "model", "gamma", "amplitude", "integrator", "dt", "grid", "status",
-                      "message", "t_end", "tau_end", "steps_ab", "residual_end", "residual_max", "t_residual_max"});
+                      "message", "t_end", "tau_end", "steps_ab", "residual_end", "residual_max", "t_residual_max",
+                      "travel", "t_travel", "residual_travel", "residual_overlap_travel",
+                      "residual_velocity_travel"});
   exp::Table slopes({"case", "gamma", "n_amplitudes", "amplitude_max_fitted", "slope", "slope_se"});
   exp::Table snapmeta({"case", "frame", "t"});
   exp::Checks check(kName, true);
   struct End {
     std::string c;
-    double g, amp, r_end;
+    double g, amp, r_end, rw_trav;
     bool ok;
   };
   std::vector<End> ends;
@@ -125,28 +158,43 @@ int run(int argc, char** argv) {
         exp::progress(kName, pm.str());
         const double t_end = c.scale_time ? S.tau_end / std::sqrt(amp) : S.t_lin;
         const double sdt = 0.4 * std::max(1.0, std::round(t_end / S.samples / 0.4));  // on the step grid
-        Frames fa, fb, fab;
-        const auto ra = run_one(kick_scene(a, S, c, amp, g, t_end, 1), sdt, t_end, fa);
-        const auto rb = run_one(kick_scene(a, S, c, amp, g, t_end, 2), sdt, t_end, fb);
+        Fields A, B, AB;
+        const auto ra = run_one(kick_scene(a, S, c, amp, g, t_end, 1), sdt, t_end, A);
+        const auto rb = run_one(kick_scene(a, S, c, amp, g, t_end, 2), sdt, t_end, B);
         double r_end = NAN, r_max = 0, t_max = NAN;
-        std::vector<std::size_t> snap_k;
+        // at equal travel: the first sample where ring A's front (10 % of A's max |z|, along +x from
+        // its source) has travelled S.travel from its source, past source B
+        double t_trav = NAN, r_trav = NAN, rw_trav = NAN, rv_trav = NAN;
+        const double mid = 0.5 * (S.n - 1), win = S.half_sep;
+        const int ia = static_cast<int>(std::lround(mid - S.half_sep)), jm = static_cast<int>(std::lround(mid));
         const bool snaps = g == 0 && amp == c.amps[c.amps.size() / 2];
         const auto rab = run_one(
-            kick_scene(a, S, c, amp, g, t_end, 3), sdt, t_end, fab,
-            [&](std::size_t k, const std::vector<double>& z) {
-              if (k >= fa.size() || k >= fb.size() || k == 0) return;  // k = 0: heights still zero
-              double num = 0, den = 0;
-              for (std::size_t q = 0; q < z.size(); ++q) {
-                const double lin = fa[k][q] + fb[k][q];
-                num += (z[q] - lin) * (z[q] - lin);
-                den += lin * lin;
-              }
-              const double t = k * sdt, r = std::sqrt(num / den);
-              series.row().add(c.name).add(g).add(amp).add(t).add(t * std::sqrt(amp)).add(r).add(std::sqrt(den));
+            kick_scene(a, S, c, amp, g, t_end, 3), sdt, t_end, AB, [&](std::size_t k) {
+              if (k >= A.z.size() || k >= B.z.size() || k == 0) return;  // k = 0: heights still zero
+              const auto& z = AB.z[k];
+              const double r = residual(z, A.z[k], B.z[k], S.n, mid, -1);
+              const double rw = residual(z, A.z[k], B.z[k], S.n, mid, win);
+              const double rv = residual(AB.vz[k], A.vz[k], B.vz[k], S.n, mid, -1);
+              double den = 0;
+              for (std::size_t q = 0; q < z.size(); ++q) den += std::pow(A.z[k][q] + B.z[k][q], 2);
+              const double t = k * sdt;
+              series.row().add(c.name).add(g).add(amp).add(t).add(t * std::sqrt(amp)).add(r).add(std::sqrt(den))
+                  .add(rw).add(rv);
               r_end = r;
               if (r > r_max) {
                 r_max = r;
                 t_max = t;
+              }
+              if (std::isnan(t_trav)) {
+                double mx = 0;
+                for (double v : A.z[k]) mx = std::max(mx, std::abs(v));
+                const double fr = exp::front_radius(A.z[k], S.n, S.n, ia, jm, exp::Ray{1, 0, "axis"}, 1.0, 0.1 * mx);
+                if (fr >= S.travel) {
+                  t_trav = t;
+                  r_trav = r;
+                  rw_trav = rw;
+                  rv_trav = rv;
+                }
               }
             });
         std::string status = "completed", msg;
@@ -159,9 +207,9 @@ int run(int argc, char** argv) {
         if (snaps && status == "completed") {  // A+B and the residual field at 4 times
           std::vector<double> flat;
           for (int f = 1; f <= 4; ++f) {
-            const std::size_t k = std::min(fab.size() - 1, fab.size() * f / 5);
-            for (std::size_t q = 0; q < fab[k].size(); ++q) flat.push_back(fab[k][q]);
-            for (std::size_t q = 0; q < fab[k].size(); ++q) flat.push_back(fab[k][q] - fa[k][q] - fb[k][q]);
+            const std::size_t k = std::min(AB.z.size() - 1, AB.z.size() * f / 5);
+            for (std::size_t q = 0; q < AB.z[k].size(); ++q) flat.push_back(AB.z[k][q]);
+            for (std::size_t q = 0; q < AB.z[k].size(); ++q) flat.push_back(AB.z[k][q] - A.z[k][q] - B.z[k][q]);
             snapmeta.row().add(c.name).add(f - 1).add(k * sdt);
           }
           write_npy(out.path("snapshots_" + c.name + ".npy"),
@@ -171,8 +219,9 @@ int run(int argc, char** argv) {
             .add(c.name).add(c.what).add(c.s).add(c.all_vertical ? "height (all vertical-only)" : "spring_mass")
             .add(g).add(amp).add("symplectic_euler").add(0.4).add(std::to_string(S.n) + "x" + std::to_string(S.n))
             .add(status).add(msg).add(t_end).add(c.scale_time ? S.tau_end : NAN).add(rab.steps).add(r_end)
-            .add(status == "completed" ? r_max : NAN).add(t_max);
-        ends.push_back({c.name, g, amp, r_end, status == "completed"});
+            .add(status == "completed" ? r_max : NAN).add(t_max).add(S.travel).add(t_trav).add(r_trav)
+            .add(rw_trav).add(rv_trav);
+        ends.push_back({c.name, g, amp, r_end, rw_trav, status == "completed"});
       }
     }
   }
@@ -199,12 +248,21 @@ int run(int argc, char** argv) {
   }
   slopes.write(out.path("slopes.csv"));
   for (const auto& name : {"full_s1", "all_vertical_s1"}) {
-    double r_small = NAN, a_small = 1e9;
+    double r_small = NAN, a_small = 1e9, rw_small = NAN;
     for (const auto& e : ends)
       if (e.c == name && e.g == 0 && e.ok && e.amp < a_small) {
         a_small = e.amp;
         r_small = e.r_end;
+        rw_small = e.rw_trav;
       }
+    {  // the same in the overlap window at equal travel, where the plateaus cannot dilute it: O(1) by the
+       // same scale invariance; 0.05 is three orders above the s = 0.9 lattice's window residual at a
+       // comparable amplitude (the A^2 law, ~1e-5 at A = 0.03)
+      std::ostringstream w;
+      w << name << ", gamma = 0: overlap-window residual at equal travel, A = " << a_small << ", is " << rw_small
+        << " >= 0.05";
+      check(std::isfinite(rw_small) && rw_small >= 0.05, w.str());
+    }
     std::ostringstream what;
     // O(1): at the smallest amplitude the s = 1 residual is at least 10% (the s = 0.9 lattice at a
     // comparable amplitude is at the 1e-4 level); scale invariance forbids it from vanishing
@@ -218,6 +276,8 @@ int run(int argc, char** argv) {
                     {{"grid", S.n}, {"half_separation", S.half_sep}, {"sigma", S.sigma}, {"tau_end", S.tau_end},
                      {"t_end_linear", S.t_lin}, {"integrator", "symplectic_euler"}, {"dt", 0.4}, {"m", 4.0},
                      {"c", 7.0}, {"h", 1.0}, {"norm", "L2 over all node heights"},
+                     {"overlap_window", "|x - centre|, |y - centre| <= half_separation"},
+                     {"travel", S.travel},
                      {"disturbance", "two Gaussian velocity kicks of equal amplitude"}}}});
   return exp::finish(a, out, check);
 }

@@ -88,15 +88,40 @@ if sc:
             for p in range(2):
                 ax = axes[2 * i + p][f]
                 lim = np.max(np.abs(H[:, p])) or 1.0
-                ax.imshow(H[f, p], origin="lower", cmap="RdBu_r", vmin=-lim, vmax=lim)
+                im = ax.imshow(H[f, p], origin="lower", cmap="RdBu_r", vmin=-lim, vmax=lim)
                 ax.set_title("%s %s, A=%g, t=%g" % (c, "z_AB" if p == 0 else "resid.", amp, ts[f]), fontsize=6)
                 ax.set_xticks([])
                 ax.set_yticks([])
                 ax.grid(False)
+                if f == H.shape[0] - 1:
+                    fig.colorbar(im, ax=axes[2 * i + p].tolist(), shrink=0.8,
+                                 label="z_AB (h)" if p == 0 else "z_AB - z_A - z_B (h)")
     fig.suptitle("Crossing rings (gamma = 0) and where superposition fails (colour scale per row pair: residual "
                  "shown at its own scale)", fontsize=8)
     footer(fig, meta)
     save(fig, d, "fields")
+# 4. the three residuals at equal travel -----------------------------------------------------
+# ring A's front (10 % of its max |z|) has travelled setup["travel"] h from its source: every model
+# and amplitude compared with its rings at the same place, not at the same (rescaled) time
+meas = (("residual_travel", "heights, whole grid"), ("residual_overlap_travel", "heights, overlap window"),
+        ("residual_velocity_travel", "vertical velocity, whole grid"))
+fig, axes = plt.subplots(1, 3, figsize=(12, 3.9), constrained_layout=True, sharey=True)
+for ax, (col_name, title) in zip(axes, meas):
+    for c in cases:
+        for g, fill in ((0.0, True), (0.05, False)):
+            rs = sorted([r for r in rows if r["case"] == c and r["gamma"] == g], key=lambda r: r["amplitude"])
+            good = [r for r in rs if r["status"] == "completed" and np.isfinite(r[col_name])]
+            mk, col = styles.get(c, ("o", "k"))
+            ax.loglog([r["amplitude"] for r in good], [r[col_name] for r in good], mk + "-", color=col,
+                      mfc=col if fill else "none", lw=0.8, label="%s, gamma = %g" % (desc[c], g))
+    ax.set_xlabel("kick amplitude A")
+    ax.set_title(title, fontsize=8)
+axes[0].set_ylabel("residual when ring A has travelled %g h" % setup["travel"])
+fig.legend(*axes[0].get_legend_handles_labels(), fontsize=6, ncol=3, loc="upper center", bbox_to_anchor=(0.5, 0.0))
+fig.suptitle("Superposition residual at equal travel (s = 0.9 is the linear baseline; missing points: the damped "
+             "ring never travels that far)\n" + SUB.split("; residual =")[0], fontsize=8)
+footer(fig, meta)
+save(fig, d, "residual_measures")
 print("superposition plots written")
 
 
@@ -110,6 +135,17 @@ def ends(c, g):
 slope = {SL["gamma"][k]: (SL["slope"][k], SL["slope_se"][k]) for k in range(len(SL["case"]))}
 fa, fb, fc = ends("full_s1", 0.0), ends("all_vertical_s1", 0.0), ends("full_s0.9", 0.0)
 fad, fbd = ends("full_s1", 0.05), ends("all_vertical_s1", 0.05)
+def trav(rs, k):
+    v = [r[k] for r in rs if np.isfinite(r[k])]
+    return "%.3f..%.3f" % (min(v), max(v)) if v else "n/a"
+
+
+def trav_g(rs, k):
+    v = [r[k] for r in rs if np.isfinite(r[k])]
+    return "%.2g..%.2g" % (min(v), max(v)) if v else "n/a"
+
+
+unreached = [r for r in rows if r["status"] == "completed" and not np.isfinite(r["residual_travel"])]
 rng = lambda rs: "%.3f..%.3f" % (min(r["residual_end"] for r in rs), max(r["residual_end"] for r in rs))  # noqa: E731
 report = {
     "title": "superposition: do crossing waves pass through each other?",
@@ -125,6 +161,17 @@ report = {
                     "forces); with gamma = 0.05 the small kicks are damped out before they interact (damping rate "
                     "per tau grows as 1/sqrt(A)), residual at A = %g falls to %.3f (full), %.3f (vertical-only)."
                     % (fad[0]["amplitude"], fad[0]["residual_end"], fbd[0]["residual_end"])},
+        {"file": "residual_measures.png",
+         "finding": "At equal travel (ring A's front %g h from its source), undamped, over A = %g..%g: full s = 1 "
+                    "heights %s whole grid, %s in the overlap window, vertical velocity %s; all vertical-only "
+                    "%s, %s, %s; the linear baseline s = 0.9 %s, %s, %s (A = %g..%g). Superposition fails in the "
+                    "velocities at least as much as in the heights; %d damped runs never travel that far."
+                    % (setup["travel"], fa[0]["amplitude"], fa[-1]["amplitude"], trav(fa, "residual_travel"),
+                       trav(fa, "residual_overlap_travel"), trav(fa, "residual_velocity_travel"),
+                       trav(fb, "residual_travel"), trav(fb, "residual_overlap_travel"),
+                       trav(fb, "residual_velocity_travel"), trav_g(fc, "residual_travel"),
+                       trav_g(fc, "residual_overlap_travel"), trav_g(fc, "residual_velocity_travel"),
+                       fc[0]["amplitude"], fc[-1]["amplitude"], len(unreached))},
         {"file": "fields.png",
          "finding": "The residual field sits where the rings overlap and behind them; for s = 0.9 it is %.1e of the "
                     "field at A = %g." % (fc[len(fc) // 2]["residual_end"], fc[len(fc) // 2]["amplitude"])},
@@ -132,10 +179,11 @@ report = {
     "claims": [
         {"claim": "Vertical-only on all nodes strongly emphasises waves passing through each other (Fig. 6)",
          "paper": "waves pass through each other",
-         "measured": "linearity residual %s at A = %g..%g (undamped), against %s for the full s = 1 model: the rings "
-                     "cross, but they do not superpose; only the pre-tensioned s = 0.9 lattice does (%.1e at A = %g)"
-                     % (rng(fb), fb[0]["amplitude"], fb[-1]["amplitude"], rng(fa), fc[0]["residual_end"],
-                        fc[0]["amplitude"]),
+         "measured": "with the rings at the same place (ring A %g h from its source), linearity residual %s at "
+                     "A = %g..%g (undamped), against %s for the full s = 1 model: the rings cross, but they do not "
+                     "superpose; only the pre-tensioned s = 0.9 lattice does (%.1e at A = %g)"
+                     % (setup["travel"], trav(fb, "residual_travel"), fb[0]["amplitude"], fb[-1]["amplitude"],
+                        trav(fa, "residual_travel"), fc[0]["residual_travel"], fc[0]["amplitude"]),
          "against": "runs A, B and A+B, ||z_AB - z_A - z_B|| / ||z_A + z_B||, symplectic Euler dt = 0.4"},
     ],
     "checks": meta.get("checks", []),
