@@ -10,6 +10,7 @@
 #include "io/scene_io.hpp"
 #include "reference/dispersion.hpp"
 #include "experiments/common/experiment.hpp"
+#include "experiments/reflection/complex_reflection.hpp"
 #include "experiments/reflection/image_method.hpp"
 #include "experiments/reflection/island_wake.hpp"
 #include "io/npy.hpp"
@@ -129,6 +130,73 @@ int run(int argc, char** argv) {
       }
     }
   table.write(out.path("reflection.csv"));
+
+  // ---- 2b. the complex R(omega; ky) of each edge from plane packets (complex_reflection.hpp), and
+  // the s = 1 odd mirror: what fails at s = 1 is superposition, not the fixed wall's mirror
+  PacketSetup ps;
+  const std::vector<double> carriers = a.quick ? std::vector<double>{0.6} : std::vector<double>{0.35, 0.7};
+  const std::vector<int> modes = a.quick ? std::vector<int>{0, 2} : std::vector<int>{0, 1, 2, 3};
+  exp::Table rk({"edge", "k0", "m", "ky", "t_end", "omega", "kx", "k", "theta_deg", "r_re", "r_im", "r_abs",
+                 "r_phase", "wall_position", "mirror", "residual", "band_weight", "status", "message"});
+  double worst_abs = 0, worst_fixed_wall = 0, worst_half_wall = 0, vert_normal_wall = NAN;
+  const std::vector<EdgeKind> edges(std::begin(kEdges), std::end(kEdges));
+  for (double k0 : carriers)
+    for (int m : modes) {
+      exp::progress("reflection", "R(k, theta): k0 = " + exp::fmt(k0) + ", y mode " + std::to_string(m) +
+                                      ", free + mirrored + 3 walled runs");
+      for (const PacketResult& pr : complex_reflection(a, ps, edges, k0, m)) {
+        const EdgeKind e = pr.edge;
+        if (pr.status != "completed") {
+          rk.row().add(to_string(e)).add(k0).add(static_cast<long>(m)).add(2 * M_PI * m / ps.ny).add(pr.t_end);
+          for (int q = 0; q < 9; ++q) rk.add(NAN);
+          rk.add("").add(NAN).add(NAN).add(pr.status).add(pr.message);
+          if (pr.status == "unstable") worst_abs = INFINITY;
+          continue;
+        }
+        double best_w = 0;
+        for (const auto& r : pr.rows) {
+          rk.row().add(to_string(e)).add(k0).add(static_cast<long>(m)).add(r.ky).add(pr.t_end).add(r.omega)
+              .add(r.kx).add(r.k).add(r.theta_deg).add(r.re).add(r.im).add(r.abs).add(r.phase).add(r.wall_position)
+              .add(r.mirror).add(r.residual).add(r.weight).add("completed").add("");
+          if (r.weight < 0.5) continue;  // the checks use the packet's core band
+          worst_abs = std::max(worst_abs, std::abs(r.abs - 1));
+          if (e == EdgeKind::fixed)
+            worst_fixed_wall = std::max(worst_fixed_wall, r.mirror == "odd" ? std::abs(r.wall_position) : INFINITY);
+          if (e == EdgeKind::half_cell)
+            worst_half_wall = std::max(worst_half_wall, r.mirror == "even" ? std::abs(r.wall_position) : INFINITY);
+          if (e == EdgeKind::vertical && m == 0 && r.weight > best_w) best_w = r.weight, vert_normal_wall = r.wall_position;
+        }
+      }
+    }
+  rk.write(out.path("reflection_k_theta.csv"));
+  // A lossless linear edge reflects all the energy of a propagating mode (|R| = 1; the in-plane
+  // motion decouples at linear order); what is left is the A = 0.01 nonlinearity (~1e-4, above) and
+  // the transforms' truncation where the packet's tail is cut at t_end (weight >= 0.5: the core band).
+  check(worst_abs < 1e-2, "|R(k, theta)| = 1 within 1e-2 for every edge over the packets' core bands (worst " +
+                              exp::fmt(worst_abs) + ")");
+  check(worst_fixed_wall < 1e-2, "fixed edge: an odd mirror through the edge nodes at every k, theta (|x_w| " +
+                                     exp::fmt(worst_fixed_wall) + " h)");
+  check(worst_half_wall < 1e-2, "half_cell edge: an even mirror through the edge nodes at every k, theta (|x_w| " +
+                                    exp::fmt(worst_half_wall) + " h)");
+  check(std::abs(vert_normal_wall + 0.5) < 2e-2, "vertical edge at normal incidence: an even mirror h/2 outside "
+                                                 "(x_w = " + exp::fmt(vert_normal_wall) + " h)");
+  exp::Table om({"s", "model", "amplitude", "mirror_dev", "superposition_residual", "status", "message"});
+  double worst_mirror = 0, least_super = INFINITY;
+  for (double A : a.quick ? std::vector<double>{0.5} : std::vector<double>{0.25, 0.5, 1.0}) {
+    exp::progress("reflection", "s = 1 odd mirror, all vertical-only: A = " + exp::fmt(A));
+    const OddMirror o = odd_mirror_s1(a, A);
+    om.row().add(1.0).add("height (all vertical-only)").add(A).add(o.mirror_dev).add(o.superposition_residual)
+        .add(o.status).add(o.message);
+    worst_mirror = o.status == "completed" ? std::max(worst_mirror, o.mirror_dev) : INFINITY;
+    least_super = std::min(least_super, o.superposition_residual);
+  }
+  om.write(out.path("odd_mirror_s1.csv"));
+  // the walled run and the odd pair evolve the same node equations on the walled half (the forces
+  // are odd in z and the lattice symmetric under i -> -i): equal to round-off over the run
+  check(worst_mirror < 1e-10, "s = 1, all vertical-only: the fixed wall is an exact odd mirror (max dev " +
+                                  exp::fmt(worst_mirror) + " of max |z|)");
+  check(least_super > 0.1, "s = 1: the image superposition W = F - M fails (residual >= 0.1, least " +
+                               exp::fmt(least_super) + ")");
 
   // ---- 3. island shadow
   IslandSetup is;

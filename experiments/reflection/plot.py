@@ -136,6 +136,38 @@ fig.suptitle("Wake of a sphere (r 6 h, dipped 0.3 h) moving along x, s 0.8; dott
 footer(fig, meta)
 save(fig, d, "wake")
 
+# ---- R(k, theta): magnitude and effective wall position from plane packets
+K = read_csv(os.path.join(d, "reflection_k_theta.csv"))
+OM = read_csv(os.path.join(d, "odd_mirror_s1.csv"))
+kok = (K["status"] == "completed") & (K["band_weight"] >= 0.5)
+fig, axes = plt.subplots(1, 2, figsize=(11, 4), constrained_layout=True)
+ecol = {"fixed": "C0", "vertical": "C3", "half_cell": "C2"}
+for e in edges:
+    for k0, mk in zip(sorted(set(K["k0"][kok])), ("o", "s", "^")):
+        sel = kok & (K["edge"] == e) & (K["k0"] == k0)
+        if not sel.any():
+            continue
+        st = dict(ms=6, mfc="none", mew=0.8) if e == "fixed" else dict(ms=2.5)  # fixed and half_cell overlap
+        axes[0].plot(K["theta_deg"][sel], K["r_abs"][sel] - 1, mk, color=ecol.get(e, "k"),
+                     label="%s, carrier k = %g / h" % (e, k0), **st)
+        axes[1].plot(K["theta_deg"][sel], K["wall_position"][sel], mk, color=ecol.get(e, "k"),
+                     label="%s (%s mirror), carrier k = %g / h" % (e, K["mirror"][sel][0], k0), **st)
+axes[0].set_xlabel("angle of incidence theta (deg)")
+axes[0].set_ylabel("|R| - 1")
+axes[0].set_title("|R(k, theta)| - 1 over each packet's core band", fontsize=8)
+axes[0].legend(fontsize=6)
+axes[1].axhline(0, color="k", lw=0.6)
+axes[1].axhline(-0.5, color="k", lw=0.6, ls=":")
+axes[1].set_xlabel("angle of incidence theta (deg)")
+axes[1].set_ylabel("effective wall position x_w (h, from the edge nodes)")
+axes[1].set_title("phase of R as the plane the edge mirrors about: R = +-exp(-2 i kx x_w)", fontsize=8)
+axes[1].legend(fontsize=6)
+fig.suptitle("Complex reflection coefficient R(k, theta) from plane packets (s = 0.8, A = 0.01): walled minus free "
+             "run against the mirrored run, per y mode and frequency\n" + tag, fontsize=8)
+footer(fig, meta)
+save(fig, d, "reflection_k_theta")
+
+
 # ---- findings
 def pick(geom, edge, plane, col):
     sel = (R["geometry"] == geom) & (R["edge"] == edge) & (R["mirror_plane"] == plane)
@@ -157,6 +189,27 @@ ratio_c = float(S["ratio"][sh][centre]) if centre is not None else float("nan")
 ws = (W["speed_over_c0"] == 2.0) & np.isfinite(W["half_angle_deg"])
 wang = float(W["half_angle_deg"][ws][-1]) if ws.any() else float("nan")
 wm = float(W["mach_angle_deg"][ws][-1]) if ws.any() else float("nan")
+def kstat(e, col, f):
+    sel = kok & (K["edge"] == e)
+    return f(K[col][sel]) if sel.any() else float("nan")
+
+
+kfinding = ("Complex R over theta = %.0f..%.0f deg and k = %.2f..%.2f / h (s = 0.8, A = 0.01, core bands): "
+            "max ||R| - 1| = %.1e (fixed), %.1e (vertical), %.1e (half_cell): every edge reflects all the energy. "
+            "The phase is the edge's: fixed an odd mirror at x_w = %.1e..%.1e h, half_cell an even mirror at "
+            "%.1e..%.1e h (both through the edge nodes at every angle); the paper's vertical edge an even mirror "
+            "at x_w = %.3f h at normal incidence (h/2 outside) moving to %.3f h at the largest angle: the wall "
+            "recedes with obliquity, which the single image-fit number mixed into |R|."
+            % (kstat("fixed", "theta_deg", np.min), kstat("fixed", "theta_deg", np.max),
+               kstat("fixed", "k", np.min), kstat("fixed", "k", np.max),
+               kstat("fixed", "r_abs", lambda v: np.max(np.abs(v - 1))),
+               kstat("vertical", "r_abs", lambda v: np.max(np.abs(v - 1))),
+               kstat("half_cell", "r_abs", lambda v: np.max(np.abs(v - 1))),
+               kstat("fixed", "wall_position", np.min), kstat("fixed", "wall_position", np.max),
+               kstat("half_cell", "wall_position", np.min), kstat("half_cell", "wall_position", np.max),
+               float(np.median(K["wall_position"][kok & (K["edge"] == "vertical") & (K["m"] == 0)])),
+               float(K["wall_position"][kok & (K["edge"] == "vertical")][
+                   np.argmax(K["theta_deg"][kok & (K["edge"] == "vertical")])])))
 report = {
     "title": "reflection: image-method reflection coefficients, island shadow, moving-object wake",
     "figures": [
@@ -166,10 +219,18 @@ report = {
                     % (pick("round", "vertical", "half_cell_outside", "r"), pick("round", "vertical", "half_cell_outside", "residual"),
                        pick("round", "half_cell", "edge_nodes", "r"), pick("round", "half_cell", "edge_nodes", "residual"))},
         {"file": "reflection_amplitude.png",
-         "finding": "Paper's s = 1, fixed edge: R from %+.3f to %+.3f with residual %.2f to %.2f over A = %g..%g: the "
-                    "reflection is amplitude dependent and no image fits it well; s = 0.8 stays at R = -1."
-                    % (s1r.min(), s1r.max(), s1res.min(), s1res.max(),
-                       R["amplitude"][s1].min(), R["amplitude"][s1].max()) if s1.any() else "s = 1 runs failed"},
+         "finding": ("Paper's s = 1, fixed edge: the best image coefficient runs from %+.3f to %+.3f with residual "
+                     "%.2f to %.2f over A = %g..%g. That number is a least-squares projection, not a reflection "
+                     "coefficient: at s = 1 the image superposition W = F + R M does not hold. The wall itself is an "
+                     "exact odd mirror in the all vertical-only model at any amplitude (walled run against an odd "
+                     "source pair: largest deviation %.1e of max|z| over A = %g..%g), while W = F - M fails by %.2f..%.2f "
+                     "(odd_mirror_s1.csv): what fails at s = 1 is superposition, not the mirror."
+                     % (s1r.min(), s1r.max(), s1res.min(), s1res.max(), R["amplitude"][s1].min(),
+                        R["amplitude"][s1].max(), np.nanmax(OM["mirror_dev"]), np.min(OM["amplitude"]),
+                        np.max(OM["amplitude"]), np.nanmin(OM["superposition_residual"]),
+                        np.nanmax(OM["superposition_residual"]))) if s1.any() else "s = 1 runs failed"},
+        {"file": "reflection_k_theta.png",
+         "finding": kfinding},
         {"file": "island_shadow.png",
          "finding": "A fixed disc island (r %g h) leaves a shadow: 2 radii behind its centre the crest is %.2f of the "
                     "open-water crest; diffraction refills it further behind." % (isl["island_r"], ratio_c)},
@@ -181,17 +242,17 @@ report = {
     "claims": [
         {"claim": "A fixed boundary models a shore line and reflects waves",
          "paper": "reflection from the shore (Fig. 4), no coefficient given",
-         "measured": "s = 0.8: R = %+.4f (sign inverted, like a fixed string end); s = 1: R %+.2f..%+.2f, amplitude "
-                     "dependent, residual up to %.2f" % (pick("plane", "fixed", "edge_nodes", "r"),
-                                                         s1r.min() if s1.any() else np.nan,
-                                                         s1r.max() if s1.any() else np.nan,
-                                                         s1res.max() if s1.any() else np.nan),
+         "measured": "s = 0.8: R = %+.4f (sign inverted, like a fixed string end), |R| = 1 at every angle measured; "
+                     "s = 1 (all vertical-only): an exact odd mirror (deviation %.1e), but crossing incident and "
+                     "mirrored waves do not superpose, so no R is defined" % (pick("plane", "fixed", "edge_nodes", "r"),
+                                                                        np.nanmax(OM["mirror_dev"])),
          "against": "image method (docs/theory.md s.7): walled vs free + R x mirrored run"},
         {"claim": "Vertical-only edges model a pool wall",
          "paper": "water runs along the walls",
-         "measured": "R = %+.4f with the mirror plane h/2 outside (real water walls reflect with R = +1)"
+         "measured": "R = %+.4f with the mirror plane h/2 outside at normal incidence; |R| = 1 at every angle, the "
+                     "effective wall moving outward with obliquity (real water walls reflect with R = +1)"
                      % pick("plane", "vertical", "half_cell_outside", "r"),
-         "against": "image method, plane pulse at normal incidence"},
+         "against": "image method (normal incidence) and R(k, theta) from plane packets"},
     ],
 }
 write_report(d, report)
