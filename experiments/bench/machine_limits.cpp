@@ -34,6 +34,33 @@ void BM_StreamTriad(benchmark::State& state) {
 }
 BENCHMARK(BM_StreamTriad)->Arg(1)->Arg(2)->UseRealTime()->MinTime(0.3)->Unit(benchmark::kMillisecond);
 
+// The same triad over arrays whose three together hold as many bytes as the
+// float state [x; v] of an N x N full spring-mass grid (2 x 3 N^2 floats):
+// the like-for-like baseline of the fused step at that grid, in or out of
+// the last-level cache alike. Args N / threads.
+void BM_StreamTriadSized(benchmark::State& state) {
+  const std::size_t N = static_cast<std::size_t>(state.range(0));
+  const std::size_t n = (2 * 3 * N * N * sizeof(float)) / (3 * sizeof(double));
+  const int nt = static_cast<int>(state.range(1));
+  AlignedVector<double> a(n, 0.0), b(n, 1.0), c(n, 2.0);
+  const double s = 0.5;
+  for (auto _ : state) {
+#pragma omp parallel for num_threads(nt) schedule(static)
+    for (std::size_t i = 0; i < n; ++i) a[i] = b[i] + s * c[i];
+    benchmark::DoNotOptimize(a.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["bytes_per_second"] =
+      benchmark::Counter(double(3 * n * sizeof(double)), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["working_set_bytes"] = double(3 * n * sizeof(double));
+  state.counters["threads"] = nt;
+}
+BENCHMARK(BM_StreamTriadSized)
+    ->ArgsProduct({{1024, 2048, 4096}, {1, 2}})
+    ->UseRealTime()
+    ->MinTime(0.2)
+    ->Unit(benchmark::kMillisecond);
+
 template <class T>
 void BM_InCacheMulAdd(benchmark::State& state) {
   // 8 independent accumulators of 64-byte vectors: x = x * a + b

@@ -100,20 +100,38 @@ def main():
                 row(f"{n}^2 fused float, stable stretch: speed gain of the single pass, {what} arithmetic",
                     f"{e1/a1:.2f}x", "reported", None, "against the exact flat-block / row-sweep pass")
     stream2 = find("BM_StreamTriad/2")
-    for n in (1024, 2048):
+    # Past the cache or not is measured, not assumed (a VM's reported cache sizes need not be what a
+    # core reaches): the triad over the state's bytes runs at the 3 x 256 MiB triad's rate (within
+    # 15 %) only when that working set streams from memory too.
+    for n in (1024, 2048, 4096):
+        state_bytes = 2 * 3 * n * n * 4  # float [x; v] of the full model
+        base_name = f"BM_StreamTriadSized/{n}/2"
+        sized = find(base_name)
+        base = sized or stream2
+        base_label = "same-size triad" if sized else "3 x 256 MiB triad"
+        past = bool(sized and stream2 and sized["bytes_per_second"] <= 1.15 * stream2["bytes_per_second"])
+        if sized and stream2:
+            where = (f"state {state_bytes / 2**20:.0f} MiB; its triad runs at "
+                     f"{sized['bytes_per_second'] / stream2['bytes_per_second']:.2f}x the 3 x 256 MiB triad: "
+                     + ("memory-bound, a bandwidth test" if past else "cache-resident, not a bandwidth test"))
+        else:
+            where = f"state {state_bytes / 2**20:.0f} MiB; no same-size triad in this run"
         for what, name in (("exact", "BM_Fused<float>/{n}/2/0"), ("single pass, approximate", "BM_FusedApprox<float>/{n}/2"),
                            ("single pass, approximate, paper stretch", "BM_FusedApproxPaper<float>/{n}/2"),
                            ("single pass, estimate, paper stretch", "BM_FusedEstimatePaper<float>/{n}/2")):
             b = find(name.format(n=n))
-            if b and stream2:
-                frac = b["bytes_per_second"] / stream2["bytes_per_second"]
-                bm, sm = find(name.format(n=n), med), find("BM_StreamTriad/2", med)
-                mnote = f"; median repetitions: {100 * bm['bytes_per_second'] / sm['bytes_per_second']:.0f}%" if medians else ""
+            if b and base:
+                frac = b["bytes_per_second"] / base["bytes_per_second"]
+                bm = find(name.format(n=n), med)
+                sm = find(base_name, med) or find("BM_StreamTriad/2", med)
+                mnote = (f"; median repetitions: {100 * bm['bytes_per_second'] / sm['bytes_per_second']:.0f}%"
+                         if medians and bm and sm else "")
                 # the triad counts 3 arrays as STREAM does; the bus also carries the
                 # write-allocate read of a[], which the in-place step does not need
-                row(f"{n}^2 float 2 threads, {what}: state traffic / stream triad", f"{100*frac:.0f}%", ">= 80%",
-                    frac >= 0.8, f"{b['bytes_per_second']/1e9:.2f} vs {stream2['bytes_per_second']/1e9:.2f} GB/s "
-                    f"(wall time); {75*frac:.0f}% of the triad's bus traffic with its write-allocate{mnote}")
+                row(f"{n}^2 float 2 threads, {what}: state traffic / {base_label}", f"{100*frac:.0f}%",
+                    ">= 80%" if past else "reported", (frac >= 0.8) if past else None,
+                    f"{b['bytes_per_second']/1e9:.2f} vs {base['bytes_per_second']/1e9:.2f} GB/s (wall time); "
+                    f"{where}{mnote}")
         b = find(f"BM_Fused<float>/{n}/2/0")
         b1 = find(f"BM_Fused<float>/{n}/1/0")
         stream1 = find("BM_StreamTriad/1")

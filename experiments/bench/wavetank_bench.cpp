@@ -18,7 +18,8 @@
 // /proc/cpuinfo's MHz), bytes_per_second of state traffic (the minimum a
 // step must move: x and v read and written, 4 x ndof values; the force
 // passes: x read and f written, 2 x ndof).
-// Grids 50^2 .. 1024^2 by default; --wavetank_big adds 2048^2;
+// Grids 50^2 .. 1024^2 by default; --wavetank_big adds 2048^2 to every variant;
+// the fused float steps also run at 2048^2 and 4096^2 (bandwidth_grids);
 // --scene_set=KEY=VALUE (repeatable) overrides a scene key. The scene is
 // experiments/bench/scenes/grid.toml ($WAVETANK_SOURCE or the source tree
 // built from). One file for every variant, so that they share one set-up
@@ -371,6 +372,20 @@ void grids(benchmark::internal::Benchmark* b, const std::vector<std::vector<int6
   b->ArgsProduct(args)->UseRealTime()->MinTime(0.05)->Unit(benchmark::kMicrosecond);
 }
 
+// The bandwidth rows past the last-level cache: the fused float steps at
+// 2048^2 (unless --wavetank_big already has it) and 4096^2 (100 and 400 MB
+// of state), beside BM_StreamTriadSized over the same bytes; three
+// repetitions whatever --benchmark_repetitions says (a 4096^2 setup takes
+// seconds).
+void bandwidth_grids(benchmark::internal::Benchmark* b, const std::vector<int64_t>& threads, bool with_fast,
+                     bool big) {
+  std::vector<int64_t> ns = {4096};
+  if (!big) ns.insert(ns.begin(), 2048);
+  std::vector<std::vector<int64_t>> args = {ns, threads};
+  if (with_fast) args.push_back({0});
+  b->ArgsProduct(args)->UseRealTime()->MinTime(0.05)->Repetitions(3)->Unit(benchmark::kMicrosecond);
+}
+
 void register_all(bool big) {
   using kernels::Arithmetic;
   grids(benchmark::RegisterBenchmark("BM_Textbook", BM_Textbook), {}, big);
@@ -399,6 +414,13 @@ void register_all(bool big) {
   grids(benchmark::RegisterBenchmark("BM_ForcePass<double>", BM_ForcePass<double>), {{0, 1}, {0, 1}}, big);
   grids(benchmark::RegisterBenchmark("BM_HeightForces<float>", BM_HeightForces<float>), {{0, 1}}, big);
   grids(benchmark::RegisterBenchmark("BM_HeightForces<double>", BM_HeightForces<double>), {{0, 1}}, big);
+  bandwidth_grids(benchmark::RegisterBenchmark("BM_Fused<float>", BM_Fused<float>), {1, 2}, true, big);
+  bandwidth_grids(benchmark::RegisterBenchmark("BM_FusedApprox<float>",
+                                               BM_FusedSinglePass<false, Arithmetic::approximate>), {2}, false, big);
+  bandwidth_grids(benchmark::RegisterBenchmark("BM_FusedApproxPaper<float>",
+                                               BM_FusedSinglePass<true, Arithmetic::approximate>), {2}, false, big);
+  bandwidth_grids(benchmark::RegisterBenchmark("BM_FusedEstimatePaper<float>",
+                                               BM_FusedSinglePass<true, Arithmetic::estimate>), {2}, false, big);
 }
 
 std::string cpuinfo_mhz() {

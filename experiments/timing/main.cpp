@@ -85,11 +85,12 @@ int run(int argc, char** argv) {
   // (FastInvSqrtError: the issue asks for the error beside the speed) --
   // what experiments/bench/summarize.py needs at 50^2; its thread counts are
   // its own (rows name them)
-  // and its 1024^2 rows (the bandwidth target); the default run takes the
+  // and its 1024^2, 2048^2 and 4096^2 rows with the same-size triads (the
+  // bandwidth target, past the cache where the triads say so); the default run takes the
   // medians of 5 randomly interleaved repetitions (the VM's clock drifts)
   const int rk = run_command(root_env + "'" WAVETANK_KERNEL_BENCH "' '--benchmark_filter=" +
-                     (a.quick ? "(/50/|/50$|StreamTriad|InCacheMulAdd|FastInvSqrtError)' --benchmark_min_time=0.002"
-                              : "(/50/|/50$|/1024/|StreamTriad|InCacheMulAdd|FastInvSqrtError)' --benchmark_repetitions=5 "
+                     (a.quick ? "(/50/|/50$|StreamTriad/|InCacheMulAdd|FastInvSqrtError)' --benchmark_min_time=0.002"
+                              : "(/50/|/50$|/1024/|/2048/|/4096/|StreamTriad|InCacheMulAdd|FastInvSqrtError)' --benchmark_repetitions=5 "
                                 "--benchmark_enable_random_interleaving=true") +
                      scene_set +
                      " --benchmark_format=console --benchmark_out_format=json --benchmark_out='" + kb_json + "'");
