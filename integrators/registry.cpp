@@ -126,6 +126,11 @@ std::vector<IntegratorInfo> build_table() {
                "CVODE BDF 1-5, Newton + dense LU of the exact Jacobian: small grids only (<= " +
                    std::to_string(kDenseMaxUnknowns) + " unknowns)",
                {"", SundialsKind::cvode_bdf, SundialsLinSol::dense, -1, false}),
+      sundials("cvode_bdf_klu", 5, true, true,
+               "CVODE BDF 1-5, Newton + sparse direct LU (SUNDIALS' KLU, SuiteSparse, AMD order) of the exact "
+               "Jacobian in CSR: no size limit, but LU of a 2-D grid fills to its bandwidth (about a second a "
+               "factorisation at 50 x 50 full model here)",
+               {"", SundialsKind::cvode_bdf, SundialsLinSol::klu, -1, false}),
   };
   // real-time graphics: XPBD and the local-global solver of fast mass-spring / projective dynamics
   const std::string xpbd_limit =
@@ -237,7 +242,9 @@ void check_integrator_for(const IntegratorInfo* info, const std::string& name, c
     throw SceneError("time.integrator", "'" + info->name + "' needs a dense " + std::to_string(state_size) + "^2 matrix (" +
                                             std::to_string(state_size * state_size * 8 / (1 << 20)) +
                                             " MiB): small grids only (<= " + std::to_string(info->max_unknowns) +
-                                            " unknowns; this scene has " + std::to_string(state_size) + ")");
+                                            " unknowns; this scene has " + std::to_string(state_size) +
+                                            "); the implicit methods with sparse solvers run it: cvode_bdf_klu, "
+                                            "backward_euler, implicit_midpoint, arkode_imex_ark436");
 }
 
 template <>

@@ -3,7 +3,8 @@
 // N_VMake_Serial (no copy); y' = F(t, y) is the model's rhs and its Jacobian
 // (for a second-order model [[0, I], [d a/d x, -C]], C = diag(gamma / m) on
 // free dofs) goes to SPGMR as the model's exact product rhs_jac_vec and to the
-// dense solver assembled from its triplets (small grids only: 8 N^2 bytes).
+// dense solver assembled from its triplets (small grids only: 8 N^2 bytes), or
+// to KLU as the same triplets in CSR (any grid: the sparse direct solver).
 // The fixed-step ERK variants are driver-stepped: one ARK_ONE_STEP call per
 // step of the size the driver gives. Every SUNDIALS object has one RAII
 // owner; every return flag goes through check(); library messages are
@@ -25,6 +26,8 @@
 #include <sunmatrix/sunmatrix_sparse.h>
 
 #include "integrators/imex_split.hpp"
+
+#include <Eigen/Sparse>
 
 #include <algorithm>
 #include <cmath>
@@ -73,6 +76,12 @@ class SundialsIntegrator final : public Integrator<double> {
       return;
     }
     if (spec_.linsol == SundialsLinSol::dense) model.rhs_jacobian_triplets(t0, y, jx_);  // sized here, not while stepping
+    if (spec_.linsol == SundialsLinSol::klu && spec_.kind != SundialsKind::arkode_imex) {
+      model.rhs_jacobian_triplets(t0, y, jx_);  // the full Jacobian's pattern sizes the sparse matrix
+      for (std::size_t i = 0; i < n_; ++i) jx_.emplace_back(static_cast<int>(i), static_cast<int>(i), 0.0);
+      jcsr_.resize(static_cast<Eigen::Index>(n_), static_cast<Eigen::Index>(n_));
+      jcsr_.setFromTriplets(jx_.begin(), jx_.end());
+    }
     if (spec_.kind == SundialsKind::arkode_imex) {
       if (!model.second_order()) {
         setup_error_ = spec_.name + " splits the spring forces from the rest: it needs a second-order (x, v) model";
@@ -193,6 +202,28 @@ class SundialsIntegrator final : public Integrator<double> {
     }
     return 0;
   }
+  // CVODE with KLU: the model's exact Jacobian, duplicates summed into CSR by
+  // Eigen (row-major), written with its pattern every call (KLU refactors
+  // symbolically only when the pattern changes)
+  static int full_sparse_jac(double t, N_Vector y, N_Vector, SUNMatrix J, void* ud, N_Vector, N_Vector, N_Vector) {
+    auto* self = static_cast<SundialsIntegrator*>(ud);
+    self->model_->rhs_jacobian_triplets(t, N_VGetArrayPointer(y), self->jx_);
+    // the diagonal in the pattern (a second-order model's dx'/dx block has none): CVODE forms
+    // I - gamma J in place, and the pattern, hence KLU's symbolic analysis, stays the same
+    for (std::size_t i = 0; i < self->n_; ++i)
+      self->jx_.emplace_back(static_cast<int>(i), static_cast<int>(i), 0.0);
+    auto& A = self->jcsr_;
+    A.setFromTriplets(self->jx_.begin(), self->jx_.end());
+    A.makeCompressed();
+    const auto nnz = static_cast<sunindextype>(A.nonZeros());
+    if (SM_NNZ_S(J) < nnz && SUNSparseMatrix_Reallocate(J, nnz) != 0) return -1;
+    for (Eigen::Index i = 0; i <= A.rows(); ++i) SM_INDEXPTRS_S(J)[i] = A.outerIndexPtr()[i];
+    for (sunindextype q = 0; q < nnz; ++q) {
+      SM_INDEXVALS_S(J)[q] = A.innerIndexPtr()[q];
+      SM_DATA_S(J)[q] = A.valuePtr()[q];
+    }
+    return 0;
+  }
   static int jtimes(N_Vector w, N_Vector Jw, double t, N_Vector y, N_Vector, void* ud, N_Vector) {
     auto* self = static_cast<SundialsIntegrator*>(ud);
     self->model_->rhs_jac_vec(t, N_VGetArrayPointer(y), N_VGetArrayPointer(w), N_VGetArrayPointer(Jw));
@@ -230,6 +261,7 @@ class SundialsIntegrator final : public Integrator<double> {
         make_linsol(N);
         check(CVodeSetLinearSolver(mem_, ls_.get(), A_.get()), "CVodeSetLinearSolver");
         if (spec_.linsol == SundialsLinSol::dense) check(CVodeSetJacFn(mem_, dense_jac), "CVodeSetJacFn");
+        else if (spec_.linsol == SundialsLinSol::klu) check(CVodeSetJacFn(mem_, full_sparse_jac), "CVodeSetJacFn");
         else check(CVodeSetJacTimes(mem_, nullptr, jtimes), "CVodeSetJacTimes");
         break;
       }
@@ -300,8 +332,12 @@ class SundialsIntegrator final : public Integrator<double> {
   }
   void make_linsol(sunindextype N) {
     if (spec_.linsol == SundialsLinSol::klu) {
-      A_.reset(SUNSparseMatrix(N, N, static_cast<sunindextype>(split_.nnz()), CSR_MAT, ctx_.get()));
+      const auto nnz = spec_.kind == SundialsKind::arkode_imex ? split_.nnz() : static_cast<std::size_t>(jcsr_.nonZeros());
+      A_.reset(SUNSparseMatrix(N, N, static_cast<sunindextype>(nnz), CSR_MAT, ctx_.get()));
       ls_.reset(SUNLinSol_KLU(yv_.get(), A_.get(), ctx_.get()));
+      // AMD on A + A^T: the grid's fill-reducing order (KLU's COLAMD default is built for
+      // unsymmetric circuit matrices and fills these far more)
+      if (ls_ && spec_.kind != SundialsKind::arkode_imex) SUNLinSol_KLUSetOrdering(ls_.get(), 0);
     } else if (spec_.linsol == SundialsLinSol::dense) {
       A_.reset(SUNDenseMatrix(N, N, ctx_.get()));
       ls_.reset(SUNLinSol_Dense(yv_.get(), A_.get(), ctx_.get()));
@@ -401,6 +437,7 @@ class SundialsIntegrator final : public Integrator<double> {
   std::size_t n_ = 0;
   double h_fixed_ = 0;                      // the fixed step ERKStep holds
   std::vector<Eigen::Triplet<double>> jx_;  // Jacobian triplets, reused
+  Eigen::SparseMatrix<double, Eigen::RowMajor, sunindextype> jcsr_;  // CVODE + KLU: the Jacobian in CSR
   ImexSplit split_;                         // IMEX: the split and its CSR Jacobian
   std::vector<double> jval_;                // IMEX: the Jacobian's values, reused
   IntegratorStats base_;
