@@ -51,6 +51,7 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json 3.10 REQUIRED CONFIG)
 find_package(tomlplusplus REQUIRED CONFIG)
+find_package(PNG 1.6 REQUIRED)
 # Debian's python3 serves Debian's numpy, matplotlib and pybind11: prefer it
 # to another python3 earlier on PATH.
 if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)

@@ -1,6 +1,7 @@
-// RGB images and a minimal PNG codec on zlib (PNG spec, W3C REC-PNG):
-// 8-bit truecolour, no interlace. The writer uses filter 0 (none); the
-// reader undoes filters 0-4 and reads 8-bit RGB / RGBA files.
+// RGB images and their PNG files (libpng, png.cpp): the writer writes 8-bit
+// truecolour, non-interlaced; the reader takes any PNG (palette, grey,
+// 16-bit, alpha, interlaced) into 8-bit RGB, alpha dropped, and throws
+// std::runtime_error naming the file on a bad or oversized one.
 #pragma once
 #include <cstdint>
 #include <string>

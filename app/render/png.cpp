@@ -1,10 +1,19 @@
-// Minimal PNG writer/reader (image.hpp).
-#include <zlib.h>
+// PNG writer and reader (image.hpp) on libpng. Why libpng rather than our
+// own chunks on zlib: it is the PNG reference library, so the files follow
+// the specification in every detail (CRCs, filters chosen per row, which
+// also makes the files smaller), and the reader takes every PNG (palette,
+// grey, 16-bit, alpha, interlaced) into 8-bit RGB, checks CRCs and limits
+// what a hostile file can make it allocate. Nothing of the old codec stays.
+//
+// libpng reports errors by longjmp: each libpng call sequence lives in a
+// function with only trivially destructible locals (nothing is skipped by
+// the jump) that returns false on error; the C++ callers throw.
+#include <png.h>
 
-#include <array>
-#include <cstdlib>
-#include <fstream>
-#include <iterator>
+#include <csetjmp>
+#include <cstdio>
+#include <cstring>
+#include <new>
 #include <stdexcept>
 
 #include "app/render/image.hpp"
@@ -13,133 +22,147 @@ namespace wavetank {
 
 namespace {
 
-const std::array<std::uint8_t, 8> kSignature{137, 80, 78, 71, 13, 10, 26, 10};
-// tEXt chunk data: keyword, NUL, text (how is_wavetank_png knows its own files)
-const std::string kWrittenBy("Comment\0written by wavetank", 27);
+// The tEXt chunk that marks our files (how is_wavetank_png knows them).
+constexpr const char* kKey = "Comment";
+constexpr const char* kWrittenBy = "written by wavetank";
+// Reader limits, checked by libpng from the header before any row is
+// allocated: far above any frame wavetank renders, far below what would
+// exhaust memory (16384^2 RGB is 768 MiB); ancillary chunks to 1 MiB.
+constexpr png_uint_32 kMaxSide = 16384;
+constexpr png_alloc_size_t kMaxChunk = 1u << 20;
 
-void put_u32(std::vector<std::uint8_t>& out, std::uint32_t v) {
-  for (int s = 24; s >= 0; s -= 8) out.push_back(static_cast<std::uint8_t>(v >> s));
+// libpng's error message for the exception (errors longjmp back), with its
+// last warning, which often says why ("Image width exceeds user limit in
+// IHDR" before "Invalid IHDR data"). Warnings alone are not printed: the
+// image they leave is readable.
+struct Failure {
+  char warning[160] = "";
+  char message[400] = "";
+};
+
+void on_error(png_structp png, png_const_charp msg) {
+  auto* f = static_cast<Failure*>(png_get_error_ptr(png));
+  if (f->warning[0])
+    std::snprintf(f->message, sizeof f->message, "%s (%s)", msg, f->warning);
+  else
+    std::snprintf(f->message, sizeof f->message, "%s", msg);
+  png_longjmp(png, 1);
+}
+void on_warning(png_structp png, png_const_charp msg) {
+  auto* f = static_cast<Failure*>(png_get_error_ptr(png));
+  std::snprintf(f->warning, sizeof f->warning, "%s", msg);
 }
 
-std::uint32_t get_u32(const std::uint8_t* p) {
-  return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) | p[3];
+bool write_rows(FILE* file, const Image& img, png_bytep* rows, Failure& fail) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &fail, on_error, on_warning);
+  if (!png) return std::snprintf(fail.message, sizeof fail.message, "out of memory"), false;
+  png_infop info = png_create_info_struct(png);
+  if (!info || setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return false;
+  }
+  png_init_io(png, file);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(img.width), static_cast<png_uint_32>(img.height), 8,
+               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_text text{};
+  text.compression = PNG_TEXT_COMPRESSION_NONE;
+  text.key = const_cast<char*>(kKey);
+  text.text = const_cast<char*>(kWrittenBy);
+  png_set_text(png, info, &text, 1);  // before the image data: is_wavetank_png reads no further
+  png_set_rows(png, info, rows);
+  png_write_png(png, info, PNG_TRANSFORM_IDENTITY, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return true;
 }
 
-void chunk(std::vector<std::uint8_t>& out, const char* type, const std::vector<std::uint8_t>& data) {
-  put_u32(out, static_cast<std::uint32_t>(data.size()));
-  const std::size_t start = out.size();
-  out.insert(out.end(), type, type + 4);
-  out.insert(out.end(), data.begin(), data.end());
-  const uLong crc = crc32(0L, out.data() + start, static_cast<uInt>(out.size() - start));
-  put_u32(out, static_cast<std::uint32_t>(crc));
-}
-
-int paeth(int a, int b, int c) {
-  const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
-  return pa <= pb && pa <= pc ? a : (pb <= pc ? b : c);
+// The header and the chunks before the image data; with `img`, also the
+// pixels as 8-bit RGB (img's size set and its buffer sized in between, from
+// the checked header). `marked`: the tEXt chunk of write_png was there.
+bool read_file(FILE* file, Image* img, bool& marked, Failure& fail) {
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &fail, on_error, on_warning);
+  if (!png) return std::snprintf(fail.message, sizeof fail.message, "out of memory"), false;
+  png_infop info = png_create_info_struct(png);
+  png_bytep* volatile rows = nullptr;  // set after setjmp, freed after a jump: volatile
+  if (!info || setjmp(png_jmpbuf(png))) {
+    png_free(png, rows);
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
+  png_set_user_limits(png, kMaxSide, kMaxSide);
+  png_set_chunk_malloc_max(png, kMaxChunk);
+  png_init_io(png, file);
+  png_read_info(png, info);
+  png_textp text = nullptr;
+  int n_text = 0;
+  png_get_text(png, info, &text, &n_text);
+  marked = false;
+  for (int k = 0; k < n_text; ++k)
+    if (std::strcmp(text[k].key, kKey) == 0 && text[k].text && std::strcmp(text[k].text, kWrittenBy) == 0) marked = true;
+  if (img) {
+    // any PNG to 8-bit RGB: palette and grey expanded, 16-bit stripped, alpha dropped
+    png_set_expand(png);
+    png_set_strip_16(png);
+    png_set_gray_to_rgb(png);
+    png_set_strip_alpha(png);
+    png_set_interlace_handling(png);
+    png_read_update_info(png, info);
+    const png_uint_32 w = png_get_image_width(png, info), h = png_get_image_height(png, info);
+    if (png_get_rowbytes(png, info) != 3 * static_cast<std::size_t>(w)) png_error(png, "unexpected row layout");
+    img->width = static_cast<int>(w);
+    img->height = static_cast<int>(h);
+    bool no_memory = false;
+    try {
+      img->rgb.resize(3 * static_cast<std::size_t>(w) * h);
+    } catch (const std::bad_alloc&) {
+      no_memory = true;  // png_error (a longjmp) outside the handler
+    }
+    if (no_memory) png_error(png, "out of memory for the pixels");
+    rows = static_cast<png_bytep*>(png_malloc(png, h * sizeof(png_bytep)));
+    for (png_uint_32 y = 0; y < h; ++y) rows[y] = img->rgb.data() + 3 * static_cast<std::size_t>(w) * y;
+    png_read_image(png, rows);
+    png_read_end(png, nullptr);
+  }
+  png_free(png, rows);
+  png_destroy_read_struct(&png, &info, nullptr);
+  return true;
 }
 
 }  // namespace
 
 void write_png(const std::string& path, const Image& img) {
-  std::vector<std::uint8_t> raw;
-  const std::size_t row = 3 * static_cast<std::size_t>(img.width);
-  raw.reserve((row + 1) * img.height);
-  for (int y = 0; y < img.height; ++y) {
-    raw.push_back(0);  // filter: none
-    raw.insert(raw.end(), img.rgb.begin() + y * row, img.rgb.begin() + (y + 1) * row);
-  }
-  uLongf zlen = compressBound(static_cast<uLong>(raw.size()));
-  std::vector<std::uint8_t> z(zlen);
-  if (compress2(z.data(), &zlen, raw.data(), static_cast<uLong>(raw.size()), 6) != Z_OK)
-    throw std::runtime_error("png: zlib compress failed");
-  z.resize(zlen);
-  std::vector<std::uint8_t> out(kSignature.begin(), kSignature.end()), ihdr;
-  put_u32(ihdr, static_cast<std::uint32_t>(img.width));
-  put_u32(ihdr, static_cast<std::uint32_t>(img.height));
-  ihdr.insert(ihdr.end(), {8, 2, 0, 0, 0});  // 8 bit, truecolour, deflate, adaptive filters, no interlace
-  chunk(out, "IHDR", ihdr);
-  chunk(out, "tEXt", std::vector<std::uint8_t>(kWrittenBy.begin(), kWrittenBy.end()));
-  chunk(out, "IDAT", z);
-  chunk(out, "IEND", {});
-  std::ofstream f(path, std::ios::binary | std::ios::trunc);
-  f.write(reinterpret_cast<const char*>(out.data()), static_cast<std::streamsize>(out.size()));
-  if (!f) throw std::runtime_error("png: cannot write " + path);
+  if (img.width <= 0 || img.height <= 0 || img.rgb.size() != 3 * static_cast<std::size_t>(img.width) * img.height)
+    throw std::runtime_error("png: image size and pixel buffer disagree");
+  std::vector<png_bytep> rows(img.height);
+  for (int y = 0; y < img.height; ++y)
+    rows[y] = const_cast<png_bytep>(img.rgb.data() + 3 * static_cast<std::size_t>(img.width) * y);
+  FILE* file = std::fopen(path.c_str(), "wb");
+  if (!file) throw std::runtime_error("png: cannot write " + path);
+  Failure fail;
+  const bool ok = write_rows(file, img, rows.data(), fail);
+  const bool closed = std::fclose(file) == 0;
+  if (!ok) throw std::runtime_error("png: cannot write " + path + ": " + fail.message);
+  if (!closed) throw std::runtime_error("png: cannot write " + path);
 }
 
 bool is_wavetank_png(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::array<std::uint8_t, 8> sig{};
-  if (!f.read(reinterpret_cast<char*>(sig.data()), 8) || sig != kSignature) return false;
-  for (int n = 0; n < 64; ++n) {  // the chunks before the image data
-    std::uint8_t head[8];
-    if (!f.read(reinterpret_cast<char*>(head), 8)) return false;
-    const std::uint32_t len = get_u32(head);
-    const std::string type(head + 4, head + 8);
-    if (type == "IDAT" || type == "IEND" || len > (1u << 20)) return false;
-    std::string data(len, '\0');
-    if (!f.read(data.data(), len) || !f.ignore(4)) return false;  // data, CRC
-    if (type == "tEXt" && data == kWrittenBy) return true;
-  }
-  return false;
+  FILE* file = std::fopen(path.c_str(), "rb");
+  if (!file) return false;
+  Failure fail;
+  bool marked = false;
+  const bool ok = read_file(file, nullptr, marked, fail);
+  std::fclose(file);
+  return ok && marked;
 }
 
 Image read_png(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw std::runtime_error("png: cannot read " + path);
-  const std::vector<std::uint8_t> d((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  if (d.size() < 8 || !std::equal(kSignature.begin(), kSignature.end(), d.begin()))
-    throw std::runtime_error("png: not a PNG: " + path);
+  FILE* file = std::fopen(path.c_str(), "rb");
+  if (!file) throw std::runtime_error("png: cannot read " + path);
   Image img;
-  int channels = 0;
-  std::vector<std::uint8_t> z;
-  for (std::size_t p = 8; p + 12 <= d.size();) {
-    const std::uint32_t len = get_u32(&d[p]);
-    const std::string type(d.begin() + p + 4, d.begin() + p + 8);
-    const std::uint8_t* data = &d[p + 8];
-    if (p + 12 + len > d.size()) throw std::runtime_error("png: truncated chunk");
-    if (type == "IHDR") {
-      img.width = static_cast<int>(get_u32(data));
-      img.height = static_cast<int>(get_u32(data + 4));
-      if (data[8] != 8 || (data[9] != 2 && data[9] != 6) || data[12] != 0)
-        throw std::runtime_error("png: only 8-bit RGB/RGBA, non-interlaced");
-      channels = data[9] == 2 ? 3 : 4;
-    } else if (type == "IDAT") {
-      z.insert(z.end(), data, data + len);
-    } else if (type == "IEND") {
-      break;
-    }
-    p += 12 + len;
-  }
-  const std::size_t stride = static_cast<std::size_t>(channels) * img.width;
-  std::vector<std::uint8_t> raw((stride + 1) * img.height);
-  uLongf rlen = static_cast<uLongf>(raw.size());
-  if (channels == 0 || uncompress(raw.data(), &rlen, z.data(), static_cast<uLong>(z.size())) != Z_OK ||
-      rlen != raw.size())
-    throw std::runtime_error("png: bad image data");
-  std::vector<std::uint8_t> cur(stride), prev(stride, 0);
-  img.rgb.resize(3 * static_cast<std::size_t>(img.width) * img.height);
-  for (int y = 0; y < img.height; ++y) {
-    const std::uint8_t* r = &raw[y * (stride + 1)];
-    const int filter = r[0];
-    for (std::size_t x = 0; x < stride; ++x) {
-      const int a = x >= static_cast<std::size_t>(channels) ? cur[x - channels] : 0, b = prev[x],
-                c = x >= static_cast<std::size_t>(channels) ? prev[x - channels] : 0;
-      int pred = 0;
-      switch (filter) {
-        case 0: pred = 0; break;
-        case 1: pred = a; break;
-        case 2: pred = b; break;
-        case 3: pred = (a + b) / 2; break;
-        case 4: pred = paeth(a, b, c); break;
-        default: throw std::runtime_error("png: bad filter");
-      }
-      cur[x] = static_cast<std::uint8_t>(r[1 + x] + pred);
-    }
-    for (int x = 0; x < img.width; ++x)
-      for (int c = 0; c < 3; ++c) img.rgb[3 * (static_cast<std::size_t>(y) * img.width + x) + c] = cur[channels * x + c];
-    std::swap(cur, prev);
-  }
+  Failure fail;
+  bool marked = false;
+  const bool ok = read_file(file, &img, marked, fail);
+  std::fclose(file);
+  if (!ok) throw std::runtime_error("png: " + path + ": " + fail.message);
   return img;
 }
 
