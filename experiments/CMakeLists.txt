@@ -5,8 +5,12 @@ add_subdirectory(bench)
 # timing_bench: Google Benchmark binary (per step and per part of a step,
 # every model and a representative set of integrators) that the timing
 # experiment runs beside wavetank_bench, tidying their JSON.
-add_executable(timing_bench timing/timing_bench.cpp)
-target_link_libraries(timing_bench PRIVATE wavetank::run benchmark::benchmark)
+# Without Google Benchmark (the top-level CMakeLists.txt says so) neither
+# exists, nor the timing experiment that runs them.
+if(benchmark_FOUND)
+  add_executable(timing_bench timing/timing_bench.cpp)
+  target_link_libraries(timing_bench PRIVATE wavetank::run benchmark::benchmark)
+endif()
 
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/experiments.json _wt_list)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/experiments.json)
@@ -15,6 +19,9 @@ math(EXPR _wt_last "${_wt_n} - 1")
 foreach(_wt_i RANGE ${_wt_last})
   string(JSON _wt_e GET "${_wt_list}" experiments ${_wt_i})
   string(JSON _wt_name GET "${_wt_e}" name)
+  if(_wt_name STREQUAL "timing" AND NOT benchmark_FOUND)
+    continue()
+  endif()
   set(_wt_args)
   foreach(_wt_field sources libs)
     string(JSON _wt_k ERROR_VARIABLE _wt_err LENGTH "${_wt_e}" ${_wt_field})
@@ -36,9 +43,11 @@ foreach(_wt_i RANGE ${_wt_last})
 endforeach()
 
 # timing runs the two benchmark binaries.
-target_compile_definitions(timing PRIVATE WAVETANK_TIMING_BENCH="$<TARGET_FILE:timing_bench>"
-  WAVETANK_KERNEL_BENCH="$<TARGET_FILE:wavetank_bench>")
-add_dependencies(timing timing_bench wavetank_bench)
+if(benchmark_FOUND)
+  target_compile_definitions(timing PRIVATE WAVETANK_TIMING_BENCH="$<TARGET_FILE:timing_bench>"
+    WAVETANK_KERNEL_BENCH="$<TARGET_FILE:wavetank_bench>")
+  add_dependencies(timing timing_bench wavetank_bench)
+endif()
 
 # The shared command line end to end, on paper_scene (the quickest): --help,
 # bad flags, scenes found from outside the repository, --set, scene errors.

@@ -5,6 +5,7 @@ add_library(wavetank_integrators registry.cpp sundials_adapters.cpp imex_split.c
 # the fused kernels: sqrt without errno so that it vectorizes (same IEEE values)
 set_source_files_properties(fused/fused_euler.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
 add_library(wavetank::integrators ALIAS wavetank_integrators)
+wavetank_install_library(wavetank_integrators integrators HEADERS integrators)
 # wavetank::modal (reference/CMakeLists.txt): the FFTW modal bases the
 # trigonometric method applies its matrix functions through.
 target_link_libraries(wavetank_integrators PUBLIC wavetank::models PRIVATE wavetank::modal)

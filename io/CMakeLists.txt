@@ -10,6 +10,8 @@ add_library(wavetank_io output_dir.cpp pgm.cpp scene_io.cpp scene_keys.cpp toml_
 add_dependencies(wavetank_io wavetank_build_info)
 set_source_files_properties(${WAVETANK_BUILD_INFO_CPP} PROPERTIES GENERATED TRUE)
 add_library(wavetank::io ALIAS wavetank_io)
+# build_info.cpp is compiled in; its header io/build_info.hpp is installed with the others
+wavetank_install_library(wavetank_io io HEADERS io)
 target_link_libraries(wavetank_io
   PUBLIC wavetank::models wavetank::integrators nlohmann_json::nlohmann_json
   PRIVATE tomlplusplus::tomlplusplus)

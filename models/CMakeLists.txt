@@ -11,6 +11,7 @@ add_library(wavetank_models
 set_source_files_properties(kernels/fast_forces.cpp kernels/node_centric.cpp
   PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
 add_library(wavetank::models ALIAS wavetank_models)
+wavetank_install_library(wavetank_models models HEADERS models)
 target_link_libraries(wavetank_models
   PUBLIC wavetank_flags Eigen3::Eigen OpenMP::OpenMP_CXX
   PRIVATE PkgConfig::FFTW3)

@@ -4,4 +4,5 @@
 add_library(wavetank_surface camera.cpp adaptive_mesh.cpp mesh_check.cpp shading.cpp ply.cpp kernels/fast_shade.cpp)
 set_source_files_properties(kernels/fast_shade.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
 add_library(wavetank::surface ALIAS wavetank_surface)
+wavetank_install_library(wavetank_surface surface HEADERS surface)
 target_link_libraries(wavetank_surface PUBLIC wavetank::models)

@@ -51,7 +51,7 @@ wavetank_test(render_test surface/render_test.cpp)
 target_link_libraries(render_test PRIVATE wavetank::render)
 # the libpng reader on files of other writers, refusals (app/render/png.cpp)
 wavetank_test(png_test surface/png_test.cpp)
-target_link_libraries(png_test PRIVATE wavetank_image PNG::PNG)
+target_link_libraries(png_test PRIVATE wavetank::image PNG::PNG)
 add_executable(view_shot_check surface/view_shot_check.cpp)
 target_link_libraries(view_shot_check PRIVATE wavetank_image)
 add_test(NAME cli.view_xvfb COMMAND ${CMAKE_COMMAND}
@@ -97,3 +97,5 @@ target_link_libraries(experiments_test PRIVATE wavetank::reference GSL::gsl)
 add_subdirectory(reliability)
 # Fuzz targets of the scene, .npy and PGM readers: corpus replays here, libFuzzer runs under -L fuzz.
 add_subdirectory(fuzz)
+# The installed CMake package used from a project outside (find_package(wavetank)).
+add_subdirectory(package)
