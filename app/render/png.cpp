@@ -1,9 +1,9 @@
 // PNG writer and reader (image.hpp) on libpng. Why libpng rather than our
 // own chunks on zlib: it is the PNG reference library, so the files follow
-// the specification in every detail (CRCs, filters chosen per row, which
-// also makes the files smaller), and the reader takes every PNG (palette,
-// grey, 16-bit, alpha, interlaced) into 8-bit RGB, checks CRCs and limits
-// what a hostile file can make it allocate. Nothing of the old codec stays.
+// the specification in every detail, and the reader takes every PNG
+// (palette, grey, 16-bit, alpha, interlaced, any filter) into 8-bit RGB,
+// checks CRCs and limits what a hostile file can make it allocate, which
+// the hand-written reader did not. Nothing of the old codec stays.
 //
 // libpng reports errors by longjmp: each libpng call sequence lives in a
 // function with only trivially destructible locals (nothing is skipped by
@@ -69,6 +69,10 @@ bool write_rows(FILE* file, const Image& img, png_bytep* rows, Failure& fail) {
   text.key = const_cast<char*>(kKey);
   text.text = const_cast<char*>(kWrittenBy);
   png_set_text(png, info, &text, 1);  // before the image data: is_wavetank_png reads no further
+  // Filter none, as the old codec wrote: the rendered frames are flat colour
+  // regions that deflate well as they are; libpng's adaptive per-row choice
+  // made the surface_lod frames up to a quarter larger and slower to write.
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
   png_set_rows(png, info, rows);
   png_write_png(png, info, PNG_TRANSFORM_IDENTITY, nullptr);
   png_destroy_write_struct(&png, &info);
