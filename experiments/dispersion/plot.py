@@ -208,6 +208,11 @@ om1 = A["omega_measured"][s1 & (A["status"] == "ok")]
 a1 = A["amplitude"][s1 & (A["status"] == "ok")]
 s8 = (A["s"] == 0.8) & (A["status"] == "ok")
 om8 = A["omega_measured"][s8]
+# the fitted lattice against water on the ocean synthesis' own modes (its longest and shortest wavelength):
+# where the spectral method keeps water's dispersion and the lattice does not
+oc_ok = [r for r in csv_rows(OC) if r["status"] == "ok"]
+oc_long = max(oc_ok, key=lambda r: r["lambda_m"])
+oc_short = min(oc_ok, key=lambda r: r["lambda_m"])
 report = {
     "title": "dispersion: omega(k) of the pre-tensioned lattice against its theory, the membrane and water",
     "figures": [
@@ -227,16 +232,20 @@ report = {
                     % (float(D["rel_err_vs_lattice"][d04][0]), float(abs(D["rel_err_vs_lattice_se"][d04][0])))},
         {"file": "water_fit.png",
          "finding": "GSL fit of the lattice to water (depth %g m) on %g-%g m: L = %.4g m/h, kappa = c(1-s)/m = %.4g "
-                    "/s^2 (T = %.4g s per unit for s = 0.8), worst error %.2f %%, within 5 %% for wavelengths "
+                    "/s^2 (T = %.4g s per unit for s = 0.8), worst error %.2f %% (rms %.1f %%), within 5 %% for wavelengths "
                     "%.3g-%.3g m; it cannot match deep gravity waves (3-20 cm: %.0f %% left), capillary waves (2-17 mm: "
                     "%.0f %%) nor the band "
                     "5 mm-2 m (%.0f %%); no lattice wave is shorter than 2L = %.3g m. The ocean synthesis follows "
-                    "water to %.1e at every mode, capillary included."
-                    % (gs["depth_m"], gs["lambda_lo_m"], gs["lambda_hi_m"], Lm, gs["kappa_per_s2"], Ts, 100 * gs["max_rel_err"], gs["band5_lo_m"],
+                    "water to %.1e at every mode, capillary included, where the fitted lattice is off water by "
+                    "%.1f %% at the ocean grid's longest wavelength (%.3g m) and %.1f %% at its shortest (%.3g m)."
+                    % (gs["depth_m"], gs["lambda_lo_m"], gs["lambda_hi_m"], Lm, gs["kappa_per_s2"], Ts,
+                       100 * gs["max_rel_err"], 100 * gs["rms_rel_err"], gs["band5_lo_m"],
                        gs["band5_hi_m"], 100 * [f for f in fits if f["band"] == "gravity_deep"][0]["max_rel_err"],
                        100 * [f for f in fits if f["band"] == "capillary"][0]["max_rel_err"],
                        100 * [f for f in fits if f["band"] == "gravity_capillary"][0]["max_rel_err"], 2 * Lm,
-                       meta["ocean"]["worst_rel_err_vs_water"])},
+                       meta["ocean"]["worst_rel_err_vs_water"],
+                       100 * abs(oc_long["rel_err_lattice_vs_water"]), oc_long["lambda_m"],
+                       100 * abs(oc_short["rel_err_lattice_vs_water"]), oc_short["lambda_m"])},
         {"file": "circular.png",
          "finding": "Gaussian hump R = %g h: front speed %.3g m/s simulated, %.3g m/s exact lattice, %.3g m/s water; "
                     "arrival at r = %g h: simulation %+.2f %% vs exact lattice, %+.1f %% vs water."
