@@ -210,14 +210,28 @@ kfinding = ("Complex R over theta = %.0f..%.0f deg and k = %.2f..%.2f / h (s = 0
                float(np.median(K["wall_position"][kok & (K["edge"] == "vertical") & (K["m"] == 0)])),
                float(K["wall_position"][kok & (K["edge"] == "vertical")][
                    np.argmax(K["theta_deg"][kok & (K["edge"] == "vertical")])])))
+# s = 0.8 exact images (fixed edge, mirror through the nodes) over amplitude: what is left of the fit is the
+# O((A/sigma)^2/(1-s)) nonlinearity, so the residual should grow as A^2 (slope 2 in log-log)
+s8 = (R["geometry"] == "plane_amplitude_s08") & (R["edge"] == "fixed") & (R["mirror_plane"] == "edge_nodes") & \
+     (R["status"] == "completed")
+s8a, s8res = R["amplitude"][s8], R["residual"][s8]
+s8slope = float(np.polyfit(np.log(s8a), np.log(s8res), 1)[0]) if len(set(s8a)) > 1 else None
+# the shadow's centre line further behind (3 radii), where diffraction has refilled part of it
+sh3 = S["distance_behind"] == 3 * isl["island_r"]
+ratio_c3 = float(S["ratio"][sh3][np.argmin(np.abs(S["y"][sh3] - isl["ny"] / 2))]) if sh3.any() else float("nan")
 report = {
     "title": "reflection: image-method reflection coefficients, island shadow, moving-object wake",
     "figures": [
         {"file": "reflection_coefficients.png",
          "finding": "Plane pulse, s = 0.8: " + "; ".join(lin) + ". Round pulse: vertical edge R %+.4f res %.1e "
-                    "(h/2 plane; the uniform edge is not an exact mirror at oblique incidence), half_cell R %+.4f res %.1e."
+                    "(h/2 plane; the uniform edge is not an exact mirror at oblique incidence), half_cell R %+.4f res %.1e, "
+                    "fixed R %+.4f res %.1e."
                     % (pick("round", "vertical", "half_cell_outside", "r"), pick("round", "vertical", "half_cell_outside", "residual"),
-                       pick("round", "half_cell", "edge_nodes", "r"), pick("round", "half_cell", "edge_nodes", "residual"))},
+                       pick("round", "half_cell", "edge_nodes", "r"), pick("round", "half_cell", "edge_nodes", "residual"),
+                       pick("round", "fixed", "edge_nodes", "r"), pick("round", "fixed", "edge_nodes", "residual"))
+                    + (" Exact image at s = 0.8 (fixed edge) over A = %g..%g: residual %.1e to %.1e, log-log slope %.2f "
+                       "(the O(A^2) nonlinearity)." % (s8a.min(), s8a.max(), s8res.min(), s8res.max(), s8slope)
+                       if s8slope is not None else "")},
         {"file": "reflection_amplitude.png",
          "finding": ("Paper's s = 1, fixed edge: the best image coefficient runs from %+.3f to %+.3f with residual "
                      "%.2f to %.2f over A = %g..%g. That number is a least-squares projection, not a reflection "
@@ -233,7 +247,8 @@ report = {
          "finding": kfinding},
         {"file": "island_shadow.png",
          "finding": "A fixed disc island (r %g h) leaves a shadow: 2 radii behind its centre the crest is %.2f of the "
-                    "open-water crest; diffraction refills it further behind." % (isl["island_r"], ratio_c)},
+                    "open-water crest; diffraction refills it further behind (%.2f at 3 radii)." % (isl["island_r"], ratio_c,
+                                                                                        ratio_c3)},
         {"file": "wake.png",
          "finding": "A sphere moving at 2 c0 draws a V wake of half-angle %.1f deg against the Mach angle %.1f deg "
                     "of a membrane (real deep water: Kelvin's 19.5 deg at any speed); at 0.5 c0 no cone forms."
