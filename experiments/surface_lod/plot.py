@@ -52,22 +52,40 @@ def cost_of(mesh, mode):
     return [float(r["render_s_per_frame"]) for r in cost if r["mesh"] == mesh and r["mode"] == mode][0]
 far = [r for r in rows if float(r["tau_px"]) == fg["tau_px"]]
 far.sort(key=lambda r: float(r["eye_distance"]))
+# the largest count any non-zero bound keeps (closest camera, strictest bound): how near it comes to the paper's ratio
+kept = max((r for r in rows if float(r["tau_px"]) > 0), key=lambda r: int(r["triangles"]))
+paper_ratio = fg["paper_triangles_simplified"] / fg["paper_triangles_full"]
+tri_s = sorted(float(r["triangulate_s"]) for r in rows if float(r["tau_px"]) > 0)
+npix = meta["camera"]["width_px"] * meta["camera"]["height_px"]
 report = {
     "title": "surface_lod: the paper's view-dependent adaptive triangulation",
     "figures": [
         {"file": "fig9_simplified_shaded_wire.png",
          "finding": "50 x 50 paper surface at t = 24: %d -> %d triangles at a %g px screen-space bound (max dropped-node "
-                    "error %.2f px); the paper reports 4802 -> 2431 with no stated bound." % (
-                        fg["triangles_full"], fg["triangles_simplified"], fg["tau_px"], fg["max_err_px"])},
+                    "error %.2f px, mean %.2f px; %.0f %% of the full grid); the paper reports 4802 -> 2431 (%.0f %%) "
+                    "with no stated bound; the most any non-zero bound keeps here (closest camera, strictest bound) is %s "
+                    "triangles (%.0f %%), at distance %.0f and %g px." % (
+                        fg["triangles_full"], fg["triangles_simplified"], fg["tau_px"], fg["max_err_px"],
+                        fg["mean_err_px"], 100 * fg["triangles_simplified"] / fg["triangles_full"], 100 * paper_ratio,
+                        kept["triangles"], 100 * int(kept["triangles"]) / int(kept["triangles_full"]),
+                        float(kept["eye_distance"]), float(kept["tau_px"]))},
         {"file": "lod.png",
          "finding": "Triangles fall with the bound and with camera distance (%s at %g px); the measured error never "
                     "exceeds the bound." % (", ".join("%s at distance %.0f" % (r["triangles"], float(r["eye_distance"]))
                                                       for r in far), fg["tau_px"])},
         {"file": "fig8_full_wireframe.png",
-         "finding": "Software OpenGL (%s): shaded frame %.1f ms full vs %.1f ms simplified; the shaded images differ in "
-                    "%d pixels because the bound limits position, not shading." % (
-                        meta.get("renderer", "?"), 1e3 * cost_of("full", "shaded"), 1e3 * cost_of("simplified", "shaded"),
-                        fg["shaded_pixels_differing"])},
+         "finding": "Software OpenGL (%s, mean of %d frames): shaded frame %.1f ms full vs %.1f ms simplified (%.2gx), "
+                    "wireframe %.1f vs %.1f ms (%.2gx); one triangulation takes %.1f-%.1f ms (lod.csv, bounds > 0). The "
+                    "shaded images differ in %d pixels (%.1f %% of %d), by up to %d levels in a channel, because the "
+                    "bound limits position, not shading." % (
+                        meta.get("renderer", "?"), meta.get("timing_repetitions", 0),
+                        1e3 * cost_of("full", "shaded"), 1e3 * cost_of("simplified", "shaded"),
+                        cost_of("full", "shaded") / cost_of("simplified", "shaded"),
+                        1e3 * cost_of("full", "wireframe"), 1e3 * cost_of("simplified", "wireframe"),
+                        cost_of("full", "wireframe") / cost_of("simplified", "wireframe"),
+                        1e3 * tri_s[0], 1e3 * tri_s[-1],
+                        fg["shaded_pixels_differing"], 100 * fg["shaded_pixels_differing"] / npix, npix,
+                        fg["shaded_max_channel_diff"])},
     ],
     "claims": [
         {"claim": "Adaptive triangulation halves the 50 x 50 triangle count without visible loss",
