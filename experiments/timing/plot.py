@@ -109,6 +109,7 @@ f50 = value("spring_mass", "symplectic_euler_fused", 50, "cpu_s_per_step")
 c50 = value("spring_mass", "symplectic_euler", 50, "cpu_s_per_step")
 f50f = value("spring_mass", "symplectic_euler_fused", 50, "cpu_s_per_step", "float")
 h50 = value("height", "symplectic_euler_fused", 50, "cpu_s_per_step")
+h50f = value("height", "symplectic_euler_fused", 50, "cpu_s_per_step", "float")
 nmax = int(max(st["n"]))
 rows50 = [(i, value("spring_mass", i, 50, "cpu_s_per_step"), value("spring_mass", i, 50, "cpu_s_per_sim_time"))
           for i in INTEG]
@@ -143,8 +144,8 @@ rep = {
         {"claim": "One 50 x 50 step costs 4.8 ms",
          "paper": "4.8 ms (Pentium II 300 MHz)",
          "measured": "%.1f us fused (%.0fx faster), %.1f us clear symplectic_euler (%.0fx); float fused %.1f us; "
-                     "height-only model fused %.1f us" % (f50 * 1e6, PAPER / f50, c50 * 1e6, PAPER / c50, f50f * 1e6,
-                                                           h50 * 1e6),
+                     "height-only model fused %.1f us (float %.1f us)" % (
+                         f50 * 1e6, PAPER / f50, c50 * 1e6, PAPER / c50, f50f * 1e6, h50 * 1e6, h50f * 1e6),
          "against": "timing_bench, 1 thread CPU time on %s, double unless stated, same run" % cpu},
     ],
     "kernel_targets": targets,
