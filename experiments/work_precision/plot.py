@@ -124,6 +124,24 @@ if sel.any():
                                                                         wp["phase_error_rel"][i],
                                                                         wp["residual_after_shift_rel_l2"][i])
         for i in r)
+    # orders on (a), fitted as the program's check fits them: completed runs at dt <= 0.2 whose error is over
+    # 100x the floor (the nonlinearity), least squares of log err against log dt
+    fl = desc("lattice")[2]
+    slopes = []
+    for n, order in [("symplectic_euler", 1), ("velocity_verlet", 2), ("rk4", 4)]:
+        s = sel & (wp["integrator"] == n) & (wp["dt"] <= 0.2 + 1e-12) & (wp["err_final_rel_l2"] > 100 * fl)
+        if s.sum() >= 3:
+            slopes.append("%s %.2f (order %d)" % (n, np.polyfit(np.log(wp["dt"][s]), np.log(wp["err_final_rel_l2"][s]),
+                                                               1)[0], order))
+    if slopes:
+        f += "; fitted order slopes over dt <= 0.2: " + ", ".join(slopes)
+    # the floor of (a): the model's own nonlinearity against the exact scheme, per amplitude (A^2 expected)
+    nl = read_csv(os.path.join(d, "nonlinearity.csv"))
+    if len(nl["amplitude"]) >= 2:
+        o = np.argsort(nl["amplitude"])
+        a, e = nl["amplitude"][o], nl["nonlinear_rel_l2_final"][o]
+        f += ("; floor of (a): nonlinearity %.3g A^2 relative at A = %g (%.1e), ratio per amplitude decade %.1f"
+              % (nl["over_amplitude_squared"][o][0], a[0], e[0], (e[1] / e[0]) ** (1 / np.log10(a[1] / a[0]))))
     figures.append({"file": "phase_error_lattice.png", "finding": f})
 
 # best per error level (markdown)
@@ -148,6 +166,13 @@ for p in problems:
     claims.append({"claim": "cheapest method by wall time per error level on " + TITLE[p], "paper": "-",
                    "against": desc(p)[1] + ", relative L2 of heights at t_end, median wall time, double",
                    "measured": "; ".join("%g: %s" % (best["error_target_rel_l2"][k], best["integrator"][k]) for k in i)})
+
+for p in problems:
+    i = np.where((best["problem"] == p) & (best["by"] == "rhs_evals") & (best["status"] == "found"))[0]
+    claims.append({"claim": "cheapest method by RHS evaluations per error level on " + TITLE[p], "paper": "-",
+                   "against": desc(p)[1] + ", relative L2 of heights at t_end, RHS evaluations, double",
+                   "measured": "; ".join("%g: %s (%d)" % (best["error_target_rel_l2"][k], best["integrator"][k],
+                                                          best["rhs_evals"][k]) for k in i)})
 
 # timing spread
 three = ok & (wp["reps"] >= 3)
