@@ -22,6 +22,11 @@ A count of parts must match what the registry lists (`wavetank-cli
 integrators` / `models` when a CLI is given), else (a).
 Everything else fails: measured numbers belong in REPORT.md, generated from
 the data by `./wavetank report`; READMEs describe method and meaning.
+
+A range written "a..b" (as the findings write them) is read as the two
+numbers a and b, in READMEs and in report.json strings alike: the dot that
+guards against reading a number out of "1.2.3" used to hide both ends of a
+range in report.json and the second end in a README.
 """
 import json
 import math
@@ -34,6 +39,11 @@ NUM = r"[-+]?(?:\d+\.\d+|\d+)(?:[eE][-+]?\d+)?"
 TOKEN = re.compile(
     r"(?<![\w.\-/])(?P<num>" + NUM + r")(?:(?P<pct>\s?%)|(?P<fac>x)\b|(?P<count>\s+(?:integrators|methods|models|experiments|scenes|tests|checks))\b)?")
 LITERAL = re.compile(r"(?<![\w.])" + NUM + r"(?![\w.])")
+RANGE = re.compile(r"(?<=\d)\.\.(?=[-+]?\d)")  # "0.347..0.353": two numbers
+
+
+def unrange(text):
+    return RANGE.sub(" .. ", text)
 SOURCE_EXT = (".cpp", ".hpp", ".toml", ".py", ".cmake", ".json")
 SHARED_INPUTS = ["experiments/scenes", "experiments/common", "io/scene_keys.cpp", "reference/model_advice.cpp",
                  "integrators", "models"]
@@ -63,7 +73,7 @@ def prose(text):
     text = strip_indented_code(text)
     text = re.sub(r"`[^`\n]*`", "", text)
     text = re.sub(r"\]\([^)]*\)", "]", text)  # link targets
-    return text
+    return unrange(text)
 
 
 def numbers_in(obj, out):
@@ -73,7 +83,7 @@ def numbers_in(obj, out):
         if math.isfinite(obj):
             out.append(float(obj))
     elif isinstance(obj, str):
-        out.extend(float(m) for m in LITERAL.findall(obj))
+        out.extend(float(m) for m in LITERAL.findall(unrange(obj)))
     elif isinstance(obj, dict):
         for v in obj.values():
             numbers_in(v, out)
