@@ -2,105 +2,49 @@
 // spectral operator through FFTW, energy, Jacobian, and the registry row.
 #include "models/iwave.hpp"
 
-#include <fftw3.h>
+#include "models/grid.hpp"
+
 #include <omp.h>
 
 #include <cmath>
-#include <mutex>
 #include <numbers>
 
 namespace wavetank {
 
 namespace {
 
-std::mutex& fftw_planner_mutex() {  // FFTW's planner is not thread-safe
-  static std::mutex mu;
-  return mu;
-}
-
-template <class T>
-struct Fftw;
-template <>
-struct Fftw<double> {
-  using plan = fftw_plan;
-  using cpx = fftw_complex;
-  static cpx* alloc(std::size_t n) { return fftw_alloc_complex(n); }
-  static void free(cpx* p) { fftw_free(p); }
-  static plan r2c(int n0, int n1, double* in, cpx* out) { return fftw_plan_dft_r2c_2d(n0, n1, in, out, FFTW_ESTIMATE); }
-  static plan c2r(int n0, int n1, cpx* in, double* out) { return fftw_plan_dft_c2r_2d(n0, n1, in, out, FFTW_ESTIMATE); }
-  static void exec(plan p) { fftw_execute(p); }
-  static void destroy(plan p) { fftw_destroy_plan(p); }
-};
-template <>
-struct Fftw<float> {
-  using plan = fftwf_plan;
-  using cpx = fftwf_complex;
-  static cpx* alloc(std::size_t n) { return fftwf_alloc_complex(n); }
-  static void free(cpx* p) { fftwf_free(p); }
-  static plan r2c(int n0, int n1, float* in, cpx* out) { return fftwf_plan_dft_r2c_2d(n0, n1, in, out, FFTW_ESTIMATE); }
-  static plan c2r(int n0, int n1, cpx* in, float* out) { return fftwf_plan_dft_c2r_2d(n0, n1, in, out, FFTW_ESTIMATE); }
-  static void exec(plan p) { fftwf_execute(p); }
-  static void destroy(plan p) { fftwf_destroy_plan(p); }
-};
-
 IwaveOperator operator_of(const Scene& sc) {
   return model_text(sc, "operator") == "spectral" ? IwaveOperator::spectral : IwaveOperator::kernel;
 }
 
-// Index q of i + a along an axis of n nodes: wrapped when periodic, else
-// false past the edge.
-inline bool along(int i, int n, bool periodic, int& q) {
-  if (i >= 0 && i < n) return q = i, true;
-  if (!periodic) return false;
-  q = ((i % n) + n) % n;
-  return true;
+// The edges of one axis of n nodes.
+struct AxisEdges {
+  int n;
+  EdgeKind lo, hi;
+};
+AxisEdges x_axis(const ModelParams& p) { return {p.nx, p.edge(Side::west), p.edge(Side::east)}; }
+AxisEdges y_axis(const ModelParams& p) { return {p.ny, p.edge(Side::south), p.edge(Side::north)}; }
+
+// Index q of the node whose height the surface has at index i of an axis:
+// i itself inside, wrapped on a periodic axis, mirrored by a wall (the even
+// extension: through the edge node for half_cell, half a cell beyond it for
+// vertical, again at the far wall when the kernel is wider than the tank),
+// and false past any other edge (the surface counts as zero, as in
+// Tessendorf's code). A mirror leaves i at most its distance past the wall
+// minus n - 1 past the other one (n >= 3 on a grid), so the loop ends.
+inline bool along(int i, const AxisEdges& e, int& q) {
+  const int n = e.n;
+  for (;;) {
+    if (i >= 0 && i < n) return q = i, true;
+    const EdgeKind k = i < 0 ? e.lo : e.hi;
+    if (k == EdgeKind::periodic) return q = ((i % n) + n) % n, true;
+    if (k == EdgeKind::half_cell) i = i < 0 ? -i : 2 * (n - 1) - i;
+    else if (k == EdgeKind::vertical) i = i < 0 ? -1 - i : 2 * n - 1 - i;
+    else return false;
+  }
 }
 
 }  // namespace
-
-// The spectral operator's buffers, plans and symbol -g S(|k|) / (nx ny).
-template <class T>
-struct IwaveModel<T>::Fft {
-  using F = Fftw<T>;
-  int nx, ny, nc;
-  AlignedVector<T> re;
-  typename F::cpx* spec = nullptr;
-  typename F::plan fwd{}, bwd{};
-  std::vector<T> sym;
-  Fft(const IwaveOperatorSpec& s, int nx_, int ny_) : nx(nx_), ny(ny_), nc(nx_ / 2 + 1) {
-    re.assign(static_cast<std::size_t>(nx) * ny, T(0));
-    const std::size_t ncx = static_cast<std::size_t>(ny) * nc;
-    std::lock_guard<std::mutex> lock(fftw_planner_mutex());
-    spec = F::alloc(ncx);
-    fwd = F::r2c(ny, nx, re.data(), spec);  // row-major ny x nx, x fastest
-    bwd = F::c2r(ny, nx, spec, re.data());
-    sym.resize(ncx);
-    const double two_pi = 2 * std::numbers::pi, N = double(nx) * ny;
-    for (int q = 0; q < ny; ++q)
-      for (int p = 0; p < nc; ++p) {
-        const double kx = two_pi * p / (nx * s.h), ky = two_pi * (q <= ny / 2 ? q : q - ny) / (ny * s.h);
-        sym[static_cast<std::size_t>(q) * nc + p] = static_cast<T>(-s.g * iwave_symbol(s, std::hypot(kx, ky)) / N);
-      }
-  }
-  ~Fft() {
-    std::lock_guard<std::mutex> lock(fftw_planner_mutex());
-    F::destroy(fwd);
-    F::destroy(bwd);
-    F::free(spec);
-  }
-  // f = -g L zm (zm already masked)
-  void apply(const T* zm, T* f) {
-    const std::size_t n = re.size();
-    for (std::size_t k = 0; k < n; ++k) re[k] = zm[k];
-    F::exec(fwd);
-    for (std::size_t c = 0; c < sym.size(); ++c) {
-      spec[c][0] *= sym[c];
-      spec[c][1] *= sym[c];
-    }
-    F::exec(bwd);
-    for (std::size_t k = 0; k < n; ++k) f[k] = re[k];
-  }
-};
 
 template <class T>
 IwaveModel<T>::IwaveModel(const Scene& scene)
@@ -113,13 +57,18 @@ IwaveModel<T>::IwaveModel(const Scene& scene)
   for (int k : this->constraints_.fixed_nodes()) mask_[static_cast<std::size_t>(k)] = T(0);
   const ModelParams& p = this->params_;
   if (op_ == IwaveOperator::spectral) {
-    fft_ = std::make_unique<Fft>(s, p.nx, p.ny);
+    fft_ = std::make_unique<IwaveSpectral<T>>(s, p);
   } else {
     kernel_ = &iwave_kernel(s);
     P_ = s.P;
     taps_.resize(kernel_->G.size());
     for (std::size_t q = 0; q < taps_.size(); ++q) taps_[q] = static_cast<T>(-g_ * kernel_->scale * kernel_->G[q]);
     pad_.assign(static_cast<std::size_t>(p.nx + 2 * P_) * (p.ny + 2 * P_), T(0));
+  }
+  if (has_half_cell(p)) {  // f = W (-g L M z): the base divides by the same W
+    weight_.resize(n);
+    for (int j = 0; j < p.ny; ++j)
+      for (int i = 0; i < p.nx; ++i) weight_[static_cast<std::size_t>(j * p.nx + i)] = T(wavetank::mass_factor(p, i, j));
   }
   set_threads(0);
 }
@@ -144,27 +93,36 @@ void IwaveModel<T>::spectral_forces(const T* x, T* f) const {
   const std::size_t n = this->nodes();
   for (std::size_t k = 0; k < n; ++k) f[k] = x[k] * mask_[k];  // M z, then -g L (M z) in place
   fft_->apply(f, f);
+  weigh(f);
+}
+
+template <class T>
+void IwaveModel<T>::weigh(T* f) const {
+  if (weight_.empty()) return;
+  for (std::size_t k = 0; k < weight_.size(); ++k) f[k] *= weight_[k];
 }
 
 template <class T>
 void IwaveModel<T>::reference_spring_forces(const T* x, T* f) const {
   const ModelParams& p = this->params_;
   const int nx = p.nx, ny = p.ny, P = P_, w = 2 * P + 1;
+  const AxisEdges ex = x_axis(p), ey = y_axis(p);
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
       T acc = T(0);
       for (int b = -P; b <= P; ++b) {
         int jj;
-        if (!along(j + b, ny, p.periodic_y(), jj)) continue;
+        if (!along(j + b, ey, jj)) continue;
         for (int a = -P; a <= P; ++a) {
           int ii;
-          if (!along(i + a, nx, p.periodic_x(), ii)) continue;
+          if (!along(i + a, ex, ii)) continue;
           const int q = jj * nx + ii;
           acc += taps_[static_cast<std::size_t>((b + P) * w + a + P)] * (x[q] * mask_[q]);
         }
       }
       f[j * nx + i] = acc;
     }
+  weigh(f);
 }
 
 template <class T>
@@ -174,15 +132,16 @@ void IwaveModel<T>::fast_spring_forces(const T* x, T* f) const {
   T* pad = pad_.data();
   const T* mask = mask_.data();
   const T* taps = taps_.data();
-  const bool px = p.periodic_x(), py = p.periodic_y();
+  const AxisEdges ex = x_axis(p), ey = y_axis(p);
 #pragma omp parallel num_threads(threads_) if (threads_ > 1)
   {
-    // M z into the padded rows: wrapped halo on periodic axes, else zeros
+    // M z into the padded rows: the halo wrapped on periodic axes, mirrored
+    // by walls, else zeros
 #pragma omp for schedule(static)
     for (int jj = 0; jj < H; ++jj) {
       T* row = pad + static_cast<std::size_t>(jj) * W;
       int j;
-      if (!along(jj - P, ny, py, j)) {
+      if (!along(jj - P, ey, j)) {
         for (int ii = 0; ii < W; ++ii) row[ii] = T(0);
         continue;
       }
@@ -192,8 +151,8 @@ void IwaveModel<T>::fast_spring_forces(const T* x, T* f) const {
       for (int i = 0; i < nx; ++i) row[P + i] = z[i] * m[i];
       for (int a = 0; a < P; ++a) {
         int q;
-        row[a] = along(a - P, nx, px, q) ? z[q] * m[q] : T(0);
-        row[P + nx + a] = along(nx + a, nx, px, q) ? z[q] * m[q] : T(0);
+        row[a] = along(a - P, ex, q) ? z[q] * m[q] : T(0);
+        row[P + nx + a] = along(nx + a, ex, q) ? z[q] * m[q] : T(0);
       }
     }
     // f = sum of taps: G(a, b) = G(-a, b) = G(a, -b), so each tap (a, b),
@@ -223,6 +182,7 @@ void IwaveModel<T>::fast_spring_forces(const T* x, T* f) const {
       }
     }
   }
+  weigh(f);
 }
 
 template <class T>
@@ -234,33 +194,48 @@ template <class T>
 void IwaveModel<T>::spring_jacobian(const T*, std::vector<Eigen::Triplet<double>>& trip) const {
   const ModelParams& p = this->params_;
   const int nx = p.nx, ny = p.ny;
+  auto wt = [&](int row) { return weight_.empty() ? 1.0 : double(weight_[static_cast<std::size_t>(row)]); };
   if (op_ == IwaveOperator::spectral) {
     if (this->nodes() > 4096)
       throw SceneError("model.operator", "the spectral operator is dense: its Jacobian matrix is formed for grids of "
                                          "up to 4096 nodes; use an integrator without one, or operator = \"kernel\"");
-    std::vector<T> e0(this->nodes(), T(0)), col(this->nodes());
-    e0[0] = T(1);
-    fft_->apply(e0.data(), col.data());  // column 0 of the circulant -g L
+    const std::size_t n = this->nodes();
+    std::vector<T> e(n, T(0)), col(n);
+    if (fft_->circulant()) {
+      e[0] = T(1);
+      fft_->apply(e.data(), col.data());  // column 0 of the circulant -g L
+    }
     for (int jb = 0; jb < ny; ++jb)
       for (int ib = 0; ib < nx; ++ib) {
         const int b = jb * nx + ib;
         if (mask_[b] == T(0)) continue;
-        for (int ja = 0; ja < ny; ++ja)
-          for (int ia = 0; ia < nx; ++ia)
-            trip.emplace_back(ja * nx + ia, b, double(col[((ja - jb + ny) % ny) * nx + (ia - ib + nx) % nx]));
+        if (fft_->circulant()) {
+          for (int ja = 0; ja < ny; ++ja)
+            for (int ia = 0; ia < nx; ++ia)
+              trip.emplace_back(ja * nx + ia, b, double(col[((ja - jb + ny) % ny) * nx + (ia - ib + nx) % nx]));
+          continue;
+        }
+        e[static_cast<std::size_t>(b)] = T(1);  // walls: column b of -g L, one transform each
+        fft_->apply(e.data(), col.data());
+        e[static_cast<std::size_t>(b)] = T(0);
+        for (std::size_t a = 0; a < n; ++a) trip.emplace_back(static_cast<int>(a), b, wt(static_cast<int>(a)) * col[a]);
       }
     return;
   }
   const int P = P_, w = 2 * P + 1;
+  const AxisEdges ex = x_axis(p), ey = y_axis(p);
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i)
       for (int b = -P; b <= P; ++b) {
         int jj;
-        if (!along(j + b, ny, p.periodic_y(), jj)) continue;
+        if (!along(j + b, ey, jj)) continue;
         for (int a = -P; a <= P; ++a) {
           int ii;
-          if (!along(i + a, nx, p.periodic_x(), ii) || mask_[jj * nx + ii] == T(0)) continue;
-          trip.emplace_back(j * nx + i, jj * nx + ii, double(taps_[static_cast<std::size_t>((b + P) * w + a + P)]));
+          if (!along(i + a, ex, ii) || mask_[jj * nx + ii] == T(0)) continue;
+          // a mirrored tap may land on a node another tap reaches: the
+          // triplets of one entry add up
+          trip.emplace_back(j * nx + i, jj * nx + ii,
+                            wt(j * nx + i) * double(taps_[static_cast<std::size_t>((b + P) * w + a + P)]));
         }
       }
 }
@@ -287,7 +262,7 @@ std::vector<Key<Scene>> iwave_keys() {
   return {
       option_key<S>("operator", KeyType::choice, opts, std::string("kernel"), {},
                     "vertical derivative: kernel (Tessendorf's truncated convolution) or spectral (exact, FFTW; "
-                    "periodic tanks)",
+                    "each axis periodic, half_cell or vertical at both ends)",
                     {"kernel", "spectral"}),
       option_key<S>("P", KeyType::integer, opts, 6LL, closed(1, 32),
                     "kernel half-width: (2P + 1)^2 taps (Tessendorf: 6)"),
@@ -313,12 +288,20 @@ void iwave_check(const Scene& sc) {
     throw SceneError("bathymetry.kind", "model 'iwave' has one depth (bathymetry.depth, in its dispersion): it cannot "
                                         "use a non-flat bathymetry (model.kind = \"wave_equation\" can)");
   if (operator_of(sc) != IwaveOperator::spectral) return;
+  // a basis per axis (models/iwave_spectral.hpp): both ends periodic, or
+  // the same reflecting wall at both
   const char* sides[4] = {"west", "east", "south", "north"};
-  for (int q = 0; q < 4; ++q)
-    if (sc.params.edges[static_cast<std::size_t>(q)] != EdgeKind::periodic)
-      throw SceneError(std::string("boundary.") + sides[q], "model 'iwave' with model.operator = \"spectral\" needs a "
-                                                            "periodic tank (every edge periodic); use operator = "
-                                                            "\"kernel\" for walls");
+  const auto& e = sc.params.edges;
+  for (std::size_t ax = 0; ax < 2; ++ax) {
+    IwaveAxis basis;
+    if (iwave_axis(e[2 * ax], e[2 * ax + 1], basis)) continue;
+    const bool lo_ok = e[2 * ax] == EdgeKind::periodic || e[2 * ax] == EdgeKind::half_cell ||
+                       e[2 * ax] == EdgeKind::vertical;
+    throw SceneError(std::string("boundary.") + sides[lo_ok ? 2 * ax + 1 : 2 * ax],
+                     "model 'iwave' with model.operator = \"spectral\" needs each axis periodic or walled by one "
+                     "kind of wall at both ends (half_cell or vertical: a cosine basis); use operator = \"kernel\" "
+                     "for fixed, absorbing or mixed edges");
+  }
 }
 
 }  // namespace
@@ -343,7 +326,8 @@ ModelInfo iwave_model_info() {
   m.name = "iwave";
   m.summary = "Tessendorf's iWave z_tt + alpha z_t = -g sqrt(-lap) z: truncated kernel or exact spectral operator; "
               "deep, finite-depth or gravity-capillary dispersion";
-  m.features.edges = {EdgeKind::fixed, EdgeKind::periodic, EdgeKind::absorbing};
+  m.features.edges = {EdgeKind::fixed, EdgeKind::vertical, EdgeKind::periodic, EdgeKind::half_cell,
+                      EdgeKind::absorbing};
   m.features.disturbances = {DisturbanceKind::velocity, DisturbanceKind::position, DisturbanceKind::force};
   m.features.in_plane_disturbances = false;
   m.features.bathymetry = true;  // flat only, with its depth: iwave_check refuses the others by name

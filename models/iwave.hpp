@@ -2,21 +2,27 @@
 //   z_tt + alpha z_t = -g L z,
 // L the vertical-derivative operator of models/iwave_operator.hpp, either
 //   kernel    Tessendorf's truncated (2P+1)^2 convolution; periodic axes
-//             wrap, past any other edge the surface counts as zero (as in
-//             his code); or
-//   spectral  the exact symbol S(k) through FFTW (r2c / c2r, plans made once
-//             per model with FFTW_ESTIMATE, so runs are reproducible):
-//             periodic tanks only.
+//             wrap, walls mirror the surface (iWave's own ghost cells: the
+//             even extension through the edge nodes for half_cell, half a
+//             cell beyond them for vertical), past a fixed or absorbing edge
+//             the surface counts as zero (as in his code); or
+//   spectral  the exact symbol S(k) through FFTW in the tank's basis
+//             (models/iwave_spectral.hpp: Fourier along periodic axes,
+//             DCT-I between half_cell walls, DCT-II between vertical ones).
+// A half-cell edge node carries half a cell (a corner a quarter), as on the
+// lattice: the forces are f = -g W L M z, W those area factors, which the
+// base divides out again (W L is symmetric; L alone is not there).
 // Obstacles and islands by iWave's masking: the fixed nodes' heights count
 // as zero in every evaluation (the operator sees M z, M the 0/1 mask), and
-// the base holds them (a = 0). Node mass 1: the forces are accelerations,
-// f = -g L M z, and the energy sum_k z_t,k^2 / 2 + (g / 2) (M z).L (M z) is
-// conserved by the undamped model (L is symmetric).
+// the base holds them (a = 0). Node mass 1 (W on half-cell edges): the
+// energy sum_k W_k z_t,k^2 / 2 + (g / 2) (M z).W L (M z) is conserved by the
+// undamped model (W L is symmetric: L restricted to even extensions).
 #pragma once
 #include <memory>
 
 #include "models/aligned.hpp"
 #include "models/iwave_operator.hpp"
+#include "models/iwave_spectral.hpp"
 #include "models/registry.hpp"
 #include "models/second_order_model.hpp"
 
@@ -50,17 +56,18 @@ class IwaveModel final : public SecondOrderModel<T> {
   void set_fast(bool on) { fast_ = on; }
 
  private:
-  struct Fft;
   void spectral_forces(const T* x, T* f) const;
+  void weigh(T* f) const;  // f *= W (nothing without half-cell edges)
   IwaveOperator op_ = IwaveOperator::kernel;
   double g_ = 0;
   const IwaveKernel* kernel_ = nullptr;
   AlignedVector<T> taps_;  // -g K(a, b) = -g scale G(a, b), as G is laid out
   AlignedVector<T> mask_;  // 1, or 0 on fixed nodes
+  AlignedVector<T> weight_;  // W: empty, or 1, 1/2 on half-cell edges, 1/4 at their corners
   int P_ = 0, threads_ = 1;
   bool fast_ = true;
   mutable AlignedVector<T> pad_;  // (nx + 2P) x (ny + 2P): M z with its halo
-  std::unique_ptr<Fft> fft_;
+  std::unique_ptr<IwaveSpectral<T>> fft_;
 };
 
 IwaveOperatorSpec iwave_operator_spec(const Scene& scene);

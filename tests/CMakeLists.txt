@@ -15,9 +15,9 @@ wavetank_test(models_test
   models/scene_test.cpp
   models/model_physics_test.cpp
   models/water_features_test.cpp)
-# The height-field models: wave equation and iWave (fast = clear, energy,
+# The height-field models: wave equation and iWave (fast = clear, energy, walls,
 # dispersion, convergence, kernel error, refusals, masks).
-wavetank_test(height_fields_test models/wave_equation_test.cpp models/iwave_test.cpp)
+wavetank_test(height_fields_test models/wave_equation_test.cpp models/iwave_test.cpp models/iwave_walls_test.cpp)
 target_link_libraries(height_fields_test PRIVATE wavetank::reference)
 
 # The shallow-water model: balance, conservation, dispersion, refusals, dam breaks.

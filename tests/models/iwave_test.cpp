@@ -251,8 +251,9 @@ TEST(Iwave, RefusesWhatItCannotDoNamingTheKey) {
   EXPECT_EQ(refused(scene_text(12, "operator = \"spectral\"", "[boundary]\nkind = \"periodic\"\n"),
                     {"bathymetry.kind=\"slope\"", "bathymetry.x_end=3.0"}),
             "bathymetry.kind");
-  EXPECT_EQ(refused(scene_text(12, "", "[boundary]\nkind = \"vertical\"\n")), "boundary.west");
-  EXPECT_EQ(refused(scene_text(12, "", "[boundary]\nkind = \"fixed\"\nnorth = \"half_cell\"\n")), "boundary.north");
+  // walls (tests/models/iwave_walls_test.cpp): every edge kind for the kernel
+  EXPECT_EQ(refused(scene_text(12, "", "[boundary]\nkind = \"vertical\"\n")), "<accepted>");
+  EXPECT_EQ(refused(scene_text(12, "", "[boundary]\nkind = \"fixed\"\nnorth = \"half_cell\"\n")), "<accepted>");
   EXPECT_EQ(refused(scene_text(12, "P = 0")), "model.P");
   EXPECT_EQ(refused(scene_text(12, "dispersion = \"shallow\"")), "model.dispersion");
   EXPECT_EQ(refused(scene_text(12, "", "[boundary]\nkind = \"periodic\"\n")), "<accepted>");
