@@ -38,6 +38,10 @@ ShallowWaterModel<T>::ShallowWaterModel(const Scene& scene) : Model<T>(scene) {
   still_.resize(b_.size());
   for (std::size_t k = 0; k < b_.size(); ++k) still_[k] = std::max(0.0, b_[k]);
   sponge_ = sponge_rate_field(scene);
+  area_.resize(b_.size());
+  for (int j = 0; j < scene.params.ny; ++j)
+    for (int i = 0; i < scene.params.nx; ++i)
+      area_[static_cast<std::size_t>(node_index(scene.params, i, j))] = mass_factor(scene.params, i, j);
   for (std::size_t w = 0; w < this->wavemakers_.size(); ++w)
     wavemaker_of_[static_cast<std::size_t>(this->wavemakers_[w].spec().edge)] = static_cast<int>(w);
 }
@@ -181,7 +185,7 @@ double ShallowWaterModel<T>::depth(const T* y, std::size_t k) const {
 template <class T>
 double ShallowWaterModel<T>::mass(const T* y) const {
   double s = 0;
-  for (std::size_t k = 0; k < this->nodes(); ++k) s += depth(y, k);
+  for (std::size_t k = 0; k < this->nodes(); ++k) s += area_[k] * depth(y, k);
   return s * this->params_.h * this->params_.h;
 }
 
@@ -203,8 +207,9 @@ Energy ShallowWaterModel<T>::energy(const T* y) const {
   Energy e;
   for (std::size_t k = 0; k < n; ++k) {
     const double h = depth(y, k), eta = b_[k] + h;
-    if (h > tol_) e.kinetic += 0.5 * (double(y[n + k]) * y[n + k] + double(y[2 * n + k]) * y[2 * n + k]) / h;
-    e.potential += 0.5 * g_ * (eta * eta - still_[k] * still_[k]);
+    if (h > tol_)
+      e.kinetic += area_[k] * 0.5 * (double(y[n + k]) * y[n + k] + double(y[2 * n + k]) * y[2 * n + k]) / h;
+    e.potential += area_[k] * 0.5 * g_ * (eta * eta - still_[k] * still_[k]);
   }
   const double dA = this->params_.h * this->params_.h;
   e.kinetic *= dA;
@@ -221,7 +226,7 @@ Momentum ShallowWaterModel<T>::momentum(const T* y) const {
   for (int j = 0; j < p.ny; ++j)
     for (int i = 0; i < p.nx; ++i) {
       const std::size_t k = static_cast<std::size_t>(node_index(p, i, j));
-      const double qx = y[n + k] * dA, qy = y[2 * n + k] * dA;
+      const double qx = y[n + k] * dA * area_[k], qy = y[2 * n + k] * dA * area_[k];
       mo.linear[0] += qx;
       mo.linear[1] += qy;
       mo.angular[2] += i * p.h * qy - j * p.h * qx;
@@ -299,7 +304,7 @@ ModelInfo shallow_water_model_info() {
   m.summary = "nonlinear shallow-water equations (h, hu, hv) on the depth field: well-balanced, positive "
               "finite volumes (hydrostatic reconstruction, MUSCL, HLL), wet/dry fronts; first-order y' = F";
   m.second_order = false;
-  m.features.edges = {EdgeKind::vertical, EdgeKind::periodic, EdgeKind::absorbing};
+  m.features.edges = {EdgeKind::vertical, EdgeKind::periodic, EdgeKind::half_cell, EdgeKind::absorbing};
   m.features.fixed_constraints = m.features.vertical_constraints = m.features.objects = false;
   m.features.disturbances = {DisturbanceKind::velocity, DisturbanceKind::position, DisturbanceKind::step};
   m.features.bathymetry = true;

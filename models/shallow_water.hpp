@@ -15,7 +15,11 @@
 // State y = [eta(n), h u(n), h v(n)]: the zero state is the still water
 // level (the driver starts from y = 0; project() lifts eta to the bottom
 // over dry land). heights() records the surface elevation max(eta, b).
-// Edges: vertical (a reflecting wall at the cell faces), periodic, absorbing
+// Edges: vertical (a reflecting wall at the cell faces, half a cell beyond
+// the edge nodes), half_cell (the wall through the edge nodes, as on the
+// lattice: an edge cell is half a cell wide, a corner a quarter, so the
+// same face fluxes change it twice as fast; its wall face carries no mass,
+// so the positivity bound above holds unchanged), periodic, absorbing
 // (a wall behind the scene's sponge, which relaxes eta to the still level and
 // the momentum to 0); a [[wavemaker]] edge is a ghost cell carrying the
 // prescribed eta and the linear shallow-water velocity eta sqrt(g / d).
@@ -50,7 +54,7 @@ class ShallowWaterModel final : public Model<T> {
   void apply_impulse(std::size_t idx, T* y) const override;
 
   // kinetic h |u|^2 / 2, potential g (eta^2 - max(b, 0)^2) / 2 (0 at rest),
-  // per unit density, summed over cell areas
+  // per unit density, summed over cell areas (half cells on half-cell edges)
   Energy energy(const T* y) const override;
   // linear: (sum h u, sum h v, 0) dA; angular z: sum (x h v - y h u) dA
   Momentum momentum(const T* y) const override;
@@ -75,6 +79,7 @@ class ShallowWaterModel final : public Model<T> {
   swe::Limiter limiter_ = swe::Limiter::minmod;
   swe::Flux flux_ = swe::Flux::hll;
   std::vector<double> b_, still_, sponge_;
+  std::vector<double> area_;  // cell area / h^2: 1, 1/2 on a half-cell edge, 1/4 at a corner of two
   std::array<int, 4> wavemaker_of_{-1, -1, -1, -1};  // by Side: index into wavemakers_
 };
 

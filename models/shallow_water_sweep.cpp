@@ -143,14 +143,19 @@ void ShallowWaterModel<T>::sweep(double t, const T* y, T* ydot, bool along_x, in
     const auto w = face(c, T(-1), ew), e = face(c, T(1), ee);
     ln.dq[c] -= g * half * (w.h + e.h) * ((ee - e.h) - (ew - w.h));
   }
+  // a half-cell edge's cell is half as wide along the line (its wall face
+  // through the node): the same face fluxes change it twice as fast
   const T inv = static_cast<T>(1.0 / p.h);
   T* dn = ydot + (along_x ? n : 2 * n);
   T* dt = ydot + (along_x ? 2 * n : n);
   for (int c = 0; c < L; ++c) {
     const std::size_t k = start + c * stride;
-    ydot[k] += ln.dm[c] * inv;
-    dn[k] += ln.dq[c] * inv;
-    dt[k] += ln.dr[c] * inv;
+    const bool half = (c == 0 && p.edges[static_cast<std::size_t>(lo_side)] == EdgeKind::half_cell) ||
+                      (c == L - 1 && p.edges[static_cast<std::size_t>(hi_side)] == EdgeKind::half_cell);
+    const T s = half ? T(2) * inv : inv;
+    ydot[k] += ln.dm[c] * s;
+    dn[k] += ln.dq[c] * s;
+    dt[k] += ln.dr[c] * s;
   }
 }
 

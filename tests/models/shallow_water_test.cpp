@@ -1,13 +1,15 @@
 // The shallow-water model (models/shallow_water.hpp): exact well-balancing
 // over bottoms with dry land, conservation of mass and momentum, its linear
-// wave speed against its own dispersion relation, the finite-difference
+// wave speed against its own dispersion relation, the seiche of each wall kind, the finite-difference
 // Jacobians, float against double, and its refusals.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "run/check.hpp"
+#include "tests/models/height_field_util.hpp"
 #include "tests/models/shallow_water_util.hpp"
 #include "tests/models/test_util.hpp"
 
@@ -75,6 +77,18 @@ TEST(ShallowWater, LakeAtRestStaysAtRestOverBottomsWithDryLand) {
   EXPECT_LT(d.q, 1e-12);
   auto m = swe_model<double>(sc);
   EXPECT_GT(m->bottom(12 * 30 + 15), 0.0) << "the island must be dry land";
+  // half-cell walls (edge cells of half the width) over both bottoms and
+  // both limiters: the doubled rate of an edge cell doubles a zero
+  for (const std::string lim : {"minmod", "mc"})
+    for (const auto& bot : bottoms) {
+      auto ov = run;
+      ov.push_back("model.limiter=\"" + lim + "\"");
+      const auto dh = drift_from_rest(test::scene_from(swe_toml(40, 12, 0.1, bot, "kind = \"half_cell\""), ov));
+      std::printf("[swe rest] half_cell %-7s %s  max|eta - eta0| %.2e  max|q| %.2e\n", lim.c_str(),
+                  bot.substr(20, 5).c_str(), dh.eta, dh.q);
+      EXPECT_LT(dh.eta, 1e-12) << lim << " " << bot;
+      EXPECT_LT(dh.q, 1e-12) << lim << " " << bot;
+    }
 }
 
 TEST(ShallowWater, MassIsConservedWithWallsAndPeriodicEdges) {
@@ -84,7 +98,10 @@ TEST(ShallowWater, MassIsConservedWithWallsAndPeriodicEdges) {
   const std::string bump =
       "[bathymetry]\nkind = \"bar\"\ndepth = 0.5\nshallow = 0.1\ncenter = 2.0\nwidth = 1.0\n"
       "[[disturbance]]\nkind = \"position\"\namplitude = 0.1\nradius = 0.3\ncenter = [1.0, 1.0]\n";
-  for (const std::string edges : {"kind = \"vertical\"", "kind = \"periodic\""}) {
+  // half_cell: the mass counts an edge cell's half area, which its doubled
+  // rate fills at the same flux
+  for (const std::string edges : {"kind = \"vertical\"", "kind = \"periodic\"", "kind = \"half_cell\"",
+                                  "kind = \"half_cell\"\nsouth = \"vertical\"\nnorth = \"vertical\""}) {
     const Scene sc = test::scene_from(swe_toml(40, 24, 0.1, bump, edges), {"time.t_end=0.6", "time.dt=0.002"});
     auto m = swe_model<double>(sc);
     double m0 = -1, worst = 0, moved = 0;
@@ -94,7 +111,9 @@ TEST(ShallowWater, MassIsConservedWithWallsAndPeriodicEdges) {
       worst = std::max(worst, std::abs(M - m0));
       moved = std::max(moved, std::abs(y[m->nodes() + 20 * 40 + 20]));
     });
-    std::printf("[swe mass] %s: max |M - M0| / M0 = %.2e\n", edges.c_str(), worst / m0);
+    std::string label = edges;
+    std::replace(label.begin(), label.end(), '\n', ' ');
+    std::printf("[swe mass] %s: max |M - M0| / M0 = %.2e\n", label.c_str(), worst / m0);
     EXPECT_LT(worst, 1e-12 * m0) << edges;
     EXPECT_GT(moved, 1e-3) << "the bump must have moved water: " << edges;
   }
@@ -162,6 +181,43 @@ TEST(ShallowWater, LinearWaveSpeedIsItsOwnDispersionRelation) {
   std::printf("[swe speed] relative speed error 16/32/64 cells a wavelength: %.3e %.3e %.3e\n", e16, e32, e64);
   EXPECT_LT(e64, 2e-3);
   EXPECT_LT(e32, 0.5 * e16);  // converging, at least first order
+}
+
+// The fundamental seiche of a channel nx cells long: eta = A cos(pi x / L)
+// at rest, measured angular frequency over omega = sqrt(g d) pi / L, with L
+// and the cells' centres as the edge kind puts them.
+double seiche_ratio(const std::string& edge, int nx) {
+  const double h = 0.1, d = 0.5, A = 1e-4 * d;
+  const bool half = edge == "half_cell";
+  const double L = half ? (nx - 1) * h : nx * h, x0 = half ? 0.0 : 0.5 * h;  // walls at x = 0, L
+  Scene sc = test::scene_from(swe_toml(nx, 3, h, "[bathymetry]\ndepth = 0.5\n",
+                                       "kind = \"" + edge + "\"\nsouth = \"periodic\"\nnorth = \"periodic\""),
+                              {"model.limiter=\"mc\""});
+  const double c = std::sqrt(9.81 * d), w = c * std::numbers::pi / L;
+  sc.time.dt = 0.1 * h / c;
+  sc.time.t_end = 3 * 2 * std::numbers::pi / w;
+  auto m = swe_model<double>(sc);
+  std::vector<double> z;
+  swe_run<double>(sc, *m, [&](double, const double* y) { z.push_back(y[nx / 4]); }, [&](double* s) {
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < nx; ++i) s[j * nx + i] = A * std::cos(std::numbers::pi * (x0 + i * h) / L);
+  });
+  return test::crossing_omega(z, sc.time.dt) / w;
+}
+
+TEST(ShallowWater, TheSeicheOfEachWallKindHasItsTanksLength) {
+  // vertical walls are the cell faces (L = nx h), half_cell walls pass
+  // through the edge nodes (L = (nx - 1) h, as on the lattice and in the
+  // other models): the two fundamentals differ by 1 / (nx - 1) = 2.5 %.
+  // Each is within a fifth of that of its own: the scheme's O((k h)^2)
+  // phase error ((pi / 40)^2 ~ 6e-3 at most) and the crossings'
+  // interpolation (60 steps a half period: 1e-4).
+  const int nx = 41;
+  for (const std::string e : {"half_cell", "vertical"}) {
+    const double r = seiche_ratio(e, nx);
+    std::printf("[swe seiche] %s: omega / (sqrt(g d) pi / L) = %.5f\n", e.c_str(), r);
+    EXPECT_NEAR(r, 1.0, 0.2 / (nx - 1)) << e;
+  }
 }
 
 TEST(ShallowWater, JacobiansAreFiniteDifferencesOfTheRightHandSide) {
@@ -306,7 +362,6 @@ TEST(ShallowWater, SplitIntegratorsAreRefusedNamingTimeIntegrator) {
 
 TEST(ShallowWater, UnsupportedFeaturesAreRefusedNamingTheKey) {
   EXPECT_EQ(refusal(swe_toml(8, 8, 0.1, "", "kind = \"fixed\"")), "boundary.west");
-  EXPECT_EQ(refusal(swe_toml(8, 8, 0.1, "", "kind = \"vertical\"\neast = \"half_cell\"")), "boundary.east");
   EXPECT_EQ(refusal(swe_toml(8, 8, 0.1, "[[constraint]]\nradius = 0.2\n")), "constraint[0].kind");
   EXPECT_EQ(refusal(swe_toml(8, 8, 0.1, "[[object]]\npath = [[0.0, 0.4, 0.4, 0.0]]\n")), "object[0]");
   EXPECT_EQ(refusal(swe_toml(8, 8, 0.1, "[[disturbance]]\nkind = \"force\"\n")), "disturbance[0].kind");
