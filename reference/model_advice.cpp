@@ -62,7 +62,7 @@ const std::vector<WaterSetup>& water_setups() {
                       {"model.dispersion", std::string("finite_depth")}},
                      "velocity_verlet");
        }},
-      {"iWave spectral", "iwave", "velocity_verlet", "exact FFTW operator, finite-depth dispersion (periodic tanks)",
+      {"iWave spectral", "iwave", "velocity_verlet", "exact FFTW operator, finite-depth dispersion (periodic or walled tanks)",
        [](const Scene&, double) {
          return with({{"model.operator", std::string("spectral")}, {"model.dispersion", std::string("finite_depth")}},
                      "velocity_verlet");

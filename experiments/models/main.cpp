@@ -309,9 +309,11 @@ int run(int argc, char** argv) {
     if (const auto e = errs(s, "spring-mass s=1 (paper)"); !e.empty())
       check(e.back() > 0.5, std::string(s) + ": the paper's s = 1 lattice misses the linear waves (error " +
                                 fmt(e.back()) + " > 0.5)");
-  // exact dispersion in space: spectral iWave converges to water as h (and dt with it) falls
-  if (const auto e = errs("open_water", "iWave spectral"); !e.empty())
-    check(decreasing(e), "open_water: iWave spectral error falls as h falls");
+  // exact dispersion in space (the walled basin's cosine modes included):
+  // spectral iWave converges to water as h (and dt with it) falls
+  for (const char* s : {"open_water", "basin"})
+    if (const auto e = errs(s, "iWave spectral"); !e.empty())
+      check(decreasing(e), std::string(s) + ": iWave spectral error falls as h falls");
   // the prediction is exact for a linear model stepped by these integrators
   // (reference/model_advice): what remains is the nonlinearity, of relative
   // size amplitude / depth (1e-3 in both scenes), and the sampled hump's
