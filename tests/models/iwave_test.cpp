@@ -127,22 +127,26 @@ TEST(Iwave, FastConvolutionEqualsTheClearOneWithinRounding) {
 TEST(Iwave, SpectralOperatorInFloatAgreesWithDouble) {
   // FFTW's transforms are normwise stable: relative L2 error O(eps log2 n)
   // each; forward, multiply, backward: within 5 (2 log2 n + 1) eps_float
-  const Scene sc = scene_from(scene_text(48, "operator = \"spectral\"\ndispersion = \"capillary\"",
-                                         "[boundary]\nkind = \"periodic\"\n"));
-  IwaveModel<double> md(sc);
-  IwaveModel<float> mf(sc);
-  const std::size_t n = md.nodes();
-  auto zf = test::random_vector<float>(n, 1.0, 5);
-  std::vector<double> zd(zf.begin(), zf.end()), fd(n);
-  std::vector<float> ff(n);
-  md.spring_forces(zd.data(), fd.data());
-  mf.spring_forces(zf.data(), ff.data());
-  double num = 0, den = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    num += std::pow(double(ff[k]) - fd[k], 2);
-    den += fd[k] * fd[k];
+  // (the walled tanks' cosine transforms as the periodic tank's DFT)
+  for (const std::string edges : {"periodic", "half_cell", "vertical"}) {
+    const Scene sc = scene_from(scene_text(48, "operator = \"spectral\"\ndispersion = \"capillary\"",
+                                           "[boundary]\nkind = \"" + edges + "\"\n"));
+    IwaveModel<double> md(sc);
+    IwaveModel<float> mf(sc);
+    const std::size_t n = md.nodes();
+    auto zf = test::random_vector<float>(n, 1.0, 5);
+    std::vector<double> zd(zf.begin(), zf.end()), fd(n);
+    std::vector<float> ff(n);
+    md.spring_forces(zd.data(), fd.data());
+    mf.spring_forces(zf.data(), ff.data());
+    double num = 0, den = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      num += std::pow(double(ff[k]) - fd[k], 2);
+      den += fd[k] * fd[k];
+    }
+    EXPECT_LE(std::sqrt(num / den), 5 * (2 * std::log2(double(n)) + 1) * std::numeric_limits<float>::epsilon())
+        << edges;
   }
-  EXPECT_LE(std::sqrt(num / den), 5 * (2 * std::log2(double(n)) + 1) * std::numeric_limits<float>::epsilon());
 }
 
 TEST(Iwave, MeasuredDispersionMatchesItsOwnRelation) {
