@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "integrators/registry.hpp"
@@ -12,14 +13,11 @@ namespace wavetank::wp {
 
 namespace {
 
-// A number in the problem descriptions (17 significant digits).
+// A number in the problem descriptions, %g: 1e-05, not 1.0000000000000001e-05.
 std::string num(double v) {
-  std::ostringstream o;
-  o.precision(17);
-  o << v;
-  std::string s = o.str();
-  if (s.find_first_of(".e") == std::string::npos) s += ".0";
-  return s;
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
 }
 
 // What every problem varies: the grid size, the run length, a series row and
@@ -54,14 +52,19 @@ Scene paper_scene(const exp::Args& a, const Sizes& s) {
 }
 
 Scene obstacle_scene(const exp::Args& a, const Sizes& s) {
-  const double n = s.n;
   // island west of centre; sphere (radius 2, dipping 0.5 below the rest
-  // plane) crossing south to north east of centre; a kick north-west.
-  const std::vector<std::vector<double>> path = {{0.0, 0.65 * n, 0.2 * n, 1.5}, {s.t_end, 0.65 * n, 0.8 * n, 1.5}};
+  // plane) crossing south to north east of centre; a kick north-west. The
+  // layout is that of a 12 x 12 tank around the centre at every grid size,
+  // so a larger grid is the same problem in a wider tank (scaled with the
+  // grid, the sphere would cross 256 nodes in t_end: another problem).
+  const double c = 0.5 * s.n, L = 12;
+  auto at = [&](double fx, double fy) { return std::vector<double>{c + (fx - 0.5) * L, c + (fy - 0.5) * L}; };
+  const auto p0 = at(0.65, 0.2), p1 = at(0.65, 0.8);
+  const std::vector<std::vector<double>> path = {{0.0, p0[0], p0[1], 1.5}, {s.t_end, p1[0], p1[1], 1.5}};
   return exp::own_scene(a, "obstacles.toml",
-                        with(sized(s), {{"constraint.0.center", std::vector<double>{0.3 * n, 0.5 * n}},
+                        with(sized(s), {{"constraint.0.center", at(0.3, 0.5)},
                                         {"object.0.path", path},
-                                        {"disturbance.0.center", std::vector<double>{0.3 * n, 0.75 * n}}}));
+                                        {"disturbance.0.center", at(0.3, 0.75)}}));
 }
 
 std::vector<std::vector<double>> run_heights(const Scene& sc0, const std::string& integ, double dt, double rtol,
