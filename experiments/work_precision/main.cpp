@@ -160,6 +160,7 @@ int run(int argc, char** argv) {
   nlohmann::json jsub = nlohmann::json::object();
   double lattice_floor_smallest = NAN;
   int last_full = 0;
+  std::map<std::pair<std::string, std::string>, std::pair<int, double>> loosest;  // (problem, method) -> (n, wall)
   for (int n : grids) {
     const wp::Sizes sz{n, t_end, snapshots};
     const std::string n_s = std::to_string(n) + "x" + std::to_string(n);
@@ -229,6 +230,17 @@ int run(int argc, char** argv) {
           skip = "not run: dense-Jacobian method, its LU of the 6n unknowns grows as n^6 (smallest grid only)";
         else if (!with_dense && is_dense(info) && p.name != "lattice")
           skip = "not run by default: dense-Jacobian method, its loosest run on (a) exceeded the budget (--with-dense runs it)";
+        // the loosest point would end the ladder anyway: its time at the previous
+        // grid times the node ratio (a lower bound: implicit solves grow faster);
+        // a subset's methods were chosen to run, so they get their first point
+        const auto prev = loosest.find({p.name, info.name});
+        if (skip.empty() && !full && !subset && prev != loosest.end()) {
+          const double pred = prev->second.second * double(n) * n / (double(prev->second.first) * prev->second.first);
+          if (pred > budget_s)
+            skip = "not run: its loosest point at " + std::to_string(prev->second.first) + "x" +
+                   std::to_string(prev->second.first) + " took " + fmt(prev->second.second) +
+                   " s, x the node ratio " + fmt(pred) + " s > budget " + fmt(budget_s) + " s (--full runs it)";
+        }
         for (double q : ladder) {
           wp::Row r{n, p.name, info.name, &info, method_set, {}, {}};
           r.cfg.max_steps = max_steps;
@@ -239,6 +251,7 @@ int run(int argc, char** argv) {
             r.res.message = skip;
           } else {
             r.res = wp::run_case(p, info.name, r.cfg);
+            if (q == ladder.front() && r.res.reps > 0) loosest[{p.name, info.name}] = {n, r.res.wall_min};
             if (r.res.wall_min > budget_s)
               skip = "not run: the previous point took " + fmt(r.res.wall_min) + " s > budget " + fmt(budget_s) + " s";
             if (info.adaptive && r.res.message.find("step_limit") != std::string::npos)
