@@ -79,7 +79,7 @@ for p in problems:
                     axb.plot(x, np.minimum(y, CEIL), "o", color=FCOL[f], ms=3)
             axb.set_xscale("log")
             axb.set_yscale("log")
-            axb.set_title("%dx%d, best of each library (lower envelope) vs %s" % (
+            axb.set_title("%dx%d, best of each library\n(lower envelope over its methods) vs %s" % (
                 n, n, "wall time" if row == 1 else "RHS evaluations"), fontsize=8)
         for row, xl in enumerate([WLAB, WLAB, RLAB]):
             a = axes[row, col]
