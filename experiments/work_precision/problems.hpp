@@ -1,6 +1,6 @@
 // The three work-precision problems and their references.
 //  lattice   (a) linearised pre-tensioned lattice (s = 0.8, periodic, kick
-//            amplitude A = 1e-4): exact reference LinearReference kind
+//            amplitude A = 1e-5): exact reference LinearReference kind
 //            lattice (closed-form per mode, docs/theory.md s.2-3) at any time.
 //            The model's cubic nonlinearity is measured against kind scheme
 //            (exact for symplectic Euler on the linear lattice): it scales as
