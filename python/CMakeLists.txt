@@ -17,4 +17,14 @@ if(WAVETANK_TESTS)
   add_test(NAME python.pytest COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python.pytest PROPERTIES ENVIRONMENT
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python;WAVETANK_CLI=$<TARGET_FILE:wavetank-cli>;WAVETANK_SOURCE=${PROJECT_SOURCE_DIR};OMP_WAIT_POLICY=passive")
+  if(WAVETANK_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # The interpreter is not instrumented, so the ASan runtime must be loaded
+    # before it to host the instrumented module (ASan refuses to start
+    # otherwise). CPython frees little at exit by design, so LeakSanitizer
+    # would report the interpreter's own objects: leaks are checked by the C++
+    # tests of the same code instead (the CLI subprocesses here run without it).
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+      OUTPUT_VARIABLE _asan_rt OUTPUT_STRIP_TRAILING_WHITESPACE)
+    set_property(TEST python.pytest APPEND PROPERTY ENVIRONMENT "LD_PRELOAD=${_asan_rt};ASAN_OPTIONS=detect_leaks=0")
+  endif()
 endif()
