@@ -89,4 +89,22 @@ struct AdviseArgs {
 // cost and the cheapest meeting the error (reference/model_advice.hpp).
 int cmd_advise(const AdviseArgs& a);
 
+struct SweepArgs {
+  std::string file;               // the sweep file (docs/sweeps.md)
+  std::string out;                // the sweep's directory: sweep.json, runs/ID/ (one result each)
+  std::string merge;              // --merge DIR: every run's meta and errors into DIR/merged.csv
+  std::string shard;              // "i/n": run only the runs whose index is i modulo n
+  std::string run_one;            // one run by id (how --jobs starts its runs)
+  std::size_t jobs = 1;           // runs at once, each its own process
+  bool slurm = false;             // write DIR/sweep.sbatch (a job array of --shards shards) instead of running
+  std::size_t shards = 0;         // --slurm: array size (0: one shard per run)
+  std::vector<std::string> sbatch;  // --slurm: extra #SBATCH lines, e.g. --partition=debug
+  bool list = false;              // print the expanded runs (validated) and stop
+  bool quiet = false;
+  std::string max_output = "2GiB";  // per run, as simulate's
+};
+// `wavetank sweep` (app/cli/sweep.cpp): 0 all runs completed, 2 bad input
+// (nothing run), 3 a run unstable or failed (its result written), 1 errors.
+int cmd_sweep(const SweepArgs& a);
+
 }  // namespace wavetank

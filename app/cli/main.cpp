@@ -116,6 +116,22 @@ int main(int argc, char** argv) {
   vw->add_flag("--force", view.force, "replace an existing --screenshot PNG written by wavetank (never anything else)");
   vw->footer("keys: space pause, S step, R reset, A adaptive, W wireframe, B boundary kind, +/- bound, Esc quit");
 
+  SweepArgs sw;
+  auto* swp = app.add_subcommand("sweep", "run a sweep file's runs (a base scene x axes of keys) into DIR/runs/ID, "
+                                          "locally, in shards or as a Slurm job array; --merge DIR tabulates them");
+  swp->add_option("sweep", sw.file, "sweep TOML file (docs/sweeps.md)");
+  swp->add_option("--out", sw.out, "the sweep's directory (new, or this sweep's: completed runs are skipped)");
+  swp->add_option("--jobs", sw.jobs, "runs at once, each its own process (default 1)");
+  swp->add_option("--shard", sw.shard, "run one slice: i/n takes the runs whose index is i modulo n (0 <= i < n)");
+  swp->add_flag("--slurm", sw.slurm, "write DIR/sweep.sbatch, a Slurm job array of the shards, instead of running");
+  swp->add_option("--shards", sw.shards, "--slurm: number of shards (default: one per run)");
+  swp->add_option("--sbatch", sw.sbatch, "--slurm: an extra #SBATCH line, e.g. --sbatch=--partition=debug");
+  swp->add_option("--merge", sw.merge, "tabulate DIR's runs (meta, series figures, errors) into DIR/merged.csv");
+  swp->add_flag("--list", sw.list, "validate every run and print its id and axis values; run nothing");
+  swp->add_flag("--quiet", sw.quiet, "no progress line (there is none when stderr is not a terminal)");
+  swp->add_option("--max-output", sw.max_output, "refuse a run whose files would exceed SIZE")->capture_default_str();
+  swp->add_option("--run-one", sw.run_one, "run one run by id (how --jobs starts each run)")->group("");
+
   auto dispatch = [&]() -> int {
     if (s->parsed()) return cmd_simulate(sim);
     if (v->parsed()) return cmd_validate(vscene, vset);
@@ -130,6 +146,7 @@ int main(int argc, char** argv) {
     if (ad->parsed()) return cmd_advise(adv);
     if (r->parsed()) return cmd_reference(ref);
     if (c->parsed()) return cmd_compare(ca, cb, cout_csv, cforce);
+    if (swp->parsed()) return cmd_sweep(sw);
     return 2;
   };
   if (argc > 1 && argv[1][0] != '-') {  // CLI11 would only say "A subcommand is required"
