@@ -90,6 +90,8 @@ wavetank_test(run_test run/constraint_schedule_test.cpp run/recording_test.cpp r
 # The dispersion experiment's GSL fit of the lattice to water.
 wavetank_test(experiments_test experiments/water_fit_test.cpp ${PROJECT_SOURCE_DIR}/experiments/dispersion/water_fit.cpp)
 target_link_libraries(experiments_test PRIVATE wavetank::reference GSL::gsl)
+# `wavetank sweep`: locally, and as a job array on a one-node Slurm cluster (label slurm).
+add_subdirectory(sweep)
 # Bad-input catalogue, kill and concurrency, determinism, memory, progress.
 add_subdirectory(reliability)
 # Fuzz targets of the scene, .npy and PGM readers: corpus replays here, libFuzzer runs under -L fuzz.

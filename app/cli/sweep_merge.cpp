@@ -136,7 +136,7 @@ int merge(const std::string& dir) {
     nlohmann::json meta;
     if (fs::exists(rd / "meta.json")) meta = read_json(rd / "meta.json");
     const auto& sw = field(meta, "sweep");
-    if (meta.value("written_by", "") != "wavetank" || text(field(sw, "plan_hash")) != hash ||
+    if (text(field(meta, "written_by")) != "wavetank" || text(field(sw, "plan_hash")) != hash ||
         text(field(sw, "run_id")) != id) {
       ++missing;  // not there, not committed, or another plan's
       row.push_back("missing");
