@@ -182,11 +182,15 @@ int run_local(const Spec& spec, const SweepArgs& a, const std::string& dir, cons
   bool forwarded = false;
   const auto start = Clock::now();
   auto last = start - std::chrono::seconds(1);
-  while (next < todo.size() || !running.empty()) {
+  while ((next < todo.size() && !io::interrupt_signal()) || !running.empty()) {
     const int sig = io::interrupt_signal();
     if (sig && !forwarded) {
       for (const auto& [pid, r] : running) ::kill(pid, sig);
       forwarded = true;
+      // the watchdog (io/interrupt.hpp) is for a run that does not look in
+      // time; this loop looks every few milliseconds and only waits for the
+      // runs, each ended by its own watchdog at the latest
+      ::alarm(0);
     }
     while (!sig && running.size() < a.jobs && next < todo.size()) {
       const Run* r = todo[next++];
@@ -294,7 +298,7 @@ int sweep_body(const SweepArgs& a) {
   if (!a.quiet)
     std::cerr << "[sweep] " << spec.name << (a.shard.empty() ? "" : " shard " + a.shard) << ": " << t.total
               << " runs: " << t.done << " completed, " << t.skipped << " already complete, " << t.failed
-              << " not completed -> " << a.out << "\n";
+              << " not completed" << (io::interrupt_signal() ? " (interrupted)" : "") << " -> " << a.out << "\n";
   return rc;
 }
 

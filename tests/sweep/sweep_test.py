@@ -208,14 +208,28 @@ key = "time.dt"
 values = [0.2]
 ''')
 slow_out = os.path.join(WORK, "slow")
+runs_dir = os.path.join(slow_out, "runs")
+
+
+def wait_for_partial():
+    deadline = time.time() + 60
+    while time.time() < deadline and not (os.path.isdir(runs_dir) and
+                                          any(".partial-" in n for n in os.listdir(runs_dir))):
+        time.sleep(0.02)
+
+
+# SIGTERM to the sweep alone: it passes the signal on, its run removes its partial directory
+p = subprocess.Popen([CLI, "sweep", SLOW, "--out", slow_out], env=ENV, cwd=WORK, stderr=subprocess.PIPE, text=True)
+wait_for_partial()
+p.send_signal(signal.SIGTERM)
+_, err = p.communicate(timeout=60)
+check(p.returncode == 128 + signal.SIGTERM and os.listdir(runs_dir) == [],
+      f"SIGTERM: exit 143, the run's partial removed: {p.returncode} {os.listdir(runs_dir)} {err}")
 # the run's own process, as --jobs starts it (killing the sweep's process group would leave the
 # run a zombie where nothing reaps orphans, e.g. a container, and a zombie's partial counts as alive)
 p = subprocess.Popen([CLI, "sweep", SLOW, "--out", slow_out, "--run-one", "dt=0.2", "--quiet"], env=ENV, cwd=WORK,
                      stderr=subprocess.DEVNULL)
-runs_dir = os.path.join(slow_out, "runs")
-deadline = time.time() + 60
-while time.time() < deadline and not (os.path.isdir(runs_dir) and any(".partial-" in n for n in os.listdir(runs_dir))):
-    time.sleep(0.02)
+wait_for_partial()
 p.send_signal(signal.SIGKILL)  # no chance to clean up
 p.wait()
 left = os.listdir(runs_dir)
