@@ -96,6 +96,7 @@ struct SweepArgs {
   std::string shard;              // "i/n": run only the runs whose index is i modulo n
   std::string run_one;            // one run by id (how --jobs starts its runs)
   std::size_t jobs = 1;           // runs at once, each its own process
+  int threads = 1;                // OpenMP threads of each run (--slurm: the array's --cpus-per-task)
   bool slurm = false;             // write DIR/sweep.sbatch (a job array of --shards shards) instead of running
   std::size_t shards = 0;         // --slurm: array size (0: one shard per run)
   std::vector<std::string> sbatch;  // --slurm: extra #SBATCH lines, e.g. --partition=debug

@@ -122,6 +122,7 @@ int main(int argc, char** argv) {
   swp->add_option("sweep", sw.file, "sweep TOML file (docs/sweeps.md)");
   swp->add_option("--out", sw.out, "the sweep's directory (new, or this sweep's: completed runs are skipped)");
   swp->add_option("--jobs", sw.jobs, "runs at once, each its own process (default 1)");
+  swp->add_option("--threads", sw.threads, "OpenMP threads of each run (default 1: runs in parallel, not threads)");
   swp->add_option("--shard", sw.shard, "run one slice: i/n takes the runs whose index is i modulo n (0 <= i < n)");
   swp->add_flag("--slurm", sw.slurm, "write DIR/sweep.sbatch, a Slurm job array of the shards, instead of running");
   swp->add_option("--shards", sw.shards, "--slurm: number of shards (default: one per run)");

@@ -134,13 +134,13 @@ int write_slurm(const Spec& spec, const SweepArgs& a, const std::string& dir) {
     std::ofstream s(f.temp_path());
     s << "#!/bin/bash\n" << tag << ": the Slurm job array of " << fs::absolute(spec.file).string() << "\n"
       << "#SBATCH --job-name=wavetank-sweep-" << spec.name << "\n"
-      << "#SBATCH --array=0-" << n - 1 << "\n#SBATCH --ntasks=1\n#SBATCH --cpus-per-task=1\n"
+      << "#SBATCH --array=0-" << n - 1 << "\n#SBATCH --ntasks=1\n#SBATCH --cpus-per-task=" << a.threads << "\n"
       << "#SBATCH --output=" << dir << "/slurm/shard-%a.log\n";
     for (const auto& o : a.sbatch) s << "#SBATCH " << o << "\n";
     s << "set -euo pipefail\n"
       << "exec " << quoted(self_exe()) << " sweep " << quoted(fs::absolute(spec.file).string()) << " --out "
       << quoted(dir) << " --shard \"${SLURM_ARRAY_TASK_ID}/" << n << "\" --max-output " << quoted(a.max_output)
-      << " --quiet\n";
+      << " --threads " << a.threads << " --quiet\n";
     if (!s) throw std::runtime_error("cannot write " + f.temp_path());
   }
   ::chmod(f.temp_path().c_str(), 0755);
@@ -195,7 +195,8 @@ int run_local(const Spec& spec, const SweepArgs& a, const std::string& dir, cons
     while (!sig && running.size() < a.jobs && next < todo.size()) {
       const Run* r = todo[next++];
       std::vector<std::string> args = {exe,       "sweep",   spec.file,    "--out", dir,
-                                       "--run-one", r->id, "--max-output", a.max_output, "--quiet"};
+                                       "--run-one", r->id, "--max-output", a.max_output, "--threads",
+                                       std::to_string(a.threads), "--quiet"};
       std::vector<char*> argv;
       for (auto& s : args) argv.push_back(s.data());
       argv.push_back(nullptr);
@@ -250,8 +251,8 @@ int sweep_body(const SweepArgs& a) {
     std::cerr << "wavetank: sweep: a sweep file is required (or --merge DIR)\n";
     return 2;
   }
-  if (a.jobs < 1) {
-    std::cerr << "wavetank: sweep: --jobs must be at least 1\n";
+  if (a.jobs < 1 || a.threads < 1) {
+    std::cerr << "wavetank: sweep: " << (a.jobs < 1 ? "--jobs" : "--threads") << " must be at least 1\n";
     return 2;
   }
   std::size_t si = 0, sn = 1;
@@ -266,7 +267,7 @@ int sweep_body(const SweepArgs& a) {
   const Spec spec = sweep::read_spec(a.file);
   if (!a.run_one.empty()) {  // a child of run_local or of a shard: the parent validated the others
     for (const auto& r : spec.runs)
-      if (r.id == a.run_one) return sweep::run_one(spec, r, prepare_dir(spec, a.out), max_output);
+      if (r.id == a.run_one) return sweep::run_one(spec, r, prepare_dir(spec, a.out), max_output, a.threads);
     std::cerr << "wavetank: sweep: " << a.file << ": no run '" << a.run_one << "'\n";
     return 2;
   }

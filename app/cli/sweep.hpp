@@ -80,7 +80,7 @@ nlohmann::json plan_json(const Spec& spec);
 
 // One run, in this process: writes DIR/runs/ID through io::OutputDir; the
 // exit status of `wavetank simulate` (0, 2, 3, 1).
-int run_one(const Spec& spec, const Run& run, const std::string& out_dir, double max_output_bytes);
+int run_one(const Spec& spec, const Run& run, const std::string& out_dir, double max_output_bytes, int threads);
 
 // --merge DIR: every run's meta (and errors) into DIR/merged.csv; 0, or 3 when
 // a run is missing or did not complete, 2 for a bad directory.

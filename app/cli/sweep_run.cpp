@@ -82,7 +82,7 @@ int run_as(const Spec& spec, const Run& run, const Scene& sc, io::OutputDir out)
 
 }  // namespace
 
-int run_one(const Spec& spec, const Run& run, const std::string& out_dir, double max_output_bytes) {
+int run_one(const Spec& spec, const Run& run, const std::string& out_dir, double max_output_bytes, int threads) {
   Scene sc;
   try {
     sc = run_scene_of(spec, run, max_output_bytes);
@@ -90,10 +90,11 @@ int run_one(const Spec& spec, const Run& run, const std::string& out_dir, double
     std::cerr << "wavetank: sweep: " << e.what() << "\n";
     return 2;
   }
-  // One thread per run: the sweep's parallelism is across runs (--jobs, the
-  // array's tasks), and a run's numbers (OpenMP reductions) then do not
-  // depend on how many cores the machine that ran it has.
-  omp_set_num_threads(1);
+  // One thread per run unless asked: a sweep's parallelism is across runs
+  // (--jobs, the array's tasks), so N runs on N cores do not each start a
+  // thread per core. The numbers do not depend on it (runs are deterministic
+  // whatever the thread count); meta.json records the count.
+  omp_set_num_threads(threads);
   auto out = open_output_dir(out_dir + "/" + kRunsDir + "/" + run.id, false);
   if (!out) return 2;
   return run_guarded([&] {

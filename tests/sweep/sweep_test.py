@@ -90,7 +90,7 @@ for what, (body, named) in bad.items():
     out = os.path.join(WORK, "bad_out")
     rc, _, err = run(path, "--out", out)
     check(rc == 2 and named in err and not os.path.exists(out), f"{what}: rc {rc}, '{named}' in: {err.strip()}")
-for args, named in [(["--shard", "3/3"], "--shard"), (["--shard", "x"], "--shard"), (["--jobs", "0"], "--jobs"),
+for args, named in [(["--shard", "3/3"], "--shard"), (["--shard", "x"], "--shard"), (["--jobs", "0"], "--jobs"), (["--threads", "0"], "--threads"),
                     (["--merge", os.path.join(WORK, "nothing")], "sweep.json")]:
     rc, _, err = run(SMALL, "--out", os.path.join(WORK, "o"), *args) if args[0] != "--merge" else run(*args)
     check(rc == 2 and named in err, f"{args}: rc {rc}: {err.strip()}")
@@ -155,6 +155,12 @@ for r in full:  # the table's figures are the run's own files'
 by = {(r["time.integrator"], r["time.dt"]): float(r["rel_l2_last"]) for r in full}
 check(all(by[("rk4", dt)] < by[("symplectic_euler", dt)] for dt in ("0.05", "0.1", "0.2")),
       f"rk4 beats symplectic Euler against the exact lattice at every step: {by}")
+
+threaded = os.path.join(WORK, "threaded")
+rc, _, err = run(SMALL, "--out", threaded, "--threads", "2")
+run("--merge", threaded)
+check(rc == 0 and open(os.path.join(threaded, "merged.csv")).read() == open(os.path.join(local, "merged.csv")).read(),
+      f"two threads a run give the same table as one: {err}")
 
 mtimes = {i: os.stat(os.path.join(local, "runs", i, "meta.json")).st_mtime_ns for i in ids}
 rc, _, err = run(SMALL, "--out", local, "--jobs", "2")
