@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -37,9 +38,18 @@ using Clock = std::chrono::steady_clock;
 
 // The plan hash in DIR/sweep.json, empty when the file is not a sweep plan
 // wavetank wrote.
+// A small JSON file wavetank wrote, read only after its size is checked;
+// anything else (too large, not JSON) reads as discarded.
+nlohmann::json small_json(const fs::path& p) {
+  std::error_code ec;
+  const auto size = fs::file_size(p, ec);
+  if (ec || size > (64u << 20)) return nlohmann::json(nlohmann::json::value_t::discarded);
+  std::ifstream f(p);
+  return nlohmann::json::parse(f, nullptr, false);
+}
+
 std::string plan_hash_in(const fs::path& plan) {
-  std::ifstream f(plan);
-  const auto j = nlohmann::json::parse(f, nullptr, false);
+  const auto j = small_json(plan);
   if (j.is_discarded() || !j.is_object() || j.value("written_by", "") != io::kWrittenBy ||
       j.value("kind", "") != "sweep" || !j.contains("plan_hash") || !j["plan_hash"].is_string())
     return "";
@@ -97,9 +107,7 @@ std::string prepare_dir(const Spec& spec, const std::string& out) {
 
 // A committed result of this plan's run: what a rerun skips.
 bool complete(const std::string& dir, const Spec& spec, const Run& run) {
-  std::ifstream f(fs::path(dir) / sweep::kRunsDir / run.id / "meta.json");
-  if (!f) return false;
-  const auto j = nlohmann::json::parse(f, nullptr, false);
+  const auto j = small_json(fs::path(dir) / sweep::kRunsDir / run.id / "meta.json");
   return !j.is_discarded() && j.is_object() && j.value("written_by", "") == io::kWrittenBy && j.contains("sweep") &&
          j["sweep"].is_object() && j["sweep"].value("plan_hash", "") == spec.plan_hash &&
          j["sweep"].value("run_id", "") == run.id;
@@ -118,9 +126,22 @@ std::string self_exe() {
   return p.string();
 }
 
+// What --slurm refuses before anything is made: #SBATCH lines are split at
+// whitespace and expand %-patterns in file names.
+void check_slurm(const SweepArgs& a) {
+  const std::string dir = io::resolve_target(a.out, false);
+  if (dir.find_first_of(" \t\n\r%") != std::string::npos)
+    throw sweep::SweepError("--out '" + dir + "': a Slurm job's log path may not hold whitespace or '%'");
+  for (const auto& o : a.sbatch)
+    if (o.find_first_of("\n\r") != std::string::npos || o.empty())
+      throw sweep::SweepError("--sbatch '" + o + "': one non-empty option line, e.g. --partition=debug");
+}
+
 // The job array: task k runs `sweep FILE --out DIR --shard k/n`.
 int write_slurm(const Spec& spec, const SweepArgs& a, const std::string& dir) {
   const std::size_t n = a.shards ? std::min(a.shards, spec.runs.size()) : spec.runs.size();
+  std::string job = "wavetank-sweep-";
+  for (char c : spec.name) job += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '.' ? c : '_';
   fs::create_directories(fs::path(dir) / "slurm");
   const std::string tag = "# written by wavetank sweep";
   auto ours = [tag](const std::string& p) {
@@ -133,7 +154,7 @@ int write_slurm(const Spec& spec, const SweepArgs& a, const std::string& dir) {
   {
     std::ofstream s(f.temp_path());
     s << "#!/bin/bash\n" << tag << ": the Slurm job array of " << fs::absolute(spec.file).string() << "\n"
-      << "#SBATCH --job-name=wavetank-sweep-" << spec.name << "\n"
+      << "#SBATCH --job-name=" << job << "\n"
       << "#SBATCH --array=0-" << n - 1 << "\n#SBATCH --ntasks=1\n#SBATCH --cpus-per-task=" << a.threads << "\n"
       << "#SBATCH --output=" << dir << "/slurm/shard-%a.log\n";
     for (const auto& o : a.sbatch) s << "#SBATCH " << o << "\n";
@@ -285,6 +306,7 @@ int sweep_body(const SweepArgs& a) {
     return 2;
   }
   io::install_interrupt_handlers();
+  if (a.slurm) check_slurm(a);
   const std::string dir = prepare_dir(spec, a.out);
   if (a.slurm) return write_slurm(spec, a, dir);
   io::enable_progress("sweep", a.quiet);

@@ -193,6 +193,10 @@ text = open(script).read() if rc == 0 else ""
 check(rc == 0 and "#SBATCH --array=0-2" in text and "#SBATCH --partition=debug" in text and
       '--shard "${SLURM_ARRAY_TASK_ID}/3"' in text and not os.path.exists(os.path.join(sl, "runs")),
       f"--slurm writes the array script and runs nothing: {rc} {err}")
+for args, named in [(["--out", os.path.join(WORK, "with space")], "whitespace"),
+                    (["--out", os.path.join(WORK, "s2"), "--sbatch=--x\n#SBATCH --y"], "--sbatch")]:
+    rc, _, err = run(SMALL, "--slurm", *args)
+    check(rc == 2 and named in err and not os.path.exists(args[1]), f"--slurm {args}: {rc} {err}")
 for k in range(3):
     p = subprocess.run(["bash", script], env=dict(ENV, SLURM_ARRAY_TASK_ID=str(k)), capture_output=True, text=True)
     check(p.returncode == 0, f"array task {k}: {p.stderr}")
