@@ -187,7 +187,9 @@ int run(int argc, char** argv) {
     ps.push_back(wp::make_tight_problem(
         "paper", n_s + " fixed edges, s = 1, Table 1 (m 4, c 7, gamma 0.05), diagonals, exact 1/l, central velocity kick 1 radius 2, t_end " + fmt(t_end),
         wp::paper_scene(a, sz)));
-    if (!a.quick) {
+    // (c) on the subset grids only with --full: its tight reference restarts at every constraint
+    // time, and at 256^2 that reference alone is most of the default report's budget
+    if (!a.quick && (full || n <= subset_above)) {
       exp::progress(kName, n_s + " problem (c): tight reference");
       ps.push_back(wp::make_tight_problem(
           "obstacles", n_s + " vertical-only edges, fixed disc island r 1.5, sphere r 2 (dip 0.5) moving south-north (12x12 layout at the centre), s = 1, Table 1, velocity kick 1, t_end " + fmt(t_end) + "; constraints re-imposed every 0.4",
