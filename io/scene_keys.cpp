@@ -292,10 +292,13 @@ const KeyTable<DisturbanceSpec>& disturbance_table() {
                                       {{"velocity", DisturbanceKind::velocity},
                                        {"position", DisturbanceKind::position},
                                        {"force", DisturbanceKind::force},
-                                       {"step", DisturbanceKind::step}},
+                                       {"step", DisturbanceKind::step},
+                                       {"noise", DisturbanceKind::noise}},
                                       "velocity",
                                       "what the bump is added to; step: the surface rises by amplitude on x >= "
-                                      "center x (a dam break), smoothed over radius"),
+                                      "center x (a dam break), smoothed over radius; noise: seeded uniform random "
+                                      "velocities in [-amplitude, amplitude] x direction per component, on every "
+                                      "node (radius 0) or within cutoff x radius of center"),
        number_key<D>("t", [](D& d) -> double& { return d.t; }, 0.0, non_negative(), "when"),
        derived(numbers_key<D>("center", [](D& d) -> std::array<double, 2>& { return d.center; }, {0, 0}, 2,
                               any_value(), "[x, y] inside the grid"),
@@ -310,7 +313,9 @@ const KeyTable<DisturbanceSpec>& disturbance_table() {
                [](const Scene& s, const D& d) -> KeyValue { return d.kind == DisturbanceKind::force ? s.time.dt : 0.0; },
                "time.dt for a force, else 0"),
        number_key<D>("cutoff", [](D& d) -> double& { return d.cutoff; }, 3.0, positive(),
-                     "the table extends to cutoff x radius")}};
+                     "the table extends to cutoff x radius"),
+       integer_key<D>("seed", [](D& d) -> long& { return d.seed; }, 1, closed(0, 1LL << 62),
+                      "noise only: the random generator's seed (the same seed, the same kick)")}};
   return t;
 }
 

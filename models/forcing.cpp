@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <random>
 
 #include "models/grid.hpp"
 
@@ -52,9 +54,28 @@ GaussianTable sample_step(const ModelParams& p, const DisturbanceSpec& d) {
   return t;
 }
 
+GaussianTable sample_noise(const ModelParams& p, const DisturbanceSpec& d) {
+  GaussianTable t;
+  if (d.radius > 0) {
+    t = sample_gaussian(p, d);  // the reach only; the weights are replaced
+  } else {
+    for (int k = 0; k < p.nodes(); ++k) t.nodes.push_back(k);
+    t.weights.assign(t.nodes.size(), d.amplitude);
+  }
+  std::mt19937_64 rng(static_cast<std::uint64_t>(d.seed));
+  t.per_component.resize(3 * t.nodes.size());
+  for (double& w : t.per_component) {
+    const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;  // [0, 1), 53 random bits
+    w = d.amplitude * (2 * u - 1);
+  }
+  return t;
+}
+
 Forcing::Forcing(const ModelParams& p, const Scene& scene) {
   for (const auto& d : scene.disturbances) {
-    Item it{d, d.kind == DisturbanceKind::step ? sample_step(p, d) : sample_gaussian(p, d)};
+    Item it{d, d.kind == DisturbanceKind::step    ? sample_step(p, d)
+               : d.kind == DisturbanceKind::noise ? sample_noise(p, d)
+                                                  : sample_gaussian(p, d)};
     if (d.kind == DisturbanceKind::force) forces.push_back(std::move(it));
     else impulses.push_back(std::move(it));
   }

@@ -12,6 +12,9 @@ namespace wavetank {
 struct GaussianTable {
   std::vector<int> nodes;
   std::vector<double> weights;  // amplitude * exp(-d^2 / (2 r^2))
+  // noise only: three values (x, y, z) per entry that replace weight (the
+  // model multiplies them by the direction as it does the weight)
+  std::vector<double> per_component;
 };
 
 // Samples the bump of `d` on the grid; radius 0 means the nearest node only.
@@ -20,6 +23,11 @@ GaussianTable sample_gaussian(const ModelParams& p, const DisturbanceSpec& d);
 // times the Gaussian's integral across x = center x, cut off at cutoff x
 // radius behind it.
 GaussianTable sample_step(const ModelParams& p, const DisturbanceSpec& d);
+// A noise disturbance: the nodes of the Gaussian's reach (every node at
+// radius 0), each with three independent uniform values in [-amplitude,
+// amplitude] from a 64-bit Mersenne Twister seeded by d.seed (mapped to
+// doubles by hand, so the values do not depend on the standard library).
+GaussianTable sample_noise(const ModelParams& p, const DisturbanceSpec& d);
 
 struct Forcing {
   struct Item {

@@ -28,6 +28,7 @@ const char* to_string(DisturbanceKind k) {
     case DisturbanceKind::position: return "position";
     case DisturbanceKind::force: return "force";
     case DisturbanceKind::step: return "step";
+    case DisturbanceKind::noise: return "noise";
   }
   return "?";
 }

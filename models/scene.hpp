@@ -43,7 +43,7 @@ struct ObjectSpec {
   std::vector<std::array<double, 4>> path;   // (t, x, y, z) keyframes, t increasing
 };
 
-enum class DisturbanceKind { velocity, position, force, step };
+enum class DisturbanceKind { velocity, position, force, step, noise };
 
 // Additive Gaussian bump g(d) = amplitude * exp(-d^2 / (2 radius^2)), sampled
 // once into a table (paper, "Disturbances"), on velocities or positions at time
@@ -51,6 +51,10 @@ enum class DisturbanceKind { velocity, position, force, step };
 // A step raises the surface by amplitude on x >= center x (a dam break's
 // initial state), sharp at radius 0, else smoothed as the Gaussian's
 // integral across x = center x (models that move a surface: shallow water).
+// Noise adds to every velocity component of the nodes in reach (all nodes at
+// radius 0) an independent uniform value in [-amplitude, amplitude] times
+// direction, from a generator seeded by `seed`: the same scene gives the same
+// kick, and it seeds every mode of the lattice (stability scans).
 struct DisturbanceSpec {
   DisturbanceKind kind = DisturbanceKind::velocity;
   double t = 0;
@@ -60,6 +64,7 @@ struct DisturbanceSpec {
   std::array<double, 3> direction{0, 0, 0};
   double duration = 0;  // force only
   double cutoff = 0;    // table extends to cutoff * radius
+  long seed = 0;        // noise only
 };
 
 struct TimeSpec {

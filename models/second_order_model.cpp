@@ -198,10 +198,17 @@ void SecondOrderModel<T>::apply_impulse(std::size_t idx, T* x, T* v) const {
   T* target = it.spec.kind == DisturbanceKind::position ? x : v;
   const std::size_t n = nodes();
   const auto& dir = it.spec.direction;
+  const auto& noise = it.table.per_component;
   for (std::size_t q = 0; q < it.table.nodes.size(); ++q) {
     const int k = it.table.nodes[q];
     const double w = it.table.weights[q];
-    if (components() == 3) {
+    if (!noise.empty()) {  // independent values per component
+      if (components() == 3) {
+        target[k] += static_cast<T>(noise[3 * q] * dir[0]);
+        target[n + k] += static_cast<T>(noise[3 * q + 1] * dir[1]);
+      }
+      target[(components() == 3 ? 2 * n : 0) + k] += static_cast<T>(noise[3 * q + 2] * dir[2]);
+    } else if (components() == 3) {
       target[k] += static_cast<T>(w * dir[0]);
       target[n + k] += static_cast<T>(w * dir[1]);
       target[2 * n + k] += static_cast<T>(w * dir[2]);

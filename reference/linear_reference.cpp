@@ -178,7 +178,9 @@ LinearReference::LinearReference(const Scene& sc, ReferenceKind kind, const Wate
     std::fill(x.begin(), x.end(), 0.0);
     std::fill(v.begin(), v.end(), 0.0);
     auto& target = it.spec.kind == DisturbanceKind::position ? x : v;
-    for (std::size_t q = 0; q < it.table.nodes.size(); ++q) target[it.table.nodes[q]] += it.table.weights[q] * it.spec.direction[2];
+    const auto& noise = it.table.per_component;  // a noise disturbance's own vertical values
+    for (std::size_t q = 0; q < it.table.nodes.size(); ++q)
+      target[it.table.nodes[q]] += (noise.empty() ? it.table.weights[q] : noise[3 * q + 2]) * it.spec.direction[2];
     std::vector<std::complex<double>> cq(M), cv(M);
     basis_->to_modes(x.data(), cq.data());
     basis_->to_modes(v.data(), cv.data());
