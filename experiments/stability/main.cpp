@@ -1,6 +1,8 @@
-// stability: the largest stable dt of every fixed-step integrator, and of
-// the paper's symplectic Euler against stiffness, mass and damping beside the
-// analytic bound of docs/theory.md s.4; hard cases (explosion, all nodes
+// stability: the largest stable dt of every fixed-step integrator as a
+// measured bracket, and of the paper's symplectic Euler against stiffness,
+// mass and damping beside the analytic bound of docs/theory.md s.4
+// (dt_max.cpp); stability maps over (dt, c) of the newer methods (map.cpp);
+// hard cases (explosion, all nodes
 // vertical-only, very stiff springs, float against double, fast against exact
 // 1/l); a long undamped run with energy and modified-energy drift; and
 // whether the explosion's folding persists as dt falls (physics, not a
@@ -10,7 +12,7 @@
 #include <sstream>
 
 #include "experiments/common/experiment.hpp"
-#include "reference/stability_bound.hpp"
+#include "experiments/stability/sections.hpp"
 #include "integrators/registry.hpp"
 #include "run/driver.hpp"
 #include "models/folding.hpp"
@@ -20,40 +22,7 @@ using namespace wavetank;
 
 namespace {
 
-const char* kName = "stability";
-
-template <class T>
-RunReport run_steps(Scene sc, const std::string& integ, double dt, long steps, AlignedVector<T>* y = nullptr) {
-  sc.time.integrator = integ;
-  sc.time.dt = dt;
-  sc.time.t_end = dt * static_cast<double>(steps);
-  sc.record.series_dt = sc.time.t_end / 10;  // energy checked ten times; non-finite every step
-  sc.record.snapshots.clear();
-  auto model = make_second_order_model<T>(sc);
-  auto in = make_integrator<T>(integ);
-  return run_scene(sc, *model, *in, integrator_config(sc), nullptr, y);
-}
-
-// Largest dt in [lo, hi] for which `steps` steps stay stable, by bisection in
-// log dt to relative width `rel`. Returns hi when hi itself is stable.
-double largest_stable_dt(const Scene& sc, const std::string& integ, double lo, double hi, long steps, double rel,
-                         int* trials) {
-  auto stable = [&](double dt) {
-    ++*trials;
-    try {
-      return run_steps<double>(sc, integ, dt, steps).status == RunStatus::completed;
-    } catch (const std::exception&) {
-      return false;
-    }
-  };
-  if (stable(hi)) return hi;
-  if (!stable(lo)) return 0;
-  while (hi / lo > 1 + rel) {
-    const double mid = std::sqrt(lo * hi);
-    (stable(mid) ? lo : hi) = mid;
-  }
-  return lo;
-}
+using stability::kName;
 
 using exp::fmt;
 
@@ -62,64 +31,14 @@ int run(int argc, char** argv) {
                                  "largest stable dt against the analytic bound, hard cases, long-run energy drift");
   exp::Output out(a);
   exp::Checks check(kName);
-  const long steps = a.quick ? 800 : 1500;
-  const double rel = a.quick ? 0.01 : 0.004;
+  nlohmann::json meta = {{"model", "spring_mass, exact 1/l, stable stretch unless a row says otherwise"},
+                         {"probe_scene", "experiments/stability/scenes/probe.toml"},
+                         {"stability_criterion", "completed without a non-finite state and with the motion energy "
+                                                 "below 100 x its value after the kick (the driver's detector)"}};
 
-  // ---- 1. symplectic Euler: measured dt_max against the analytic bound -------
-  exp::progress(kName, "sweep of symplectic Euler's dt_max against c, m, gamma");
-  struct P {
-    std::string param;
-    double c, m, gamma;
-  };
-  std::vector<P> sweep;
-  const std::vector<double> cs = a.quick ? std::vector<double>{1, 7, 100} : std::vector<double>{1, 3, 7, 20, 100, 400};
-  const std::vector<double> ms = a.quick ? std::vector<double>{1, 16} : std::vector<double>{0.5, 1, 4, 16};
-  const std::vector<double> gs = a.quick ? std::vector<double>{0, 2} : std::vector<double>{0, 0.05, 0.5, 2, 8};
-  for (double c : cs) sweep.push_back({"c", c, 4, 0.05});
-  for (double m : ms) sweep.push_back({"m", 7, m, 0.05});
-  for (double g : gs) sweep.push_back({"gamma", 7, 4, g});
-  exp::Table t1({"sweep", "c", "m", "gamma", "integrator", "precision", "steps_per_trial", "omega_max",
-                 "dt_bound_analytic", "dt_max_measured", "ratio_measured_over_bound", "trials"});
-  double worst_dev = 0;
-  for (const auto& p : sweep) {
-    const Scene sc = exp::own_scene(a, "probe.toml", {{"model.c", p.c}, {"model.m", p.m}, {"model.gamma", p.gamma}});
-    auto model = make_second_order_model<double>(sc);
-    const double w2 = omega_max_squared(*model);
-    const double bound = symplectic_euler_dt_bound(w2, p.gamma / p.m);
-    int trials = 0;
-    const double meas = largest_stable_dt(sc, "symplectic_euler", 0.5 * bound, 1.5 * bound, steps, rel, &trials);
-    worst_dev = std::max(worst_dev, std::abs(meas / bound - 1));
-    t1.row().add(p.param).add(p.c).add(p.m).add(p.gamma).add("symplectic_euler").add("double").add(steps)
-        .add(std::sqrt(w2)).add(bound).add(meas).add(meas / bound).add(trials);
-    exp::progress(kName, "  " + p.param + ": c " + fmt(p.c) + " m " + fmt(p.m) + " gamma " + fmt(p.gamma) +
-                             ": bound " + fmt(bound) + ", measured " + fmt(meas));
-  }
-  t1.write(out.path("dt_max_sweep.csv"));
-  // bisection to `rel`, and growth from the seeded top mode is detected within
-  // `steps` once theta exceeds its limit by more than ~1e-4 (growth per step
-  // ~ 2 sqrt(2 eps)): the measured dt_max must sit within 2% of the bound.
-  check(worst_dev < 0.02, "symplectic Euler dt_max within 2% of the analytic bound (worst " + fmt(worst_dev) + ")");
-
-  // ---- 2. every fixed-step integrator at the paper's parameters --------------
-  exp::progress(kName, "largest stable dt of every fixed-step integrator (Table 1 parameters)");
-  exp::Table t2({"integrator", "order", "implicit", "symplectic", "library", "precision", "steps_per_trial",
-                 "dt_max_measured", "search_limit", "status", "dt_bound_symplectic_euler"});
-  {
-    const Scene sc = exp::own_scene(a, "probe.toml");
-    auto model = make_second_order_model<double>(sc);
-    const double bound = symplectic_euler_dt_bound(omega_max_squared(*model), 0.05 / 4.0);
-    const double limit = 20.0;
-    for (const auto& info : integrator_registry()) {
-      if (info.adaptive) continue;  // they choose their own steps (work_precision measures them)
-      int trials = 0;
-      const double meas = largest_stable_dt(sc, info.name, 1e-3, limit, a.quick ? 300 : 800, 0.01, &trials);
-      const std::string status = meas >= limit ? "stable_to_search_limit" : meas == 0 ? "unstable_everywhere" : "ok";
-      t2.row().add(info.name).add(info.order).add(info.implicit ? "yes" : "no").add(info.symplectic ? "yes" : "no")
-          .add(info.library).add("double").add(a.quick ? 300 : 800).add(meas).add(limit).add(status).add(bound);
-      exp::progress(kName, "  " + info.name + ": dt_max " + fmt(meas) + " (" + status + ")");
-    }
-  }
-  t2.write(out.path("dt_max_integrators.csv"));
+  // ---- 1. and 2. dt_max brackets (dt_max.cpp) ----------------------------------
+  stability::bound_against_measurement(a, out, check, meta);
+  stability::integrators_dt_max(a, out, check, meta);
 
   // ---- 3. hard cases at the paper's dt ----------------------------------------
   exp::progress(kName, "hard cases at dt = 0.4");
@@ -296,12 +215,11 @@ int run(int argc, char** argv) {
   for (long f : folds) persists = persists && f > 0;
   check(persists, "the explosion folds at every dt (physics, not a time-step artefact)");
 
-  exp::write_meta(a, out,
-                  {{"checks", check.json()},
-                   {"model", "spring_mass, exact 1/l, stable stretch unless a row says otherwise"},
-                   {"probe_scene", "experiments/stability/scenes/probe.toml"},
-                   {"stability_criterion",
-                    "completed without a non-finite state and with energy below 100x its value after the kick"}});
+  // ---- 6. stability maps over (dt, c) (map.cpp) --------------------------------
+  stability::stability_maps(a, out, check, meta);
+
+  meta["checks"] = check.json();
+  exp::write_meta(a, out, meta);
   return exp::finish(a, out, check);
 }
 

@@ -1,0 +1,233 @@
+// Parts 1 and 2 of the stability experiment: measured dt_max brackets
+// against the analytic bound, and of every fixed-step integrator.
+#include <cmath>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "experiments/stability/bracket.hpp"
+#include "experiments/stability/omega_max.hpp"
+#include "experiments/stability/sections.hpp"
+#include "experiments/stability/trials.hpp"
+#include "integrators/registry.hpp"
+#include "reference/stability_bound.hpp"
+
+namespace wavetank::stability {
+
+namespace {
+
+using exp::fmt;
+
+// The search every dt_max row uses: a scan from kScanLo by factors of 2 up
+// to kScanHi, then bisection; none of it depends on any bound.
+constexpr double kScanLo = 1e-2, kScanHi = 20.0, kScanFactor = 2.0;
+
+Bracket search(const Scene& sc, const std::string& integ, long steps, double rel) {
+  return find_bracket([&](double dt) { return run_trial(sc, integ, dt, steps); }, kScanLo, kScanHi, kScanFactor, rel);
+}
+
+// The paper's 50 x 50 scene with the probe's kind of start: seeded noise on
+// every velocity component, small enough for the linear bound.
+Scene paper_grid_probe(const exp::Args& a) {
+  return exp::shared_scene(a, "paper_fig4.toml",
+                           {{"disturbance.0.kind", std::string("noise")},
+                            {"disturbance.0.radius", 0.0},
+                            {"disturbance.0.amplitude", 0.01},
+                            {"disturbance.0.direction", std::vector<double>{1, 1, 1}},
+                            {"record.snapshots", std::vector<double>{}}});
+}
+
+}  // namespace
+
+void bound_against_measurement(const exp::Args& a, exp::Output& out, exp::Checks& check, nlohmann::json& meta) {
+  exp::progress(kName, "symplectic Euler's dt_max bracket against the analytic bound over c, m, gamma");
+  const long steps = a.quick ? 800 : 1500;
+  const double rel = a.quick ? 1e-3 : 1e-4;
+  struct P {
+    std::string param;
+    double c, m, gamma;
+  };
+  std::vector<P> sweep;
+  const std::vector<double> cs = a.quick ? std::vector<double>{1, 7, 100} : std::vector<double>{1, 3, 7, 20, 100, 400};
+  const std::vector<double> ms = a.quick ? std::vector<double>{1, 16} : std::vector<double>{0.5, 1, 4, 16};
+  const std::vector<double> gs = a.quick ? std::vector<double>{0, 2} : std::vector<double>{0, 0.05, 0.5, 2, 8};
+  for (double c : cs) sweep.push_back({"c", c, 4, 0.05});
+  for (double m : ms) sweep.push_back({"m", 7, m, 0.05});
+  for (double g : gs) sweep.push_back({"gamma", 7, 4, g});
+  exp::Table t({"sweep", "c", "m", "gamma", "integrator", "precision", "steps_per_trial", "omega_max",
+                "dt_bound_analytic", "dt_lo_stable", "dt_hi_not_stable", "bracket_rel_width", "stop_at_hi",
+                "lo_over_bound", "hi_over_bound", "trials"});
+  bool never_below = true;
+  double worst_gap = 0;
+  for (const auto& p : sweep) {
+    const Scene sc = exp::own_scene(a, "probe.toml", {{"model.c", p.c}, {"model.m", p.m}, {"model.gamma", p.gamma}});
+    auto model = make_second_order_model<double>(sc);
+    const double w2 = omega_max_squared(*model);
+    const double bound = symplectic_euler_dt_bound(w2, p.gamma / p.m);
+    const Bracket b = search(sc, "symplectic_euler", steps, rel);
+    never_below = never_below && b.hi > bound;
+    worst_gap = std::max(worst_gap, std::abs(b.lo / bound - 1));
+    t.row().add(p.param).add(p.c).add(p.m).add(p.gamma).add("symplectic_euler").add("double").add(steps)
+        .add(std::sqrt(w2)).add(bound).add(b.lo).add(b.hi).add(b.rel_width()).add(to_string(b.at_hi))
+        .add(b.lo / bound).add(b.hi / bound).add(b.trials);
+    exp::progress(kName, "  " + p.param + ": c " + fmt(p.c) + " m " + fmt(p.m) + " gamma " + fmt(p.gamma) +
+                             ": bound " + fmt(bound) + ", bracket [" + fmt(b.lo) + ", " + fmt(b.hi) + "]");
+  }
+  t.write(out.path("dt_max_sweep.csv"));
+  // Linear theory: every step below the bound is stable, so no failing step
+  // may lie below it. Above it the top mode grows by ~ exp(2 sqrt(2 delta))
+  // per step at dt = bound (1 + delta), so over >= 800 steps from a noise start
+  // (top mode ~1/n of the energy, n ~ 10^3) the detector's factor 100 is
+  // reached for delta ~ 1e-5: the bracket's lower end must lie within 1e-3 of
+  // the bound (a hundred times that lag; any larger gap is a detector or
+  // bound error, not a horizon effect).
+  check(never_below, "no step below the analytic bound failed (every bracket's upper end is above the bound)");
+  check(worst_gap < 1e-3, "every bracket's lower end lies within 1e-3 of the bound (worst " + fmt(worst_gap) + ")");
+
+  // ---- the detector just below and just above the limit, undamped, long runs
+  // The driver's growth bound follows the plain energy, which symplectic
+  // Euler does not conserve: a mode at theta = omega dt swings it by up to
+  // 1 / (1 - theta / 2). From the noise start the top mode holds about 1/n of
+  // the energy (n free components), so at 0.999 of the limit the swing adds
+  // about 1000 / n of the start's energy, far below the factor 100: the run must
+  // complete however long it is, and the same run at 1.001 must be caught.
+  {
+    const long long_steps = a.quick ? 5000 : 20000;
+    const Scene sc = exp::own_scene(a, "probe.toml", {{"model.gamma", 0.0}});
+    auto model = make_second_order_model<double>(sc);
+    const double bound = symplectic_euler_dt_bound(omega_max_squared(*model), 0.0);
+    exp::Table d({"start", "gamma", "dt_over_bound", "dt", "steps", "status", "message"});
+    for (const double f : {0.999, 1.001}) {
+      const Trial tr = run_trial(sc, "symplectic_euler", f * bound, long_steps);
+      d.row().add("noise").add(0.0).add(f).add(f * bound).add(long_steps).add(tr.stable() ? "completed" : to_string(tr.stop))
+          .add(tr.message);
+      if (f < 1)
+        check(tr.stable(), "undamped, noise start, 0.999 of the bound: " + std::to_string(long_steps) +
+                               " steps complete (" + tr.message + ")");
+      else
+        check(!tr.stable(), "undamped, noise start, 1.001 of the bound: detected as unstable");
+    }
+    d.write(out.path("detector_near_limit.csv"));
+  }
+
+  // ---- the bound of the paper's grid, by Lanczos, and the measured bracket there
+  exp::progress(kName, "the bound on the paper's 50 x 50 grid (Lanczos) and its measured bracket");
+  exp::Table g({"grid", "nodes", "free_components", "omega2_method", "omega2_max", "lanczos_residual",
+                "lanczos_iterations", "dt_bound_analytic", "dt_lo_stable", "dt_hi_not_stable", "bracket_rel_width",
+                "stop_at_hi", "steps_per_trial"});
+  double dense16 = 0, lanczos16 = 0, bound50 = 0;
+  for (const bool paper : {false, true}) {
+    const Scene sc = paper ? paper_grid_probe(a) : exp::own_scene(a, "probe.toml");
+    auto model = make_second_order_model<double>(sc);
+    std::size_t nf = 0;
+    for (std::size_t d = 0; d < model->ndof(); ++d) nf += model->is_free(d);
+    const LanczosEstimate le = omega_max_squared_lanczos(*model);
+    const double gm = sc.params.gamma / sc.params.m;
+    const Bracket b = search(sc, "symplectic_euler", steps, rel);
+    const std::string grid = std::to_string(sc.params.nx) + "x" + std::to_string(sc.params.ny);
+    if (!paper) {
+      dense16 = omega_max_squared(*model);
+      lanczos16 = le.omega2;
+      g.row().add(grid).add(long(model->nodes())).add(long(nf)).add("dense").add(dense16).add(NAN).add(0L)
+          .add(symplectic_euler_dt_bound(dense16, gm)).add(b.lo).add(b.hi).add(b.rel_width()).add(to_string(b.at_hi))
+          .add(steps);
+    } else {
+      bound50 = symplectic_euler_dt_bound(le.omega2, gm);
+      check(b.hi > bound50 && std::abs(b.lo / bound50 - 1) < 1e-3,
+            "on the paper's 50 x 50 the bracket [" + fmt(b.lo) + ", " + fmt(b.hi) + "] sits on the Lanczos bound " +
+                fmt(bound50) + " (as on 16 x 16)");
+    }
+    g.row().add(grid).add(long(model->nodes())).add(long(nf)).add("lanczos").add(le.omega2).add(le.residual)
+        .add(long(le.iterations)).add(symplectic_euler_dt_bound(le.omega2, gm)).add(b.lo).add(b.hi)
+        .add(b.rel_width()).add(to_string(b.at_hi)).add(steps);
+    exp::progress(kName, "  " + grid + ": omega_max^2 " + fmt(le.omega2) + " (Lanczos, residual " +
+                             fmt(le.residual) + "), bound " + fmt(symplectic_euler_dt_bound(le.omega2, gm)));
+  }
+  g.write(out.path("bound_grids.csv"));
+  // Lanczos converges to the extreme eigenvalue first; on 16 x 16 it must
+  // reproduce the dense solve to far better than any bracket's width.
+  check(std::abs(lanczos16 / dense16 - 1) < 1e-8,
+        "Lanczos reproduces the dense omega_max^2 on 16 x 16 (" + fmt(lanczos16) + " vs " + fmt(dense16) + ")");
+  meta["dt_bound_paper_grid"] = bound50;
+}
+
+void integrators_dt_max(const exp::Args& a, exp::Output& out, exp::Checks& check, nlohmann::json& meta) {
+  exp::progress(kName, "dt_max bracket of every fixed-step integrator (Table 1 parameters, 16 x 16)");
+  const long steps = a.quick ? 150 : 400;
+  const long horizon = 4 * steps;
+  const double rel = a.quick ? 0.05 : 0.02;
+  exp::Table t({"integrator", "order", "implicit", "symplectic", "library", "precision", "steps_per_trial",
+                "dt_lo_stable", "dt_hi_not_stable", "bracket_rel_width", "stop_at_hi", "message_at_hi",
+                "horizon_steps", "stable_at_lo_over_horizon", "dt_lo_over_horizon", "dt_hi_over_horizon",
+                "horizon_lo_ratio", "limited_by", "rhs_evals_per_step",
+                "jac_vecs_per_step", "jacobians_per_step", "rhs_count", "reported_rhs_evals_per_step",
+                "dt_max_per_rhs_eval",
+                "trials", "search_lo", "search_hi", "dt_bound_symplectic_euler"});
+  const Scene sc = exp::own_scene(a, "probe.toml");
+  auto model = make_second_order_model<double>(sc);
+  const double bound = symplectic_euler_dt_bound(omega_max_squared(*model), sc.params.gamma / sc.params.m);
+  std::map<std::string, Bracket> found;
+  std::map<std::string, Evaluations> evals;
+  std::map<std::string, std::string> limited;
+  for (const auto& info : integrator_registry()) {
+    if (info.adaptive) continue;  // they choose their own steps (work_precision measures them)
+    const Bracket b = search(sc, info.name, steps, rel);
+    // the same method at the bracket's lower end for four times the steps;
+    // where it fails there, the bracket again at that horizon. A method with
+    // a stability limit keeps it (the lower end moves only by the detector's
+    // lag); one unstable at every step (a stability region without an
+    // interval of the imaginary axis: explicit Euler, Heun) grows slowly at
+    // every step (explicit Euler by ~ dt^2 omega^2 a step), so its "dt_max"
+    // falls as the trial grows (explicit Euler's halves for four times the
+    // steps). Two brackets of one threshold, each rel wide, differ in their
+    // lower ends by less than 2 rel: a larger move is the horizon's.
+    const bool lasts = b.lo > 0 && run_trial(sc, info.name, b.lo, horizon).stable();
+    Bracket bh = b;
+    if (b.lo > 0 && !lasts)
+      bh = find_bracket([&](double dt) { return run_trial(sc, info.name, dt, horizon); }, b.lo / 16, b.lo, 2.0, rel);
+    const double ratio = b.lo > 0 ? bh.lo / b.lo : NAN;
+    const bool horizon_limited = !lasts && b.lo > 0 && ratio < 1 - 2 * rel;
+    std::string lim = b.lo <= 0                      ? "unstable at the smallest step searched"
+                      : horizon_limited              ? "the trial's horizon (dt_max falls as the trial grows)"
+                      : b.at_hi == Stop::search_limit ? "nothing up to the search limit"
+                      : b.at_hi == Stop::solver_failure ? "its solver failing (not instability)"
+                      : b.at_hi == Stop::refused      ? "refused"
+                                                      : "instability";
+    const Evaluations ev = count_evaluations(sc, info.name, b.lo > 0 ? b.lo : kScanLo, steps);
+    found[info.name] = b;
+    evals[info.name] = ev;
+    limited[info.name] = lim;
+    t.row().add(info.name).add(info.order).add(info.implicit ? "yes" : "no").add(info.symplectic ? "yes" : "no")
+        .add(info.library).add("double").add(steps).add(b.lo).add(b.hi).add(b.rel_width()).add(to_string(b.at_hi))
+        .add(b.message).add(horizon).add(lasts ? "yes" : "no").add(bh.lo).add(bh.hi).add(ratio).add(lim).add(ev.forces).add(ev.jac_vecs)
+        .add(ev.jacobians).add(ev.note).add(ev.reported).add(ev.forces > 0 ? b.lo / ev.forces : NAN).add(b.trials).add(kScanLo)
+        .add(kScanHi).add(bound);
+    exp::progress(kName, "  " + info.name + ": [" + fmt(b.lo) + ", " + fmt(b.hi) + "], " + lim + ", " +
+                             fmt(ev.forces) + " RHS evaluations a step (" + ev.note + ")");
+  }
+  t.write(out.path("dt_max_integrators.csv"));
+  if (found.count("symplectic_euler_fused"))
+    check(found["symplectic_euler_fused"].lo == found["symplectic_euler"].lo &&
+              found["symplectic_euler_fused"].hi == found["symplectic_euler"].hi,
+          "the fused symplectic Euler has the clear one's bracket (the same operations)");
+  // the counting model and the methods' own counters see the same calls for
+  // the project's own explicit one-step methods
+  for (const std::string n : {"symplectic_euler", "velocity_verlet", "rk4", "ssp_rk3"})
+    if (evals.count(n))
+      check(std::abs(evals[n].forces - evals[n].reported) < 0.01,
+            n + ": RHS evaluations counted in the model (" + fmt(evals[n].forces) + ") = its own count (" +
+                fmt(evals[n].reported) + ")");
+  if (limited.count("forward_euler"))
+    check(limited["forward_euler"].rfind("the trial's horizon", 0) == 0,
+          "forward Euler's 'dt_max' is the trial's horizon: it falls when the trial is " + std::to_string(horizon) +
+              " steps long");
+  if (limited.count("symplectic_euler"))
+    check(limited["symplectic_euler"] == "instability", "symplectic Euler's dt_max is a stability limit, not a horizon");
+  meta["integrator_search"] = {{"scan", "from " + fmt(kScanLo) + " by factors of " + fmt(kScanFactor) + " to " +
+                                            fmt(kScanHi) + ", then bisection in log dt"},
+                               {"bracket_rel_width_target", rel},
+                               {"steps_per_trial", steps},
+                               {"horizon_steps", horizon}};
+}
+
+}  // namespace wavetank::stability
