@@ -314,7 +314,7 @@ const KeyTable<DisturbanceSpec>& disturbance_table() {
                "time.dt for a force, else 0"),
        number_key<D>("cutoff", [](D& d) -> double& { return d.cutoff; }, 3.0, positive(),
                      "the table extends to cutoff x radius"),
-       integer_key<D>("seed", [](D& d) -> long& { return d.seed; }, 1, closed(0, 1LL << 62),
+       integer_key<D>("seed", [](D& d) -> long& { return d.seed; }, 1, closed(0, 2147483647),
                       "noise only: the random generator's seed (the same seed, the same kick)")}};
   return t;
 }
