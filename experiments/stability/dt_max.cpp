@@ -65,8 +65,13 @@ void bound_against_measurement(const exp::Args& a, exp::Output& out, exp::Checks
     const double w2 = omega_max_squared(*model);
     const double bound = symplectic_euler_dt_bound(w2, p.gamma / p.m);
     const Bracket b = search(sc, "symplectic_euler", steps, rel);
-    never_below = never_below && b.hi > bound;
-    worst_gap = std::max(worst_gap, std::abs(b.lo / bound - 1));
+    // undamped without pre-tension the vertical motion has no restoring
+    // force and drifts, stretching the springs: the state leaves the rest
+    // state the bound linearises about, so only damped rows are held to it
+    if (p.gamma > 0) {
+      never_below = never_below && b.hi > bound;
+      worst_gap = std::max(worst_gap, std::abs(b.lo / bound - 1));
+    }
     t.row().add(p.param).add(p.c).add(p.m).add(p.gamma).add("symplectic_euler").add("double").add(steps)
         .add(std::sqrt(w2)).add(bound).add(b.lo).add(b.hi).add(b.rel_width()).add(to_string(b.at_hi))
         .add(b.lo / bound).add(b.hi / bound).add(b.trials);
@@ -81,8 +86,9 @@ void bound_against_measurement(const exp::Args& a, exp::Output& out, exp::Checks
   // reached for delta ~ 1e-5: the bracket's lower end must lie within 1e-3 of
   // the bound (a hundred times that lag; any larger gap is a detector or
   // bound error, not a horizon effect).
-  check(never_below, "no step below the analytic bound failed (every bracket's upper end is above the bound)");
-  check(worst_gap < 1e-3, "every bracket's lower end lies within 1e-3 of the bound (worst " + fmt(worst_gap) + ")");
+  check(never_below, "damped rows: no step below the analytic bound failed (every bracket's upper end is above it)");
+  check(worst_gap < 1e-3,
+        "damped rows: every bracket's lower end lies within 1e-3 of the bound (worst " + fmt(worst_gap) + ")");
 
   // ---- the detector just below and just above the limit, undamped, long runs
   // The driver's growth bound follows the plain energy, which symplectic
@@ -91,21 +97,24 @@ void bound_against_measurement(const exp::Args& a, exp::Output& out, exp::Checks
   // the energy (n free components), so at 0.999 of the limit the swing adds
   // about 1000 / n of the start's energy, far below the factor 100: the run must
   // complete however long it is, and the same run at 1.001 must be caught.
+  // Pre-tensioned (s = 0.9): every mode has a restoring force, so the
+  // undamped state stays near the rest state the bound is for (without
+  // pre-tension the vertical motion drifts and the lattice stiffens).
   {
     const long long_steps = a.quick ? 5000 : 20000;
-    const Scene sc = exp::own_scene(a, "probe.toml", {{"model.gamma", 0.0}});
+    const Scene sc = exp::own_scene(a, "probe.toml", {{"model.gamma", 0.0}, {"model.s", 0.9}});
     auto model = make_second_order_model<double>(sc);
     const double bound = symplectic_euler_dt_bound(omega_max_squared(*model), 0.0);
-    exp::Table d({"start", "gamma", "dt_over_bound", "dt", "steps", "status", "message"});
+    exp::Table d({"start", "gamma", "s", "dt_over_bound", "dt", "steps", "status", "message"});
     for (const double f : {0.999, 1.001}) {
       const Trial tr = run_trial(sc, "symplectic_euler", f * bound, long_steps);
-      d.row().add("noise").add(0.0).add(f).add(f * bound).add(long_steps).add(tr.stable() ? "completed" : to_string(tr.stop))
+      d.row().add("noise").add(0.0).add(0.9).add(f).add(f * bound).add(long_steps).add(tr.stable() ? "completed" : to_string(tr.stop))
           .add(tr.message);
       if (f < 1)
-        check(tr.stable(), "undamped, noise start, 0.999 of the bound: " + std::to_string(long_steps) +
+        check(tr.stable(), "undamped, pre-tensioned, noise start, 0.999 of the bound: " + std::to_string(long_steps) +
                                " steps complete (" + tr.message + ")");
       else
-        check(!tr.stable(), "undamped, noise start, 1.001 of the bound: detected as unstable");
+        check(!tr.stable(), "undamped, pre-tensioned, noise start, 1.001 of the bound: detected as unstable");
     }
     d.write(out.path("detector_near_limit.csv"));
   }

@@ -104,6 +104,7 @@ for ax, m in zip(axes.flat, methods):
     code = np.full((len(cs), len(dts)), np.nan)
     for c, dt, cell in zip(mp["c"][sel], mp["dt"][sel], mp["cell"][sel]):
         code[np.searchsorted(cs, c), np.searchsorted(dts, dt)] = cells.index(cell)
+    ax.grid(False)
     ax.pcolormesh(edges(dts), edges(cs), np.ma.masked_invalid(code), cmap=cmap, vmin=-0.5,
                   vmax=len(cells) - 0.5, edgecolors="w", linewidth=0.5)
     ax.set_xscale("log")
