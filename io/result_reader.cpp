@@ -122,12 +122,12 @@ std::vector<double> read_snapshot_times(const std::string& dir, std::size_t expe
 
 }  // namespace
 
-ResultData read_result(const std::string& dir) {
+ResultIndex read_result_index(const std::string& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw ResultError("'" + dir + "' is not a result directory (not a directory)");
   if (!fs::exists(dir + "/meta.json", ec))
     throw ResultError("'" + dir + "' is not a result directory (no meta.json)");
-  ResultData r;
+  ResultIndex r;
   r.dir = dir;
   r.meta = read_meta(dir);
   const std::string hp = regular_file(dir, "heights.npy");
@@ -145,7 +145,19 @@ ResultData read_result(const std::string& dir) {
   r.ny = static_cast<int>(ny);
   r.nx = static_cast<int>(nx);
   r.times = read_snapshot_times(dir, h.shape[0]);
-  r.heights = read_npy_frames(hp, h, 0, h.shape[0]);
+  r.heights = h;
+  return r;
+}
+
+ResultData read_result(const std::string& dir) {
+  ResultIndex i = read_result_index(dir);
+  ResultData r;
+  r.dir = i.dir;
+  r.meta = std::move(i.meta);
+  r.nx = i.nx;
+  r.ny = i.ny;
+  r.times = std::move(i.times);
+  r.heights = read_npy_frames(i.dir + "/heights.npy", i.heights, 0, i.heights.shape[0]);
   return r;
 }
 

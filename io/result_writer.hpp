@@ -83,5 +83,15 @@ struct ResultData {
   std::vector<double> heights;  // [S, ny, nx]
 };
 ResultData read_result(const std::string& dir);
+// The same checks without reading any frame (the exporters read one frame at
+// a time): meta.json, heights.npy's header and snapshots.csv's times.
+struct ResultIndex {
+  std::string dir;
+  nlohmann::json meta;
+  int nx = 0, ny = 0;
+  std::vector<double> times;
+  NpyHeader heights;  // [S, ny, nx]
+};
+ResultIndex read_result_index(const std::string& dir);
 
 }  // namespace wavetank

@@ -38,26 +38,23 @@ Model<T>::Model(const Scene& scene)
     wavemakers_.emplace_back(params_, w, [&](double omega) { return k_of_omega(scene, info, omega); });
 }
 
-template <class T>
-void Model<T>::normals(const T* y, double* n3) const {
-  const int nx = params_.nx, ny = params_.ny;
-  std::vector<double> p(3 * nodes());
-  positions(y, p.data());
-  const double Lx = nx * params_.h, Ly = ny * params_.h;
-  auto at = [&](int i, int j, int c) { return p[3 * static_cast<std::size_t>(j * nx + i) + c]; };
+void grid_normals(const ModelParams& params, const double* p3, double* n3) {
+  const int nx = params.nx, ny = params.ny;
+  const double Lx = nx * params.h, Ly = ny * params.h;
+  auto at = [&](int i, int j, int c) { return p3[3 * static_cast<std::size_t>(j * nx + i) + c]; };
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
       double du[3], dv[3];
       int i0 = i - 1, i1 = i + 1, j0 = j - 1, j1 = j + 1;
       double shx0 = 0, shx1 = 0, shy0 = 0, shy1 = 0;  // periodic wrap offsets
-      if (params_.periodic_x()) {
+      if (params.periodic_x()) {
         if (i0 < 0) { i0 += nx; shx0 = -Lx; }
         if (i1 >= nx) { i1 -= nx; shx1 = Lx; }
       } else {
         i0 = std::max(i0, 0);
         i1 = std::min(i1, nx - 1);
       }
-      if (params_.periodic_y()) {
+      if (params.periodic_y()) {
         if (j0 < 0) { j0 += ny; shy0 = -Ly; }
         if (j1 >= ny) { j1 -= ny; shy1 = Ly; }
       } else {
@@ -75,6 +72,13 @@ void Model<T>::normals(const T* y, double* n3) const {
       double* out = n3 + 3 * static_cast<std::size_t>(j * nx + i);
       for (int c = 0; c < 3; ++c) out[c] = len > 0 ? nn[c] / len : (c == 2 ? 1.0 : 0.0);
     }
+}
+
+template <class T>
+void Model<T>::normals(const T* y, double* n3) const {
+  std::vector<double> p(3 * nodes());
+  positions(y, p.data());
+  grid_normals(params_, p.data(), n3);
 }
 
 template <>

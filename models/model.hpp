@@ -96,6 +96,11 @@ class Model {
   std::vector<Wavemaker> wavemakers_;  // built with the model's own dispersion relation
 };
 
+// The normals above from absolute positions alone (3 per node, rows j then
+// columns i), for surfaces read back from a result (mesh, export, render):
+// the same formula, so a result's normals equal the run's Model::normals.
+void grid_normals(const ModelParams& params, const double* p3, double* n3);
+
 // Builds the scene's model (scene.model, a registry name); throws SceneError
 // when the scene asks for something the model cannot do.
 template <class T>

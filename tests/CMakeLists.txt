@@ -45,7 +45,7 @@ if(Python3_Interpreter_FOUND)
     $<TARGET_FILE:wavetank-cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/advise_work)
 endif()
 
-wavetank_test(surface_test surface/surface_test.cpp)
+wavetank_test(surface_test surface/surface_test.cpp surface/export_test.cpp)
 target_link_libraries(surface_test PRIVATE wavetank::surface)
 wavetank_test(render_test surface/render_test.cpp)
 target_link_libraries(render_test PRIVATE wavetank::render)

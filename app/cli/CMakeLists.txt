@@ -1,6 +1,7 @@
 # wavetank-cli: the program behind `./wavetank SUBCOMMAND`. CLI11 is slow to
 # compile, so it lives in main.cpp alone; commands are in their own files.
-add_library(wavetank_commands advise.cpp catalog.cpp simulate.cpp reference.cpp compare.cpp mesh.cpp)
+add_library(wavetank_commands advise.cpp catalog.cpp simulate.cpp reference.cpp compare.cpp mesh.cpp
+  result_surface.cpp)
 target_link_libraries(wavetank_commands PUBLIC wavetank::run wavetank::reference wavetank::surface)
 add_executable(wavetank-cli main.cpp)
 target_link_libraries(wavetank-cli PRIVATE wavetank_commands CLI11::CLI11)

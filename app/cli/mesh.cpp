@@ -1,7 +1,8 @@
 // `wavetank mesh RESULT --snapshot K --out FILE.ply`: any snapshot of a
 // result directory as a triangle mesh (the paper's two triangles per cell
-// over the absolute node positions of positions.npy; normals.npy adds vertex
-// normals when the run recorded them) for Blender or ParaView. The file is
+// over the absolute node positions of positions.npy, with vertex normals:
+// normals.npy's when the run recorded them, else the same formula applied to
+// the positions, grid_normals in models/model.hpp) for Blender or ParaView. The file is
 // written through io::OutputFile: a temporary file beside it renamed into
 // place, never replacing a file that is not a PLY written by wavetank, and a
 // wavetank PLY only with --force.
@@ -9,6 +10,7 @@
 #include <iostream>
 
 #include "app/cli/commands.hpp"
+#include "app/cli/result_surface.hpp"
 #include "io/npy.hpp"
 #include "surface/ply.hpp"
 
@@ -62,9 +64,13 @@ int cmd_mesh(const std::string& result, long snapshot, const std::string& out, b
         throw NpyError(nrm_path + ": its shape " + shape_text(N.shape) + " is not positions.npy's " +
                        shape_text(P.shape));
       nrm = read_npy_frames(nrm_path, N, k, 1);
+    } else {
+      // not recorded: the run's own normal formula on the positions, with the
+      // grid step and edges of the result's scene (it wraps periodic edges)
+      nrm = ResultSurface(result).normals(k, pos);
     }
-    const PlyMesh mesh = make_ply_mesh(full_triangulation(static_cast<int>(nx), static_cast<int>(ny)), pos.data(),
-                                       nrm.empty() ? nullptr : nrm.data());
+    const PlyMesh mesh =
+        make_ply_mesh(full_triangulation(static_cast<int>(nx), static_cast<int>(ny)), pos.data(), nrm.data());
     write_ply(file->temp_path(), mesh, !ascii);
     file->commit();
     std::cerr << "[mesh] snapshot " << snapshot << " of " << result << ": " << mesh.vertices() << " vertices, "
