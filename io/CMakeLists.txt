@@ -13,3 +13,9 @@ add_library(wavetank::io ALIAS wavetank_io)
 target_link_libraries(wavetank_io
   PUBLIC wavetank::models wavetank::integrators nlohmann_json::nlohmann_json
   PRIVATE tomlplusplus::tomlplusplus)
+# wavetank::xdmf: a result's surface as XDMF 3 + HDF5 for ParaView (xdmf.hpp);
+# its own library so that only the exporter links HDF5.
+find_package(HDF5 REQUIRED COMPONENTS C)
+add_library(wavetank_xdmf xdmf.cpp)
+add_library(wavetank::xdmf ALIAS wavetank_xdmf)
+target_link_libraries(wavetank_xdmf PUBLIC wavetank_flags PRIVATE HDF5::HDF5)

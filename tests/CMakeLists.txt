@@ -40,6 +40,14 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME cli.output_rules COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/output_rules.py
     $<TARGET_FILE:wavetank-cli> $<TARGET_FILE:paper_scene> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/output_rules)
   set_tests_properties(cli.output_rules PROPERTIES TIMEOUT 600)
+  # `wavetank export` (XDMF + HDF5 read back with h5py, glTF against the spec's
+  # rules) and `mesh`'s normals: the files hold the result's data
+  add_test(NAME cli.export COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/export.py
+    $<TARGET_FILE:wavetank-cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/export_work)
+  # `wavetank render --mp4`: one video frame per snapshot (ffprobe), the refusals
+  add_test(NAME cli.render_mp4 COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/render.py
+    $<TARGET_FILE:wavetank-cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/render_work)
+  set_tests_properties(cli.render_mp4 PROPERTIES SKIP_REGULAR_EXPRESSION "RENDER_TEST_SKIPPED")
   # `wavetank advise`: bad input, the choice rule, agreement with results/models
   add_test(NAME cli.advise COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/advise.py
     $<TARGET_FILE:wavetank-cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/advise_work)

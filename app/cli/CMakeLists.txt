@@ -1,8 +1,9 @@
 # wavetank-cli: the program behind `./wavetank SUBCOMMAND`. CLI11 is slow to
 # compile, so it lives in main.cpp alone; commands are in their own files.
 add_library(wavetank_commands advise.cpp catalog.cpp simulate.cpp reference.cpp compare.cpp mesh.cpp
-  result_surface.cpp)
-target_link_libraries(wavetank_commands PUBLIC wavetank::run wavetank::reference wavetank::surface)
+  result_surface.cpp export.cpp render.cpp)
+target_link_libraries(wavetank_commands PUBLIC wavetank::run wavetank::reference wavetank::surface
+  PRIVATE wavetank::xdmf wavetank::render)
 add_executable(wavetank-cli main.cpp)
 target_link_libraries(wavetank-cli PRIVATE wavetank_commands CLI11::CLI11)
 target_link_libraries(wavetank-cli PRIVATE wavetank_view)

@@ -54,6 +54,23 @@ int cmd_models(bool json);
 int cmd_keys(const std::string& check_file, const std::string& update_file);
 int cmd_mesh(const std::string& result, long snapshot, const std::string& out, bool ascii, bool force);
 
+struct ExportArgs {
+  std::string result;
+  std::string xdmf, glb;          // exactly one: OUT.xdmf (+ OUT.h5) or OUT.glb
+  std::optional<long> snapshot;   // none: every snapshot
+  bool force = false;             // replace files wavetank wrote (never anything else)
+};
+int cmd_export(const ExportArgs& a);
+
+struct RenderArgs {
+  std::string result;
+  std::string mp4;
+  int width = 800, height = 600, fps = 10;
+  bool force = false;  // replace an .mp4 wavetank wrote (never anything else)
+};
+// Every snapshot rendered off-screen (OSMesa) and encoded by ffmpeg.
+int cmd_render(const RenderArgs& a);
+
 struct ReferenceArgs {
   std::string scene;
   std::vector<std::string> set;

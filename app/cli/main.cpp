@@ -77,6 +77,24 @@ int main(int argc, char** argv) {
   me->add_flag("--force", mforce, "replace an existing PLY file written by wavetank (never anything else)");
   me->add_flag("--ascii", mascii, "ASCII PLY (default binary little-endian)");
 
+  ExportArgs ex;
+  auto* xp = app.add_subcommand("export", "a result's surface for ParaView (XDMF + HDF5) or Blender (glTF .glb)");
+  xp->add_option("result", ex.result, "result directory (with positions.npy)")->required();
+  xp->add_option("--xdmf", ex.xdmf, "OUT.xdmf (+ OUT.h5 beside it): every snapshot as an animated mesh");
+  xp->add_option("--glb", ex.glb, "OUT.glb: binary glTF 2.0, the snapshots as morph targets with an animation");
+  xp->add_option("--snapshot", ex.snapshot, "only this snapshot (see snapshots.csv)");
+  xp->add_flag("--force", ex.force, "replace files written by wavetank at the outputs (never anything else)");
+
+  RenderArgs rd;
+  auto* rn = app.add_subcommand("render", "every snapshot of a result drawn off-screen and encoded by ffmpeg");
+  rn->add_option("result", rd.result, "result directory (with positions.npy)")->required();
+  rn->add_option("--mp4", rd.mp4, "OUT.mp4 (a new path, or a video written by wavetank to replace with --force)")
+      ->required();
+  rn->add_option("--fps", rd.fps, "snapshots per second of video")->capture_default_str();
+  rn->add_option("--width", rd.width, "frame width, pixels (even)")->capture_default_str();
+  rn->add_option("--height", rd.height, "frame height, pixels (even)")->capture_default_str();
+  rn->add_flag("--force", rd.force, "replace an existing video written by wavetank (never anything else)");
+
   bool ijson = false;
   auto* il = app.add_subcommand("integrators", "list the registered integrators");
   il->add_flag("--json", ijson, "machine-readable");
@@ -123,6 +141,8 @@ int main(int argc, char** argv) {
     if (ml->parsed()) return cmd_models(mjson);
     if (kl->parsed()) return cmd_keys(kcheck, kupdate);
     if (me->parsed()) return cmd_mesh(mresult, msnap, mout, mascii, mforce);
+    if (xp->parsed()) return cmd_export(ex);
+    if (rn->parsed()) return cmd_render(rd);
     if (vw->parsed()) {
       view.overlay = !no_overlay;
       return cmd_view(view);
