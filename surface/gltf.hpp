@@ -12,6 +12,7 @@
 // whose LINEAR sampler over the mesh weights holds, at each snapshot time,
 // the weight 1 for that frame's target and 0 for all others: between two
 // snapshots the surface is blended linearly, at a snapshot it is exact.
+// glTF plays its times as seconds: one scene time unit is one second.
 #pragma once
 #include <functional>
 #include <string>

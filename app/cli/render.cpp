@@ -73,7 +73,16 @@ class Encoder {
     posix_spawn_file_actions_t fa;
     posix_spawn_file_actions_init(&fa);
     posix_spawn_file_actions_adddup2(&fa, fds[0], 0);
-    const int rc = ::posix_spawnp(&pid_, "ffmpeg", &fa, nullptr, argv.data(), environ);
+    // ffmpeg gets SIGPIPE back at its default (we ignore it while writing frames)
+    posix_spawnattr_t attr;
+    posix_spawnattr_init(&attr);
+    sigset_t dflt;
+    sigemptyset(&dflt);
+    sigaddset(&dflt, SIGPIPE);
+    posix_spawnattr_setsigdefault(&attr, &dflt);
+    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGDEF);
+    const int rc = ::posix_spawnp(&pid_, "ffmpeg", &fa, &attr, argv.data(), environ);
+    posix_spawnattr_destroy(&attr);
     posix_spawn_file_actions_destroy(&fa);
     ::close(fds[0]);
     if (rc != 0) {
