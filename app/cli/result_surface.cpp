@@ -40,7 +40,12 @@ ResultSurface::ResultSurface(const std::string& dir) : dir_(dir) {
   namespace fs = std::filesystem;
   ResultIndex r = read_result_index(dir);
   const std::string meta = dir + "/meta.json";
-  if (!r.meta.contains("written_by") || r.meta["written_by"] != "wavetank")
+  // the marker, or a result written before markers existed (the output rules'
+  // test: a provenance git revision and no marker)
+  const bool legacy = !r.meta.contains("written_by") && r.meta.contains("provenance") &&
+                      r.meta["provenance"].is_object() && r.meta["provenance"].contains("git_revision") &&
+                      r.meta["provenance"]["git_revision"].is_string();
+  if (!legacy && (!r.meta.contains("written_by") || r.meta["written_by"] != "wavetank"))
     throw ResultError("'" + dir + "' is not a wavetank result (" + meta + " has no \"written_by\": \"wavetank\")");
   params_.nx = r.nx;
   params_.ny = r.ny;

@@ -2,7 +2,8 @@
 // turn a result into something another tool opens (mesh, export, render).
 // Opening validates everything before any frame is read: the result's files
 // (io::read_result_index: meta.json, heights.npy's header, snapshots.csv),
-// meta.json's "written_by": "wavetank" marker, at least one snapshot,
+// meta.json's "written_by": "wavetank" marker (or, for a result written
+// before markers existed, its provenance git revision), at least one snapshot,
 // positions.npy's and (when
 // present) normals.npy's headers against heights.npy's shape, and the grid
 // step and edges of meta.json's scene, which the normals need.

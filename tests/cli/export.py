@@ -19,6 +19,7 @@ only when wavetank wrote it; refusals exit 2 and leave everything as it was.
 usage: export.py CLI SRC WORK
 """
 import hashlib
+import json
 import os
 import shutil
 import subprocess
@@ -136,6 +137,15 @@ notres = os.path.join(WORK, "notres")
 os.makedirs(notres)
 rc, err = run("export", notres, "--glb", os.path.join(WORK, "n.glb"))
 check(rc == 2 and "meta.json" in err and not os.path.exists(os.path.join(WORK, "n.glb")), "not a result: %d %s" % (rc, err))
+
+# a result written before meta.json carried the marker (a provenance git revision): still a wavetank result
+LEGACY = os.path.join(WORK, "legacy")
+shutil.copytree(BARE, LEGACY)
+meta = json.load(open(os.path.join(LEGACY, "meta.json")))
+del meta["written_by"], meta["files"]
+json.dump(meta, open(os.path.join(LEGACY, "meta.json"), "w"))
+rc, err = run("export", LEGACY, "--glb", os.path.join(WORK, "legacy.glb"))
+check(rc == 0, "a result from before the marker: %d %s" % (rc, err))
 
 # ---- glTF -------------------------------------------------------------------------
 for label, extra, ks in (("sequence", [], list(range(S))), ("snapshot", ["--snapshot", "2"], [2])):
