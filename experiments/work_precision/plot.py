@@ -134,7 +134,7 @@ if sel.any():
         for i in r)
     # orders on (a), fitted as the program's check fits them: completed runs at dt <= 0.2 whose error is over
     # 100x the floor (the nonlinearity), least squares of log err against log dt
-    fl = desc("lattice")[2]
+    fl = pr["floor_rel_l2_final"][prow(n0, "lattice")]
     slopes = []
     for n, order in [("symplectic_euler", 1), ("velocity_verlet", 2), ("rk4", 4)]:
         s = sel & (wp["integrator"] == n) & (wp["dt"] <= 0.2 + 1e-12) & (wp["err_final_rel_l2"] > 100 * fl)
@@ -146,6 +146,8 @@ if sel.any():
     # the floor of (a): the model's own nonlinearity against the exact scheme, per amplitude (A^2 expected)
     nl = read_csv(os.path.join(d, "nonlinearity.csv"))
     if len(nl["amplitude"]) >= 2:
+        keep = nl["grid_n"] == n0  # one row per amplitude: the smallest grid, as the rest of this finding
+        nl = {k: v[keep] for k, v in nl.items()}
         o = np.argsort(nl["amplitude"])
         a, e = nl["amplitude"][o], nl["nonlinear_rel_l2_final"][o]
         f += ("; floor of (a): nonlinearity %.3g A^2 relative at A = %g (%.1e), ratio per amplitude decade %.1f"
@@ -241,12 +243,18 @@ if per:
     claims.append({"claim": "wall time per RHS evaluation of rk4 (median over its runs) by grid", "paper": "-",
                    "against": "this machine, fastest of reps", "measured": "; ".join(per)})
 
-for p in problems:
-    i = np.where((best["problem"] == p) & (best["by"] == "rhs_evals") & (best["status"] == "found"))[0]
-    claims.append({"claim": "cheapest method by RHS evaluations per error level on " + TITLE[p], "paper": "-",
-                   "against": desc(p)[1] + ", relative L2 of heights at t_end, RHS evaluations, double",
-                   "measured": "; ".join("%g: %s (%d)" % (best["error_target_rel_l2"][k], best["integrator"][k],
-                                                          best["rhs_evals"][k]) for k in i)})
+for n in grids:
+    for p in problems:
+        if not ((pr["grid_n"] == n) & (pr["problem"] == p)).any():
+            continue
+        i = np.where((best["grid_n"] == n) & (best["problem"] == p) & (best["by"] == "rhs_evals")
+                     & (best["status"] == "found"))[0]
+        claims.append({"claim": "cheapest method by RHS evaluations per error level on %s, %dx%d" % (TITLE[p], n, n),
+                       "paper": "-",
+                       "against": pr["reference"][prow(n, p)] + ", relative L2 of heights at t_end, RHS evaluations, "
+                                                                "double",
+                       "measured": "; ".join("%g: %s (%d)" % (best["error_target_rel_l2"][k], best["integrator"][k],
+                                                              best["rhs_evals"][k]) for k in i)})
 
 # timing spread
 three = ok & (wp["reps"] >= 3)
