@@ -14,13 +14,11 @@ namespace {
 
 using wavetank::AlignedVector;
 
-void BM_StreamTriad(benchmark::State& state) {
-  const std::size_t n = std::size_t(1) << 25;  // 3 x 256 MiB of double
-  const int nt = static_cast<int>(state.range(0));
-  static AlignedVector<double> a, b, c;
-  if (a.size() != n) {
-    a.assign(n, 0.0), b.assign(n, 1.0), c.assign(n, 2.0);
-  }
+// a = b + s c over the whole arrays on nt threads, timed; bytes counted as 3
+// arrays (2 read, 1 written), as STREAM does
+void triad(benchmark::State& state, AlignedVector<double>& a, const AlignedVector<double>& b,
+           const AlignedVector<double>& c, int nt) {
+  const std::size_t n = a.size();
   const double s = 0.5;
   for (auto _ : state) {
 #pragma omp parallel for num_threads(nt) schedule(static)
@@ -30,6 +28,16 @@ void BM_StreamTriad(benchmark::State& state) {
   }
   state.counters["bytes_per_second"] =
       benchmark::Counter(double(3 * n * sizeof(double)), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_StreamTriad(benchmark::State& state) {
+  const std::size_t n = std::size_t(1) << 25;  // 3 x 256 MiB of double
+  const int nt = static_cast<int>(state.range(0));
+  static AlignedVector<double> a, b, c;
+  if (a.size() != n) {
+    a.assign(n, 0.0), b.assign(n, 1.0), c.assign(n, 2.0);
+  }
+  triad(state, a, b, c, nt);
   state.counters["threads"] = nt;
 }
 BENCHMARK(BM_StreamTriad)->Arg(1)->Arg(2)->UseRealTime()->MinTime(0.3)->Unit(benchmark::kMillisecond);
@@ -43,15 +51,7 @@ void BM_StreamTriadSized(benchmark::State& state) {
   const std::size_t n = (2 * 3 * N * N * sizeof(float)) / (3 * sizeof(double));
   const int nt = static_cast<int>(state.range(1));
   AlignedVector<double> a(n, 0.0), b(n, 1.0), c(n, 2.0);
-  const double s = 0.5;
-  for (auto _ : state) {
-#pragma omp parallel for num_threads(nt) schedule(static)
-    for (std::size_t i = 0; i < n; ++i) a[i] = b[i] + s * c[i];
-    benchmark::DoNotOptimize(a.data());
-    benchmark::ClobberMemory();
-  }
-  state.counters["bytes_per_second"] =
-      benchmark::Counter(double(3 * n * sizeof(double)), benchmark::Counter::kIsIterationInvariantRate);
+  triad(state, a, b, c, nt);
   state.counters["working_set_bytes"] = double(3 * n * sizeof(double));
   state.counters["threads"] = nt;
 }
