@@ -47,10 +47,28 @@ WaveEquationModel<T>::WaveEquationModel(const Scene& scene)
   wn_.assign(n, T(0));
   wne_.assign(n, T(0));
   wnw_.assign(n, T(0));
+  // A vertical edge is a mirror half a cell beyond the edge nodes: a missing
+  // neighbour across it is the edge node itself (a side bond to it adds
+  // nothing) and a missing diagonal neighbour is the edge node's neighbour
+  // along the edge, so with the 9-point stencil each bond along a vertical
+  // edge also carries the diagonal weight of the folded image. Then the
+  // operator is exactly diagonal in the DCT-II of that axis, as the 5-point
+  // one is (the walls advise and the continuum references place there).
+  auto along_vertical_edge = [&](const Spring& sp) {
+    const int i = sp.a % p.nx, j = sp.a / p.nx;
+    if (sp.dy == 0 && sp.dx != 0)
+      return (j == 0 && p.edge(Side::south) == EdgeKind::vertical) ||
+             (j == p.ny - 1 && p.edge(Side::north) == EdgeKind::vertical);
+    if (sp.dx == 0 && sp.dy != 0)
+      return (i == 0 && p.edge(Side::west) == EdgeKind::vertical) ||
+             (i == p.nx - 1 && p.edge(Side::east) == EdgeKind::vertical);
+    return false;
+  };
   for_each_spring(p, [&](const Spring& sp) {
     const bool diag = sp.dx != 0 && sp.dy != 0;
     const double c2 = given ? c2_given : g * std::max(0.0, 0.5 * (d[sp.a] + d[sp.b]));
-    const double w = sp.factor * (diag ? diag_weight(L) : side_weight(L)) * c2 * inv_h2;
+    const double folded = !diag && along_vertical_edge(sp) ? diag_weight(L) : 0.0;
+    const double w = sp.factor * ((diag ? diag_weight(L) : side_weight(L)) + folded) * c2 * inv_h2;
     bonds_.push_back({sp.a, sp.b, w});
     auto& arr = sp.dy == 0 ? we_ : sp.dx == 0 ? wn_ : sp.dx > 0 ? wne_ : wnw_;
     arr[sp.a] = static_cast<T>(w);

@@ -15,6 +15,7 @@ const char* to_string(AxisTransform t) {
     case AxisTransform::dft: return "dft";
     case AxisTransform::dst1: return "dst1_rodft00";
     case AxisTransform::dct1: return "dct1_redft00";
+    case AxisTransform::dct2: return "dct2_redft10";
   }
   return "?";
 }
@@ -24,6 +25,7 @@ double axis_norm(AxisTransform t, int n) {
     case AxisTransform::dft: return n;
     case AxisTransform::dst1: return 2.0 * (n + 1);
     case AxisTransform::dct1: return 2.0 * (n - 1);
+    case AxisTransform::dct2: return 2.0 * n;
   }
   return 1;
 }
@@ -105,8 +107,13 @@ AxisPlans<T> make_axis(int nx, int ny, int axis, AxisTransform kind, void* buf) 
     if (axis == 0) { d = {nx, 2, 2}; hm[0] = {ny, 2 * nx, 2 * nx}; }
     else { d = {ny, 2 * nx, 2 * nx}; hm[0] = {nx, 2, 2}; }
     hm[1] = {2, 1, 1};
-    out.fwd = A::r2r(&d, hm, 2, buf, kind == AxisTransform::dst1 ? FFTW_RODFT00 : FFTW_REDFT00);
-    out.bwd = out.fwd;
+    if (kind == AxisTransform::dct2) {  // DCT-II forward, its inverse DCT-III back
+      out.fwd = A::r2r(&d, hm, 2, buf, FFTW_REDFT10);
+      out.bwd = A::r2r(&d, hm, 2, buf, FFTW_REDFT01);
+    } else {
+      out.fwd = A::r2r(&d, hm, 2, buf, kind == AxisTransform::dst1 ? FFTW_RODFT00 : FFTW_REDFT00);
+      out.bwd = out.fwd;
+    }
   }
   if (!out.fwd || !out.bwd) throw std::runtime_error("FFTW could not plan a transform");
   return out;

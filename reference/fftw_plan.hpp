@@ -1,19 +1,22 @@
 // FFTW behind RAII owners: plans made once per (size, transform) and reused
 // by every buffer of that shape (new-array execute), float and double.
 // A SpectralGrid<T> owns one complex nx x ny buffer (row-major, x fastest)
-// and transforms it in place along x then y with one of three 1-D kinds:
+// and transforms it in place along x then y with one of four 1-D kinds:
 //   dft   Y_p = sum_j X_j exp(-+2 pi i j p / n)           (periodic axis)
 //   dst1  FFTW RODFT00: Y_p = 2 sum_j X_j sin(pi (j+1)(p+1)/(n+1))  (fixed edges)
 //   dct1  FFTW REDFT00: Y_p = X_0 + (-1)^p X_{n-1} + 2 sum_{j=1}^{n-2} X_j cos(pi j p/(n-1))
+//         (walls through the edge nodes)
+//   dct2  FFTW REDFT10: Y_p = 2 sum_j X_j cos(pi (j+1/2) p/n), back by REDFT01
+//         (walls half a cell beyond the edge nodes)
 // (FFTW manual, "What FFTW Really Computes"). forward() then backward()
-// multiplies the data by norm() = prod over axes of n, 2(n+1), 2(n-1).
+// multiplies the data by norm() = prod over axes of n, 2(n+1), 2(n-1), 2n.
 #pragma once
 #include <complex>
 #include <memory>
 
 namespace wavetank {
 
-enum class AxisTransform { dft, dst1, dct1 };
+enum class AxisTransform { dft, dst1, dct1, dct2 };
 const char* to_string(AxisTransform t);
 
 template <class T>

@@ -89,8 +89,8 @@ void check_linear_scene(const Scene& sc, ReferenceKind kind) {
 }
 
 std::unique_ptr<ModalBasis> make_basis(const Scene& sc, ReferenceKind kind, bool force_eigen) {
-  // continuum kinds: a vertical-only wall is a reflecting (Neumann) wall
-  // through the edge nodes, which the DCT-I represents exactly
+  // continuum kinds: a wall is a reflecting (Neumann) wall, through the edge
+  // nodes for half_cell (DCT-I), half a cell beyond them for vertical (DCT-II)
   const bool walls = kind == ReferenceKind::membrane || kind == ReferenceKind::water;
   TransformLayout lay;
   if (force_eigen || !transform_layout(sc, walls, lay)) return std::make_unique<EigenBasis>(sc);

@@ -26,6 +26,7 @@ void axis_angles(AxisTransform t, int n, std::vector<double>& lat, std::vector<d
       }
       case AxisTransform::dst1: lat[p] = cont[p] = M_PI * (p + 1) / (n + 1); break;
       case AxisTransform::dct1: lat[p] = cont[p] = M_PI * p / (n - 1); break;
+      case AxisTransform::dct2: lat[p] = cont[p] = M_PI * p / n; break;
     }
   }
 }
@@ -41,8 +42,12 @@ bool axis_transform(EdgeKind a, EdgeKind b, bool reflecting_walls, AxisTransform
   if (a == EdgeKind::periodic && b == EdgeKind::periodic) { t = AxisTransform::dft; return true; }
   if (a == EdgeKind::fixed && b == EdgeKind::fixed) { t = AxisTransform::dst1; return true; }
   if (a == EdgeKind::half_cell && b == EdgeKind::half_cell) { t = AxisTransform::dct1; return true; }
-  auto refl = [](EdgeKind e) { return e == EdgeKind::half_cell || e == EdgeKind::vertical; };
-  if (reflecting_walls && refl(a) && refl(b)) { t = AxisTransform::dct1; return true; }
+  // Continuum references (membrane, water) see a vertical edge as a wall
+  // half a cell beyond the edge nodes, where the height-field models put it
+  // (one bond inward from a full edge node: an even extension about the
+  // cell face, the DCT-II). The lattice's own vertical edge with diagonals is
+  // neither mirror (docs/theory.md s.3) and stays with the eigen route.
+  if (reflecting_walls && a == EdgeKind::vertical && b == EdgeKind::vertical) { t = AxisTransform::dct2; return true; }
   return false;
 }
 

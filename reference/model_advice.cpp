@@ -36,10 +36,14 @@ Overrides with(Overrides o, const std::string& integrator) {
   return o;
 }
 
-double domain_length(int n, double h, EdgeKind e) { return e == EdgeKind::periodic ? n * h : (n - 1) * h; }
+// The tank's length along an axis: n h when the axis is periodic or its wall
+// lies half a cell beyond the edge nodes (vertical), (n - 1) h when it runs
+// through them (half_cell, fixed); and the node count of length L at step h.
+bool length_n_h(EdgeKind e) { return e == EdgeKind::periodic || e == EdgeKind::vertical; }
+double domain_length(int n, double h, EdgeKind e) { return length_n_h(e) ? n * h : (n - 1) * h; }
 int nodes_for(double L, double h, EdgeKind e) {
   const int n = static_cast<int>(std::lround(L / h));
-  return e == EdgeKind::periodic ? n : n + 1;
+  return length_n_h(e) ? n : n + 1;
 }
 
 }  // namespace
@@ -183,13 +187,16 @@ ErrorPrediction predict_error(const Scene& sc, const WaterSetup& setup, double d
         d.direction[0] != 0 || d.direction[1] != 0)
       return {nan, "only vertical position/velocity disturbances at t = 0 are predicted (a step, a force: no)"};
   const auto& p = sc.params;
-  int type[2];  // 0 Fourier, 1 cosine (walls through the edge nodes), 2 sine (fixed)
+  // 0 Fourier, 1 cosine about the edge nodes (half_cell walls, DCT-I), 2 sine
+  // (fixed), 3 cosine about the cell faces half a cell beyond the edge nodes
+  // (vertical walls, DCT-II): the wall positions of the height-field models
+  int type[2];
   for (int ax = 0; ax < 2; ++ax) {
     const EdgeKind a = p.edges[2 * ax], b = p.edges[2 * ax + 1];
-    auto wall = [](EdgeKind e) { return e == EdgeKind::vertical || e == EdgeKind::half_cell; };
     if (a == EdgeKind::periodic && b == EdgeKind::periodic) type[ax] = 0;
-    else if (wall(a) && wall(b)) type[ax] = 1;
+    else if (a == EdgeKind::half_cell && b == EdgeKind::half_cell) type[ax] = 1;
     else if (a == EdgeKind::fixed && b == EdgeKind::fixed) type[ax] = 2;
+    else if (a == EdgeKind::vertical && b == EdgeKind::vertical) type[ax] = 3;
     else return {nan, "edges without a modal basis (absorbing or mixed)"};
   }
   const int n[2] = {p.nx, p.ny};
@@ -200,7 +207,9 @@ ErrorPrediction predict_error(const Scene& sc, const WaterSetup& setup, double d
   // mean and the last DCT-I mode), 2 G(k) sin(k x0) / L of a sine mode, and
   // a mode's squared l2 norm over the nodes is N (Fourier, the two end cosine
   // modes) or N / 2 (the other cosine and sine modes): relative to G(k) and
-  // the shape factor below, weights 1 and 2.
+  // the shape factor below, weights 1 and 2. A DCT-II axis measures x from
+  // its mirror plane h/2 before node 0; its mean has weight 1, every other
+  // mode 2.
   struct Axis {
     std::vector<double> k, norm;
     std::vector<int> index;
@@ -214,6 +223,9 @@ ErrorPrediction predict_error(const Scene& sc, const WaterSetup& setup, double d
       } else if (type[ax] == 1) {
         axes[ax].k.push_back(M_PI * q / L[ax]);
         axes[ax].norm.push_back(q == 0 || q == n[ax] - 1 ? 1.0 : 2.0);
+      } else if (type[ax] == 3) {
+        axes[ax].k.push_back(M_PI * q / L[ax]);
+        axes[ax].norm.push_back(q == 0 ? 1.0 : 2.0);
       } else {
         if (q == 0 || q == n[ax] - 1) continue;
         axes[ax].k.push_back(M_PI * q / L[ax]);
@@ -227,6 +239,7 @@ ErrorPrediction predict_error(const Scene& sc, const WaterSetup& setup, double d
   const double depth = sc.bathymetry.depth;
   auto shape = [&](int ax, double k, double x0) -> std::complex<double> {
     if (type[ax] == 0) return std::exp(std::complex<double>(0, -k * x0));
+    if (type[ax] == 3) return std::cos(k * (x0 + 0.5 * p.h));
     return type[ax] == 1 ? std::cos(k * x0) : std::sin(k * x0);
   };
   double num[4] = {0, 0, 0, 0}, den[4] = {0, 0, 0, 0};

@@ -238,15 +238,17 @@ int run(int argc, char** argv) {
         wm.water.sigma = sc.water.sigma_over_rho * wm.water.rho;
         LinearReference ref(sc, ReferenceKind::water, wm);
         std::vector<double> z(sc.params.nodes()), zr(z.size()), vr(z.size());
-        // the trapezoid rule of the L2 norm over the tank: edge nodes of a
-        // walled axis count half (the inner product the cosine modes are
-        // orthogonal in; a plain node sum would weight the walls by O(h) more)
+        // the L2 norm over the tank in the inner product the tank's modes are
+        // orthogonal in: the trapezoid rule (edge nodes count half) for walls
+        // through the edge nodes (half_cell, DCT-I; a plain node sum would
+        // weight the walls by O(h) more), the plain sum for walls half a cell
+        // beyond them (vertical, DCT-II: the nodes are cell centres)
         std::vector<double> weight(z.size(), 1.0);
         for (int j = 0; j < ny; ++j)
           for (int i = 0; i < nx; ++i) {
             double w = 1;
-            if (sc.params.edges[0] != EdgeKind::periodic && (i == 0 || i == nx - 1)) w *= 0.5;
-            if (sc.params.edges[2] != EdgeKind::periodic && (j == 0 || j == ny - 1)) w *= 0.5;
+            if (sc.params.edges[0] == EdgeKind::half_cell && (i == 0 || i == nx - 1)) w *= 0.5;
+            if (sc.params.edges[2] == EdgeKind::half_cell && (j == 0 || j == ny - 1)) w *= 0.5;
             weight[static_cast<std::size_t>(j) * nx + i] = w;
           }
         std::vector<std::size_t> probe_idx;

@@ -4,6 +4,8 @@
 // Tessendorf ocean's sampled spectrum and seeding.
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "reference/cauchy_poisson.hpp"
 #include "reference/fftw_plan.hpp"
 #include "reference/linear_reference.hpp"
@@ -44,28 +46,37 @@ TEST(Water, FftSynthesisOfGaussianHumpMatchesHankelQuadrature) {
   }
 }
 
-TEST(Water, StandingWavesHaveAnalyticPeriods) {
-  // reflecting basin, walls through the edge nodes: 33 x 17 nodes, 2 cm per h
+// A reflecting basin of 33 x 17 nodes, 2 cm per h: the standing wave of
+// mode (p, q) must have the linear-water period of its wavenumber. The walls
+// sit through the edge nodes for half_cell (modes cos(pi p i / (n - 1)),
+// basin (n - 1) h long) and half a cell beyond them for vertical (modes
+// cos(pi p (i + 1/2) / n), basin n h long), where the height-field models
+// put them.
+void standing_waves(const char* edge, bool through_nodes) {
   const Scene sc = test::scene_from(
-      "[grid]\nnx = 33\nny = 17\n[model]\nkind = \"height\"\n[boundary]\nkind = \"vertical\"\n"
-      "[[constraint]]\nkind = \"vertical\"\nshape = \"all\"\n[time]\nt_end = 100.0\n");
+      std::string("[grid]\nnx = 33\nny = 17\n[model]\nkind = \"height\"\n[boundary]\nkind = \"") + edge +
+      "\"\n[[constraint]]\nkind = \"vertical\"\nshape = \"all\"\n[time]\nt_end = 100.0\n");
   WaterMapping wm;
   wm.metres_per_h = 0.02;
   wm.seconds_per_unit = 1.0;
   wm.depth_m = 0.1;
   LinearReference ref(sc, ReferenceKind::water, wm);
   const int nx = 33, ny = 17;
+  const double Lx = 0.02 * (through_nodes ? nx - 1 : nx), Ly = 0.02 * (through_nodes ? ny - 1 : ny);
+  auto mode = [&](int p, int i, int n) {
+    return through_nodes ? std::cos(M_PI * p * i / (n - 1)) : std::cos(M_PI * p * (i + 0.5) / n);
+  };
   for (auto [p, q] : {std::pair{1, 0}, std::pair{2, 1}, std::pair{7, 3}}) {
     std::vector<double> x(nx * ny), v(nx * ny, 0.0), z(x), vz(x);
     for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) x[j * nx + i] = std::cos(M_PI * p * i / (nx - 1)) * std::cos(M_PI * q * j / (ny - 1));
+      for (int i = 0; i < nx; ++i) x[j * nx + i] = mode(p, i, nx) * mode(q, j, ny);
     ref.set_initial_state(x.data(), v.data());
-    // basin 0.64 m x 0.32 m: k = pi sqrt((p/Lx)^2 + (q/Ly)^2)
-    const double k = M_PI * std::hypot(p / 0.64, q / 0.32);
+    const double k = M_PI * std::hypot(p / Lx, q / Ly);
     const double T = 2 * M_PI / water_omega(k, 0.1);
+    const double z0 = x[0];
     auto corner = [&](double t) {
       ref.state_at(t, z.data(), vz.data());
-      return z[0];
+      return z[0] / z0;
     };
     // first zero of cos(w t) at T/4: bisection on the synthesized corner height
     double a = 0.1 * T, b = 0.4 * T;
@@ -73,9 +84,15 @@ TEST(Water, StandingWavesHaveAnalyticPeriods) {
       const double mid = 0.5 * (a + b);
       (corner(mid) > 0 ? a : b) = mid;
     }
-    EXPECT_NEAR(4 * a / T, 1.0, 1e-10) << p << "," << q;
-    EXPECT_NEAR(corner(T), 1.0, 1e-12) << p << "," << q;  // back to the start after one period
+    // one mode, one frequency: the synthesis is exact to round-off
+    EXPECT_NEAR(4 * a / T, 1.0, 1e-10) << edge << " " << p << "," << q;
+    EXPECT_NEAR(corner(T), 1.0, 1e-12) << edge << " " << p << "," << q;  // back to the start after one period
   }
+}
+
+TEST(Water, StandingWavesHaveAnalyticPeriods) {
+  standing_waves("half_cell", true);
+  standing_waves("vertical", false);
 }
 
 TEST(Water, GravityCapillaryMinimumPhaseSpeed) {
