@@ -23,8 +23,15 @@ if(WAVETANK_TESTS)
     # otherwise). CPython frees little at exit by design, so LeakSanitizer
     # would report the interpreter's own objects: leaks are checked by the C++
     # tests of the same code instead (the CLI subprocesses here run without it).
+    # libstdc++ is preloaded with it: ASan binds its __cxa_throw interceptor
+    # when it starts, and the interpreter loads libstdc++ only with the
+    # module, so without it the first C++ exception (a SceneError the tests
+    # expect) aborts in the interceptor ("real___cxa_throw != 0").
     execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
       OUTPUT_VARIABLE _asan_rt OUTPUT_STRIP_TRAILING_WHITESPACE)
-    set_property(TEST python.pytest APPEND PROPERTY ENVIRONMENT "LD_PRELOAD=${_asan_rt};ASAN_OPTIONS=detect_leaks=0")
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so
+      OUTPUT_VARIABLE _stdcxx OUTPUT_STRIP_TRAILING_WHITESPACE)
+    set_property(TEST python.pytest APPEND PROPERTY ENVIRONMENT
+      "LD_PRELOAD=${_asan_rt}:${_stdcxx};ASAN_OPTIONS=detect_leaks=0")
   endif()
 endif()
