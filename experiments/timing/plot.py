@@ -115,6 +115,48 @@ rows50 = [(i, value("spring_mass", i, 50, "cpu_s_per_step"), value("spring_mass"
           for i in INTEG]
 fastest_sim = min(rows50, key=lambda r: r[2] if np.isfinite(r[2]) else np.inf)
 slowest_sim = max(rows50, key=lambda r: r[2] if np.isfinite(r[2]) else -np.inf)
+
+
+def run_setting(integ):
+    """How the timing run stepped this integrator at 50x50: its dt or its rtol (steps.csv)."""
+    r = sel("spring_mass", integ)
+    k = np.where(r["n"] == 50)[0]
+    if not len(k):
+        return "?"
+    rt = r["rtol"][k[0]]
+    return "rtol %g" % rt if np.isfinite(rt) else "fixed dt %g" % r["dt"][k[0]]
+
+
+def equal_accuracy():
+    """The fair comparison: work_precision's cost to reach the same error, read from its
+    cost_at_accuracy.csv when that result sits beside this one."""
+    path = os.path.join(d, "..", "work_precision", "cost_at_accuracy.csv")
+    where = ("At equal accuracy the methods are compared by work_precision (cost_at_accuracy.csv: wall time per "
+             "unit of simulated time to reach a given relative L2 error)")
+    if not os.path.exists(path):
+        return where + "."
+    ca = read_csv(path)
+    parts = []
+    for lev in sorted(set(ca["error_level"][np.isfinite(ca["error_level"])]), reverse=True):
+        def best(fam):
+            m = ((ca["grid_n"] == 50) & (ca["problem"] == "paper") & (ca["error_level"] == lev) &
+                 (ca["family"] == fam) & np.isfinite(ca["wall_per_simulated_s"]))
+            if not m.any():
+                return None
+            i = np.where(m)[0][np.argmin(ca["wall_per_simulated_s"][m])]
+            return ca["integrator"][i], ca["wall_per_simulated_s"][i], ca["status"][i] == "upper_bound"
+        own, cv = best("own"), best("CVODE")
+        if own and cv:
+            # an upper bound on one side bounds the ratio on one side only
+            rel = "" if not own[2] and not cv[2] else ">= " if own[2] and not cv[2] else "<= " if cv[2] and not own[2] else None
+            ratio = "" if rel is None else " (%s%.0fx)" % (rel, cv[1] / own[1])
+            parts.append("error %g: %s %s%.3g s, best CVODE %s %s%.3g s%s" % (
+                lev, own[0], "<= " if own[2] else "", own[1], cv[0], "<= " if cv[2] else "", cv[1], ratio))
+    if not parts:
+        return where + "."
+    return where + "; on its 50x50 paper problem: " + "; ".join(parts) + "."
+
+
 # scaling exponent of the clear step from 100^2 to the largest grid (cost ~ nodes^p)
 r = sel("spring_mass", "symplectic_euler")
 k = (r["n"] >= 100) & (r["status"] == "ok")
@@ -129,10 +171,13 @@ rep = {
                     "%.0fx faster than the paper's 4.8 ms; the clear step's cost grows as nodes^%.2f from 100^2 to "
                     "%d^2." % (f50 * 1e6, c50 * 1e6, PAPER / f50, PAPER / c50, p, nmax)},
         {"file": "per_sim_time_vs_grid.png",
-         "finding": "Per unit of simulated time at 50x50 the cheapest is %s (%.3g s) and the dearest %s (%.3g s, %.0fx "
-                    "more): adaptive methods at rtol 1e-6 take many small steps, each of several RHS evaluations." % (
-                        fastest_sim[0], fastest_sim[2], slowest_sim[0], slowest_sim[2],
-                        slowest_sim[2] / fastest_sim[2])},
+         "finding": "Per unit of simulated time at 50x50 the cheapest is %s run at %s (%.3g s) and the dearest %s run "
+                    "at %s (%.3g s, %.0fx more). The two ran to different accuracies (a fixed step sets no error "
+                    "target; an adaptive tolerance asks for a far smaller error than the paper's step makes), so "
+                    "this is the cost at the settings used, not a ranking of methods. %s" % (
+                        fastest_sim[0], run_setting(fastest_sim[0]), fastest_sim[2], slowest_sim[0],
+                        run_setting(slowest_sim[0]), slowest_sim[2], slowest_sim[2] / fastest_sim[2],
+                        equal_accuracy())},
         {"file": "parts_of_step.png",
          "finding": "At 50x50 (full model, double) forces %.1f us, accel %.1f us, update %.1f us, non-finite check "
                     "%.1f us, project %.2f us per step; output parts cost normals %.1f us, energy %.1f us per call, so "
