@@ -5,7 +5,7 @@
 # trigonometric method applies its matrix functions through them) and below
 # the references, which sit above the driver. models <- modal <- integrators
 # <- run <- reference: no cycle.
-add_library(wavetank_modal fftw_plan.cpp modal_basis.cpp dispersion.cpp)
+add_library(wavetank_modal fftw_plan.cpp modal_basis.cpp eigen_basis.cpp dispersion.cpp)
 add_library(wavetank::modal ALIAS wavetank_modal)
 wavetank_install_library(wavetank_modal modal)
 target_link_libraries(wavetank_modal PUBLIC wavetank::models PRIVATE PkgConfig::FFTW3)
@@ -19,4 +19,4 @@ target_link_libraries(wavetank_reference
   PRIVATE PkgConfig::FFTW3 GSL::gsl)
 # GCC 12 reports a false -Wmaybe-uninitialized inside its own AVX-512
 # intrinsics header when Eigen's dense eigen-solver is built with -march=native.
-set_source_files_properties(modal_basis.cpp stability_bound.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+set_source_files_properties(modal_basis.cpp eigen_basis.cpp stability_bound.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)

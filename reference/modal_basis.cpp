@@ -1,6 +1,5 @@
 #include "reference/modal_basis.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
 
 #include "models/constraints.hpp"
@@ -132,64 +131,5 @@ std::string TransformBasis<T>::route() const {
 
 template class TransformBasis<float>;
 template class TransformBasis<double>;
-
-EigenBasis::EigenBasis(const Scene& scene) {
-  const auto& p = scene.params;
-  const Constraints cons(p, scene);
-  n_nodes_ = static_cast<std::size_t>(p.nodes());
-  std::vector<int> slot(n_nodes_, -1);
-  for (int k = 0; k < p.nodes(); ++k)
-    if (cons.kind(k) != NodeKind::fixed) {
-      slot[k] = static_cast<int>(free_.size());
-      free_.push_back(k);
-    }
-  const int n = static_cast<int>(free_.size());
-  if (n > max_free_nodes)
-    throw SceneError("grid.nx", "the eigen-decomposition reference (needed for these edges/islands) is limited to " +
-                                    std::to_string(max_free_nodes) + " free nodes (~40x40); this grid has " +
-                                    std::to_string(n));
-  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n, n);
-  const double kt = transverse_stiffness(p);
-  for_each_spring(p, [&](const Spring& sp) {
-    const double k = kt * sp.factor;
-    const int a = slot[sp.a], b = slot[sp.b];
-    if (a >= 0) K(a, a) += k;
-    if (b >= 0) K(b, b) += k;
-    if (a >= 0 && b >= 0) {
-      K(a, b) -= k;
-      K(b, a) -= k;
-    }
-  });
-  sqrt_m_.resize(n);
-  for (int r = 0; r < n; ++r) {
-    const int k = free_[r];
-    sqrt_m_[r] = std::sqrt(p.m * mass_factor(p, k % p.nx, k / p.nx));
-  }
-  // generalized K phi = lambda M phi with diagonal M, made symmetric-standard
-  const Eigen::MatrixXd A = sqrt_m_.cwiseInverse().asDiagonal() * K * sqrt_m_.cwiseInverse().asDiagonal();
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(A);
-  if (es.info() != Eigen::Success) throw std::runtime_error("eigen-decomposition of the lattice operator failed");
-  V_ = es.eigenvectors();
-  lambda_.resize(n);
-  // K is positive semi-definite: clip round-off negatives of the zero mode
-  for (int r = 0; r < n; ++r) lambda_[r] = std::max(0.0, es.eigenvalues()[r]);
-}
-
-void EigenBasis::to_modes(const double* field, std::complex<double>* c) {
-  const int n = static_cast<int>(free_.size());
-  Eigen::VectorXd w(n);
-  for (int r = 0; r < n; ++r) w[r] = sqrt_m_[r] * field[free_[r]];
-  const Eigen::VectorXd cm = V_.transpose() * w;
-  for (int r = 0; r < n; ++r) c[r] = cm[r];
-}
-
-void EigenBasis::from_modes(const std::complex<double>* c, double* field) {
-  const int n = static_cast<int>(free_.size());
-  Eigen::VectorXd cr(n);  // real basis: coefficients of a real field are real
-  for (int r = 0; r < n; ++r) cr[r] = c[r].real();
-  const Eigen::VectorXd w = V_ * cr;
-  for (std::size_t k = 0; k < n_nodes_; ++k) field[k] = 0;
-  for (int r = 0; r < n; ++r) field[free_[r]] = w[r] / sqrt_m_[r];
-}
 
 }  // namespace wavetank

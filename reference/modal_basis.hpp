@@ -12,8 +12,9 @@
 //    interior, kx h = pi p / (nx - 1), p = 1..nx-2; half-cell edges -> DCT-I,
 //    kx h = pi p / (nx - 1), p = 0..nx-1). Exact because the fixed/half-cell
 //    edges are the odd/even mirror images of a periodic lattice.
-//  - EigenBasis: any edges and islands, small grids: K phi = lambda M phi
-//    with M = diag(m f_k), solved as the symmetric M^-1/2 K M^-1/2 (Eigen).
+//  - EigenBasis: any edges and islands: K phi = lambda M phi with M =
+//    diag(m f_k), solved as the symmetric M^-1/2 K M^-1/2 (Eigen), split into
+//    independent blocks by the grid's mirror symmetries where it has them.
 #pragma once
 #include <Eigen/Dense>
 #include <complex>
@@ -83,21 +84,44 @@ class TransformBasis final : public ModalBasis {
   SpectralGrid<T> grid_;
 };
 
+// What the eigen route will cost, known before any dense matrix exists: the
+// free nodes split into mirror-symmetry blocks (reference/eigen_basis.cpp),
+// each solved densely. bytes: the stored eigenvectors (sum nb^2 doubles) plus
+// the largest block's matrix, solver copy and result (3 max nb^2); flops: the
+// dense symmetric eigen-solve with vectors, ~9 nb^3 per block (Householder
+// tridiagonalisation and its accumulation ~8/3 nb^3, implicit QL ~6 nb^3).
+struct EigenEstimate {
+  int free_nodes = 0;
+  std::vector<int> blocks;  // sizes, one per symmetry class
+  double bytes = 0, flops = 0;
+  bool within_limits() const;
+};
+
 class EigenBasis final : public ModalBasis {
  public:
-  static constexpr int max_free_nodes = 1600;  // ~40 x 40: dense O(n^3) eigen-solve
-  // Throws SceneError("grid.nx", ...) when the grid has too many free nodes.
+  // Limits of the dense route: the output budget's default memory, and ~5
+  // minutes of one core at a few GFLOP/s (the paper's 50x50 needs ~1e9 split
+  // into blocks; a 100x100 grid with mirror-symmetric edges ~6e11).
+  static constexpr double max_bytes = 2.0 * (1u << 30);
+  static constexpr double max_flops = 1e12;
+  // Cheap (O(nodes) memory): the sparse operator and its symmetry classes.
+  static EigenEstimate estimate(const Scene& scene);
+  // Throws SceneError("grid.nx", ...) naming the grid, free nodes and the
+  // estimate when it exceeds the limits, before allocating any dense matrix.
   EigenBasis(const Scene& scene);
+  ~EigenBasis() override;
   std::size_t modes() const override { return static_cast<std::size_t>(lambda_.size()); }
   void to_modes(const double* field, std::complex<double>* c) override;
   void from_modes(const std::complex<double>* c, double* field) override;
-  std::string route() const override { return "eigen (SelfAdjointEigenSolver on M^-1/2 K M^-1/2)"; }
+  std::string route() const override;
   std::string precision() const override { return "double"; }
 
  private:
+  struct Block;
   std::vector<int> free_;          // node index of each free dof
   Eigen::VectorXd sqrt_m_;         // sqrt of node masses of the free nodes
-  Eigen::MatrixXd V_;              // orthonormal eigenvectors (columns)
+  std::vector<Block> blocks_;      // symmetry classes, modes in this order
+  std::string symmetry_;           // which mirrors split the operator
   std::size_t n_nodes_ = 0;
 };
 

@@ -76,7 +76,7 @@ if(WAVETANK_NATIVE)
     -P ${CMAKE_CURRENT_SOURCE_DIR}/kernels/portable_build.cmake)
   set_tests_properties(kernels.avx2_build PROPERTIES SKIP_REGULAR_EXPRESSION "PORTABLE_TEST_SKIPPED" TIMEOUT 1200)
 endif()
-wavetank_test(reference_test reference/lattice_test.cpp reference/nonlinear_test.cpp reference/water_test.cpp
+wavetank_test(reference_test reference/lattice_test.cpp reference/eigen_basis_test.cpp reference/nonlinear_test.cpp reference/water_test.cpp
   reference/lattice_dispersion_test.cpp reference/water_waves_test.cpp reference/dam_break_test.cpp)
 target_link_libraries(reference_test PRIVATE wavetank::reference)
 add_test(NAME cli.reference_compare COMMAND ${CMAKE_COMMAND}

@@ -221,17 +221,17 @@ TEST(LatticeReference, RefusesThePapersUnstressedModel) {
   }
 }
 
-TEST(LatticeReference, EigenRouteForPaperEdgesAndIslandsAndItsLimit) {
+// The paper's edge takes the eigen route, at the paper's 50 x 50 too (once
+// refused past ~40 x 40; the agreement there and the size limit are in
+// eigen_basis_test.cpp).
+TEST(LatticeReference, EigenRouteForPaperEdgesAtThePapersGrid) {
   Scene sc = test::scene_from(lattice_toml("vertical", 0.1));
   LinearReference ref(sc, ReferenceKind::lattice);
   EXPECT_NE(ref.basis().route().find("eigen"), std::string::npos);
   const Scene big = test::scene_from(lattice_toml("vertical", 0.1, 0.01, 50, 50));
-  try {
-    LinearReference r2(big, ReferenceKind::lattice);
-    FAIL() << "no size limit";
-  } catch (const SceneError& e) {
-    EXPECT_EQ(e.key(), "grid.nx");
-  }
+  LinearReference r2(big, ReferenceKind::lattice);
+  EXPECT_NE(r2.basis().route().find("eigen"), std::string::npos);
+  EXPECT_EQ(r2.basis().modes(), 2500u);
 }
 
 }  // namespace
