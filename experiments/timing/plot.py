@@ -173,7 +173,7 @@ rep = {
         {"file": "per_sim_time_vs_grid.png",
          "finding": "Per unit of simulated time at 50x50 the cheapest is %s run at %s (%.3g s) and the dearest %s run "
                     "at %s (%.3g s, %.0fx more). The two ran to different accuracies (a fixed step sets no error "
-                    "target; an adaptive tolerance asks for a far smaller error than the paper's step makes), so "
+                    "target; the adaptive tolerance asks for a far smaller error than that fixed step makes), so "
                     "this is the cost at the settings used, not a ranking of methods. %s" % (
                         fastest_sim[0], run_setting(fastest_sim[0]), fastest_sim[2], slowest_sim[0],
                         run_setting(slowest_sim[0]), slowest_sim[2], slowest_sim[2] / fastest_sim[2],
