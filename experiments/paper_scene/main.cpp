@@ -32,6 +32,10 @@ struct Tracker {
   // oscillates by O(dt) about it. Tracked beside H at every series row.
   double dt = 0, em0 = NAN, e_rise = 0, em_rise = 0;
   exp::Table* energy = nullptr;  // t, H, H~ per series row
+  // which triangles folded at each snapshot (so a figure can show them):
+  // t, cell (i, j), lower/upper, the triangle's centroid (x, y, z) and its
+  // projected signed area
+  exp::Table* folds = nullptr;
   std::vector<double> z, pos, force;
   bool observe(const Sample<double>& s) {
     if (s.what & (kSeries | kEnd)) {
@@ -58,7 +62,16 @@ struct Tracker {
     if (!(s.what & kSnapshot)) return true;
     pos.resize(3 * s.model.nodes());
     s.model.positions(s.y, pos.data());
-    const long f = count_folded_triangles(p, pos.data());
+    long f = 0;
+    for_each_folded_triangle(p, pos.data(), [&](int i, int j, bool upper, double area) {
+      ++f;
+      if (!folds) return;
+      const int c[3][2] = {{i, j + upper}, {i + 1, j}, {upper ? i + 1 : i, j + 1}};
+      double g[3] = {0, 0, 0};
+      for (const auto& n : c)
+        for (int q = 0; q < 3; ++q) g[q] += pos[3 * (static_cast<std::size_t>(n[1]) * p.nx + n[0]) + q] / 3;
+      folds->row().add(s.t).add(i).add(j).add(upper ? "upper" : "lower").add(g[0]).add(g[1]).add(g[2]).add(area);
+    });
     if (f > 0 && first_fold_t < 0) first_fold_t = s.t;
     max_folded = std::max(max_folded, f);
     for (int j = 0; j < p.ny; ++j)
@@ -103,6 +116,8 @@ int run(int argc, char** argv) {
     tr.dt = sc.time.dt;
     exp::Table energy({"t", "energy", "modified_energy"});
     tr.energy = &energy;
+    exp::Table folds({"t", "i", "j", "triangle", "x", "y", "z", "projected_area"});
+    tr.folds = &folds;
     CallbackObserver<double> track([&](const Sample<double>& s) { return tr.observe(s); });
     Tee<double> both({&rec, &track});
     const RunReport rep = run_observed<double>(sc, *model, *integ, cfg, &both);
@@ -114,6 +129,7 @@ int run(int argc, char** argv) {
         .add(tr.zmax).add(tr.zmin).add(tr.e0).add(tr.e1).add(tr.max_folded).add(tr.first_fold_t)
         .add(tr.max_horizontal).add(tr.e_rise).add(tr.em_rise);
     energy.write(out.path("energy_" + cs.name + ".csv"));
+    folds.write(out.path("folds_" + cs.name + ".csv"));
     check(rep.status == RunStatus::completed, cs.name + " completes at the paper's dt = 0.4");
     if (cs.name == "fig4_fixed_shore") {
       check(tr.max_folded == 0, "Fig. 4 disturbance keeps the surface single-valued");
