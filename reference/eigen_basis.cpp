@@ -156,6 +156,13 @@ std::string sci(double v) {
   return b;
 }
 
+std::string bytes_text(double v) {
+  char b[32];
+  if (v >= 1024.0 * (1u << 20)) std::snprintf(b, sizeof b, "%.3g GiB", v / (1u << 30));
+  else std::snprintf(b, sizeof b, "%.3g MiB", v / (1u << 20));
+  return b;
+}
+
 }  // namespace
 
 bool EigenEstimate::within_limits() const { return bytes <= EigenBasis::max_bytes && flops <= EigenBasis::max_flops; }
@@ -171,9 +178,9 @@ EigenBasis::EigenBasis(const Scene& scene) {
     throw SceneError("grid.nx", "the eigen-decomposition reference (needed for these edges/islands: no transform "
                                 "diagonalises them) on this " + std::to_string(p.nx) + "x" + std::to_string(p.ny) +
                                     " grid (" + std::to_string(s.est.free_nodes) + " free nodes, symmetry blocks of " +
-                                    blocks + ") needs about " + sci(s.est.bytes / (1u << 20)) + " MiB and " +
-                                    sci(s.est.flops) + " flops; the limit is " + sci(max_bytes / (1u << 20)) +
-                                    " MiB and " + sci(max_flops) + " flops. Use a smaller grid, or periodic, fixed "
+                                    blocks + ") needs about " + bytes_text(s.est.bytes) + " and " +
+                                    sci(s.est.flops) + " flops; the limit is " + bytes_text(max_bytes) + " and " +
+                                    sci(max_flops) + " flops. Use a smaller grid, or periodic, fixed "
                                     "or half_cell edges, which the FFTW transforms solve at any size");
   }
   free_ = std::move(s.free);

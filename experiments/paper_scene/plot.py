@@ -179,8 +179,8 @@ if folds and os.path.exists(os.path.join(cd, "positions.npy")):
         hi = min((ny_ if across_y else nx_) - 1, max(q[1] if across_y else q[0] for q in g) + 5)
         line = np.array([P[k, m, mid] if across_y else P[k, mid, m] for m in range(lo, hi + 1)])
         r_ax = 1 if across_y else 0
-        side.plot(line[:, r_ax], line[:, 2], ".-", color="0.4", ms=4, lw=0.8,
-                  label="nodes %s = %d, %s = %d..%d" % ("i" if across_y else "j", mid, "j" if across_y else "i", lo, hi))
+        side.plot(line[:, r_ax], line[:, 2], ".-", color="0.4", ms=4, lw=0.8, label="nodes %s = %d, %s = %d..%d" % (
+            "i" if across_y else "j", mid, "j" if across_y else "i", lo, hi))
         on = set()
         for q in g:
             for (a, b) in cell_triangle(q[0], q[1], q[2]):
@@ -273,8 +273,9 @@ report = {
         {"file": "fig5_explosion_side.png",
          "finding": "Fig. 5 'explosion' (amplitude 8): up to %d folded triangles, first at t = %g: the profile is "
                     "non-single-valued, as the paper shows." % (f5["max_folded_triangles"], f5["first_fold_t"])},
-        {"file": "fig5_explosion_folds.png",
-         "finding": fold_finding()},
+    ] + ([{"file": "fig5_explosion_folds.png", "finding": fold_finding()}]
+         if folds_at("fig5_explosion") and os.path.exists(os.path.join(d, "fig5_explosion", "positions.npy"))
+         else []) + [
         {"file": "fig6_all_vertical_heights.png",
          "finding": "Fig. 6 all vertical-only: two rings meet, pile up where they overlap and run on outward; horizontal displacement stays exactly %g."
                     % f6["max_horizontal_displacement"]},

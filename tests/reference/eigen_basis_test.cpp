@@ -141,7 +141,7 @@ TEST(EigenBasis, RefusesPastItsLimitNamingTheSize) {
     const std::string w = err.what();
     EXPECT_NE(w.find("300x300"), std::string::npos) << w;
     EXPECT_NE(w.find("90000 free nodes"), std::string::npos) << w;
-    EXPECT_NE(w.find("MiB"), std::string::npos) << w;
+    EXPECT_NE(w.find("GiB"), std::string::npos) << w;
   }
 }
 
