@@ -76,9 +76,13 @@ if(WAVETANK_NATIVE)
     -P ${CMAKE_CURRENT_SOURCE_DIR}/kernels/portable_build.cmake)
   set_tests_properties(kernels.avx2_build PROPERTIES SKIP_REGULAR_EXPRESSION "PORTABLE_TEST_SKIPPED" TIMEOUT 1200)
 endif()
-wavetank_test(reference_test reference/lattice_test.cpp reference/eigen_basis_test.cpp reference/nonlinear_test.cpp reference/water_test.cpp
+wavetank_test(reference_test reference/lattice_test.cpp reference/nonlinear_test.cpp reference/water_test.cpp
   reference/lattice_dispersion_test.cpp reference/water_waves_test.cpp reference/dam_break_test.cpp)
 target_link_libraries(reference_test PRIVATE wavetank::reference)
+target_sources(reference_test PRIVATE reference/eigen_basis_test.cpp)
+# the same false -Wmaybe-uninitialized of GCC 12's AVX-512 intrinsics as in
+# reference/CMakeLists.txt, from Eigen's dense products in this test
+set_source_files_properties(reference/eigen_basis_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 add_test(NAME cli.reference_compare COMMAND ${CMAKE_COMMAND}
   -DCLI=$<TARGET_FILE:wavetank-cli> -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_ref
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/reference.cmake)
