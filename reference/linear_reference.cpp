@@ -88,6 +88,20 @@ void check_linear_scene(const Scene& sc, ReferenceKind kind) {
   }
 }
 
+WaterConstants water_constants(const Scene& sc) {
+  WaterConstants w;
+  w.g = sc.water.g;
+  w.sigma = sc.water.sigma_over_rho * w.rho;  // only sigma / rho enters any water relation
+  return w;
+}
+
+WaterMapping water_mapping(const Scene& sc) {
+  WaterMapping wm;
+  wm.depth_m = sc.bathymetry.depth;
+  wm.water = water_constants(sc);
+  return wm;
+}
+
 std::unique_ptr<ModalBasis> make_basis(const Scene& sc, ReferenceKind kind, bool force_eigen) {
   // continuum kinds: a vertical-only wall is a reflecting (Neumann) wall
   // through the edge nodes, which the DCT-I represents exactly
@@ -124,7 +138,12 @@ LinearReference::LinearReference(const Scene& sc, ReferenceKind kind, const Wate
       break;
     }
     case ReferenceKind::water: {
-      g_ = 0;  // inviscid
+      // The lattice's conventions, so that lattice and water compare like
+      // with like: each mode damped at the scene's rate gamma/m (as the
+      // lattice damps its modes; 0 for the water models, whose damping is not
+      // model.gamma), and the k = 0 mode kept (lambda = 0 in both, so the
+      // mean moves as the lattice's). Undamped water is model.gamma = 0.
+      g_ = p.gamma / p.m;
       const double m_per_len = water_.metres_per_h / p.h;  // metres per scene length unit
       double spu = water_.seconds_per_unit;
       double lam_h = water_.match_wavelength_h;
@@ -157,7 +176,9 @@ LinearReference::LinearReference(const Scene& sc, ReferenceKind kind, const Wate
                           {"rho", water_.water.rho},
                           {"heights", "in scene length units (multiply by metres_per_h / h for metres)"},
                           {"walls", "reflecting, mirror plane through the edge nodes (DCT-I)"},
-                          {"zero_mean_kick", "the k = 0 part of velocity kicks is removed (volume conservation)"}};
+                          {"damping", "the scene's rate gamma/m on every mode, as the lattice references"},
+                          {"mean", "the k = 0 mode kept, as the lattice references (lambda = 0: the mean of a "
+                                   "velocity kick moves the whole surface)"}};
       break;
     }
     case ReferenceKind::ocean: break;
@@ -185,7 +206,6 @@ LinearReference::LinearReference(const Scene& sc, ReferenceKind kind, const Wate
     basis_->to_modes(x.data(), cq.data());
     basis_->to_modes(v.data(), cv.data());
     for (std::size_t j = 0; j < M; ++j) {
-      if (kind == ReferenceKind::water && basis_->wavenumber()[j] == 0) cv[j] = 0;
       grp->q[j] += cq[j];
       grp->v[j] += cv[j];
     }

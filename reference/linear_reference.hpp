@@ -8,7 +8,10 @@
 //             omega = c0 |k| with the continuum wavenumbers of the same
 //             transform (c0 = h sqrt(3 c (1-s)/m) with diagonals);
 //   water     linear gravity-capillary waves, omega^2 = (g k + sigma/rho k^3)
-//             tanh(k d), in metres and seconds through WaterMapping, no damping.
+//             tanh(k d), in metres and seconds through WaterMapping, with
+//             the lattice's conventions: the scene's damping gamma/m on every
+//             mode and the k = 0 mode kept (like with like; gamma = 0 is
+//             undamped water).
 // Damping: rate g = gamma/m on every node, as in the model, whose half-cell
 // edge nodes carry half mass and half damping (the mirror-consistent choice).
 // Initial heights/velocities come from the scene's position/velocity
@@ -45,6 +48,14 @@ struct WaterMapping {
   double match_wavelength_h = 0;
   WaterConstants water;
 };
+
+// The water constants a scene declares (water.g, water.sigma_over_rho; rho
+// 1000 kg/m^3 with sigma = sigma_over_rho rho: only the ratio enters any
+// water relation), and the mapping with them and bathymetry.depth as the
+// depth in metres (metres_per_h, seconds_per_unit at their defaults): what
+// every water reference of the tool uses for a scene.
+WaterConstants water_constants(const Scene& scene);
+WaterMapping water_mapping(const Scene& scene);
 
 // Scene checks shared by every linear kind; throws SceneError naming the key.
 void check_linear_scene(const Scene& scene, ReferenceKind kind);

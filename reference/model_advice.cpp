@@ -11,6 +11,7 @@
 #include "models/second_order_model.hpp"
 #include "models/water.hpp"
 #include "reference/dispersion.hpp"
+#include "reference/linear_reference.hpp"
 #include "reference/stability_bound.hpp"
 
 namespace wavetank {
@@ -221,9 +222,7 @@ ErrorPrediction predict_error(const Scene& sc, const WaterSetup& setup, double d
       }
       axes[ax].index.push_back(q);
     }
-  WaterConstants wc;
-  wc.g = sc.water.g;
-  wc.sigma = sc.water.sigma_over_rho * wc.rho;
+  const WaterConstants wc = water_constants(sc);
   const double depth = sc.bathymetry.depth;
   auto shape = [&](int ax, double k, double x0) -> std::complex<double> {
     if (type[ax] == 0) return std::exp(std::complex<double>(0, -k * x0));

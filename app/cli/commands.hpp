@@ -81,7 +81,7 @@ struct ReferenceArgs {
   // water / ocean: grid units -> metres and seconds (reference/linear_reference.hpp)
   double metres_per_h = 0.01;
   double seconds_per_unit = 0;   // 0: water matched to the lattice; ocean: 1
-  double depth_m = 0;            // 0: water 0.5 m, ocean deep
+  double depth_m = 0;            // 0: the scene's bathymetry.depth
   double match_wavelength_h = 0; // 0: 2 pi x first disturbance radius
   // ocean
   std::string spectrum = "phillips";

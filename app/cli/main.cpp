@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
   r->add_option("--metres-per-h", ref.metres_per_h, "water/ocean: metres per grid step h");
   r->add_option("--seconds-per-unit", ref.seconds_per_unit,
                 "water/ocean: seconds per scene time unit (water: 0 = match the lattice)");
-  r->add_option("--depth", ref.depth_m, "water/ocean: depth in metres (water default 0.5, ocean deep)");
+  r->add_option("--depth", ref.depth_m, "water/ocean: depth in metres (default: the scene's bathymetry.depth)");
   r->add_option("--match-wavelength", ref.match_wavelength_h, "water: wavelength (in h) where time is matched");
   r->add_option("--spectrum", ref.spectrum, "ocean: phillips | jonswap");
   r->add_option("--wind-speed", ref.wind_speed, "ocean: wind speed U10 in m/s");

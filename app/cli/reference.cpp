@@ -80,12 +80,13 @@ int cmd_reference(const ReferenceArgs& a) {
       op.seed = a.seed;
       op.metres_per_h = a.metres_per_h;
       op.seconds_per_unit = a.seconds_per_unit > 0 ? a.seconds_per_unit : 1.0;
-      if (a.depth_m > 0) op.depth_m = a.depth_m;
+      op.water = water_constants(sc);  // water.g, water.sigma_over_rho
+      op.depth_m = a.depth_m > 0 ? a.depth_m : sc.bathymetry.depth;
       ocean = std::make_unique<OceanSurface>(sc, op);
       info = ocean->describe();
       fn = [&](double t, double* z, double* vz) { ocean->state_at(t, z, vz); };
     } else {
-      WaterMapping wm;
+      WaterMapping wm = water_mapping(sc);  // water.g, water.sigma_over_rho, bathymetry.depth
       wm.metres_per_h = a.metres_per_h;
       wm.seconds_per_unit = a.seconds_per_unit;
       if (a.depth_m > 0) wm.depth_m = a.depth_m;

@@ -4,6 +4,8 @@
 // Tessendorf ocean's sampled spectrum and seeding.
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include "reference/cauchy_poisson.hpp"
 #include "reference/fftw_plan.hpp"
 #include "reference/linear_reference.hpp"
@@ -20,7 +22,7 @@ TEST(Water, FftSynthesisOfGaussianHumpMatchesHankelQuadrature) {
   // e^{-pi r / (2 d)}, so a shallow basin (d = 5 cm: e^-40 at the images)
   // makes the image sum negligible (at d = 0.5 m it is ~1e-3).
   const Scene sc = test::scene_from(
-      "[grid]\nnx = 128\nny = 128\n[model]\nkind = \"height\"\n[boundary]\nkind = \"periodic\"\n"
+      "[grid]\nnx = 128\nny = 128\n[model]\nkind = \"height\"\ngamma = 0.0\n[boundary]\nkind = \"periodic\"\n"
       "[[constraint]]\nkind = \"vertical\"\nshape = \"all\"\n[time]\nt_end = 1.0\n"
       "[[disturbance]]\nkind = \"position\"\ncenter = [64.0, 64.0]\nradius = 3.0\namplitude = 1.0\ncutoff = 30.0\n");
   WaterMapping wm;
@@ -47,7 +49,7 @@ TEST(Water, FftSynthesisOfGaussianHumpMatchesHankelQuadrature) {
 TEST(Water, StandingWavesHaveAnalyticPeriods) {
   // reflecting basin, walls through the edge nodes: 33 x 17 nodes, 2 cm per h
   const Scene sc = test::scene_from(
-      "[grid]\nnx = 33\nny = 17\n[model]\nkind = \"height\"\n[boundary]\nkind = \"vertical\"\n"
+      "[grid]\nnx = 33\nny = 17\n[model]\nkind = \"height\"\ngamma = 0.0\n[boundary]\nkind = \"vertical\"\n"
       "[[constraint]]\nkind = \"vertical\"\nshape = \"all\"\n[time]\nt_end = 100.0\n");
   WaterMapping wm;
   wm.metres_per_h = 0.02;
@@ -90,6 +92,99 @@ TEST(Water, GravityCapillaryMinimumPhaseSpeed) {
   EXPECT_NEAR(mn.c, 0.231, 0.001);
   // group speed equals phase speed at the minimum (d(omega/k)/dk = 0)
   EXPECT_NEAR(water_group_speed(mn.k, INFINITY) / mn.c, 1.0, 1e-6);
+}
+
+// A periodic 64 x 64 tank in metres and seconds (h = 1 cm, one length unit
+// per metre, seconds_per_unit 1) whose water comes from its own keys.
+Scene metre_tank(double g, double sigma_over_rho, double depth) {
+  auto num = [](double v) {  // every digit (std::to_string keeps 6 decimals)
+    std::ostringstream o;
+    o.precision(17);
+    o << std::scientific << v;
+    return o.str();
+  };
+  return test::scene_from("[grid]\nnx = 64\nny = 64\nh = 0.01\n[model]\nkind = \"height\"\ngamma = 0.0\n"
+                          "[boundary]\nkind = \"periodic\"\n[[constraint]]\nkind = \"vertical\"\nshape = \"all\"\n"
+                          "[time]\nt_end = 1.0\n[water]\ng = " + num(g) + "\nsigma_over_rho = " + num(sigma_over_rho) +
+                          "\n[bathymetry]\ndepth = " + num(depth) + "\n");
+}
+
+// Each mode's phase speed sqrt(lambda_j) / k_j (k in rad/m, one length unit
+// per metre) against closed(k); tol(k) the relative error allowed.
+template <class Closed, class Tol>
+void expect_phase_speeds(const Scene& sc, Closed closed, Tol tol) {
+  WaterMapping wm = water_mapping(sc);
+  wm.metres_per_h = sc.params.h;
+  wm.seconds_per_unit = 1.0;
+  LinearReference ref(sc, ReferenceKind::water, wm);
+  EXPECT_EQ(ref.describe()["mapping"]["g"].get<double>(), sc.water.g);
+  int checked = 0;
+  for (std::size_t j = 0; j < ref.basis().modes(); ++j) {
+    const double k = ref.basis().wavenumber()[j];
+    if (k == 0) continue;
+    const double c = std::sqrt(ref.mode_lambda(j)) / k;
+    EXPECT_NEAR(c / closed(k), 1.0, tol(k)) << "k " << k;
+    ++checked;
+  }
+  EXPECT_GT(checked, 1000);
+}
+
+TEST(Water, GravityOnlyConstantsFromTheScene) {
+  // water.sigma_over_rho = 0, bathymetry.depth 1000 m: k d >= 2 pi 1000 /
+  // 0.64 > 20 on every mode, where the relation is tanh-free (deep):
+  // c = sqrt(g / k) exactly, to round-off
+  const double g = 3.7;
+  expect_phase_speeds(metre_tank(g, 0.0, 1000.0), [&](double k) { return std::sqrt(g / k); },
+                      [](double) { return 1e-12; });
+  // finite depth from the scene (5 cm): c = sqrt(g tanh(k d) / k)
+  expect_phase_speeds(metre_tank(g, 0.0, 0.05), [&](double k) { return std::sqrt(g * std::tanh(k * 0.05) / k); },
+                      [](double) { return 1e-12; });
+}
+
+TEST(Water, CapillaryDominatedConstantsFromTheScene) {
+  // gravity all but off (water.g 1e-6; the key must be > 0): c^2 = g / k +
+  // (sigma/rho) k, so c / sqrt((sigma/rho) k) = sqrt(1 + g / ((sigma/rho)
+  // k^2)), within g / (2 (sigma/rho) k^2) of the capillary closed form
+  const double g = 1e-6, sr = 7.28e-5;
+  expect_phase_speeds(metre_tank(g, sr, 1000.0), [&](double k) { return std::sqrt(sr * k); },
+                      [&](double k) { return g / (2 * sr * k * k) + 1e-12; });
+}
+
+TEST(Water, TakesTheLatticeDampingAndKeepsTheMean) {
+  // the pre-tensioned lattice, gamma 0.05, a velocity kick of non-zero mean
+  const Scene sc = test::scene_from(test::lattice_toml("periodic", 0.05));
+  LinearReference lat(sc, ReferenceKind::lattice), wat(sc, ReferenceKind::water);
+  EXPECT_EQ(wat.damping_rate(), sc.params.gamma / sc.params.m);
+  EXPECT_EQ(wat.damping_rate(), lat.damping_rate());
+  const std::size_t n = static_cast<std::size_t>(sc.params.nodes());
+  std::vector<double> zl(n), zw(n), v(n);
+  double last_mean = 0;
+  for (double t : {0.0, 2.0, 4.0, 8.0}) {
+    lat.state_at(t, zl.data(), v.data());
+    wat.state_at(t, zw.data(), v.data());
+    double ml = 0, mw = 0, zmax = 0;
+    for (std::size_t k = 0; k < n; ++k) ml += zl[k] / n, mw += zw[k] / n, zmax = std::max(zmax, std::abs(zl[k]));
+    // the same k = 0 mode (lambda = 0 in both) under the same damping, in
+    // closed form: equal to round-off
+    EXPECT_NEAR(mw, ml, 1e-12 * zmax) << "t " << t;
+    last_mean = ml;
+  }
+  // and the kick does move the mean (else the comparison says nothing)
+  EXPECT_GT(std::abs(last_mean), 1e-4 * 0.01);
+  // a k != 0 mode decays at the same rate: after one damped period
+  // 2 pi / sqrt(lambda - g^2/4) a cosine at rest is back at e^{-g t/2} of its start
+  const Scene tank = test::scene_from(test::lattice_toml("periodic", 0.05, 0.01, 16, 16));
+  LinearReference w2(tank, ReferenceKind::water);
+  const std::size_t n2 = 256;
+  std::vector<double> x0(n2), v0(n2, 0.0), z(n2), vz(n2);
+  for (std::size_t k = 0; k < n2; ++k) x0[k] = std::cos(2 * M_PI * double(k % 16) / 16);
+  w2.set_initial_state(x0.data(), v0.data());
+  std::size_t j1 = 0;  // the mode (1, 0): the smallest wavenumber above 0 along x
+  for (std::size_t j = 0; j < w2.basis().modes(); ++j)
+    if (w2.basis().wavenumber()[j] > 0 && (j1 == 0 || w2.basis().wavenumber()[j] < w2.basis().wavenumber()[j1])) j1 = j;
+  const double gr = w2.damping_rate(), T = 2 * M_PI / std::sqrt(w2.mode_lambda(j1) - gr * gr / 4);
+  w2.state_at(T, z.data(), vz.data());
+  EXPECT_NEAR(z[0], std::exp(-gr * T / 2), 1e-12);
 }
 
 Scene ocean_scene() {
