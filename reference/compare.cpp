@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <string>
 
 namespace wavetank {
 
@@ -46,9 +47,43 @@ double best_shift(const std::vector<double>& pa, const std::vector<double>& pb) 
   return best - L + frac;
 }
 
+// The damping rate a result's heights carry, when it says: a reference
+// states the rate it applied (meta reference.damping_rate); a run of a model
+// damped by model.gamma at the rate gamma/m (spring_mass, height) has that
+// rate; anything else (NaN) is not checked.
+double damping_rate(const ResultData& r, std::string* what) {
+  const auto& m = r.meta;
+  if (m.contains("reference") && m["reference"].is_object() && m["reference"].contains("damping_rate") &&
+      m["reference"]["damping_rate"].is_number()) {
+    *what = "the " + m["reference"].value("reference", std::string("?")) + " reference " + r.dir;
+    return m["reference"]["damping_rate"].get<double>();
+  }
+  if (!m.contains("scene") || !m["scene"].contains("model")) return NAN;
+  const auto& md = m["scene"]["model"];
+  const std::string kind = md.value("kind", std::string());
+  if ((kind != "spring_mass" && kind != "height") || !md.contains("gamma") || !md.contains("m")) return NAN;
+  *what = r.dir + " (model.gamma = " + std::to_string(md["gamma"].get<double>()) + ")";
+  return md["gamma"].get<double>() / md["m"].get<double>();
+}
+
+// Like with like: a reference compared with a run damped at another rate
+// would report the damping as error (docs/theory.md s.6).
+void check_damping(const ResultData& a, const ResultData& b) {
+  std::string wa, wb;
+  const double ra = damping_rate(a, &wa), rb = damping_rate(b, &wb);
+  const bool ref_a = a.meta.contains("reference"), ref_b = b.meta.contains("reference");
+  if (!(ref_a || ref_b) || !std::isfinite(ra) || !std::isfinite(rb)) return;
+  if (std::abs(ra - rb) <= 1e-12 * std::max(std::abs(ra), std::abs(rb))) return;
+  throw CompareError("model.gamma: " + wa + " is damped at the rate gamma/m = " + std::to_string(ra) + " but " + wb +
+                     " at " + std::to_string(rb) + "; the difference would count the damping as error. Compare "
+                     "like with like: write the reference from the same scene (the references damp every mode at "
+                     "the scene's gamma/m), or set model.gamma equal in both");
+}
+
 }  // namespace
 
 std::vector<SnapshotError> compare_results(const ResultData& a, const ResultData& b) {
+  check_damping(a, b);
   if (a.nx != b.nx || a.ny != b.ny)
     throw CompareError("grids differ: " + a.dir + " is " + std::to_string(a.nx) + "x" + std::to_string(a.ny) + ", " +
                        b.dir + " is " + std::to_string(b.nx) + "x" + std::to_string(b.ny));

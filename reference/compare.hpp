@@ -26,7 +26,8 @@ struct SnapshotError {
   double radial_shift = 0;
 };
 
-// Throws CompareError when grids or snapshot times differ.
+// Throws CompareError when grids or snapshot times differ, or when one is a
+// reference damped at another rate than the other (naming model.gamma).
 std::vector<SnapshotError> compare_results(const ResultData& a, const ResultData& b);
 std::string compare_csv(const std::vector<SnapshotError>& rows);
 

@@ -60,3 +60,21 @@ run_ok(reference ${SCENE} --set grid.nx=30 --kind lattice --out "${WORK}/small" 
 expect_reject(grids "grids differ" compare "${WORK}/sim" "${WORK}/small")
 run_ok(reference ${SCENE} --set record.snapshots=[0.0,5.0,10.0,15.0] --kind lattice --out "${WORK}/times" --quiet)
 expect_reject(times "snapshot 3 is at t" compare "${WORK}/sim" "${WORK}/times")
+# like with like (docs/theory.md s.6): a reference written at another damping
+# than the run is refused, naming model.gamma, and writes no table
+run_ok(reference ${SCENE} --set model.gamma=0.0 --kind lattice --out "${WORK}/undamped" --quiet)
+expect_reject(damping "model.gamma" compare "${WORK}/sim" "${WORK}/undamped" --out "${WORK}/cmp_undamped.csv")
+if(EXISTS "${WORK}/cmp_undamped.csv")
+  message(FATAL_ERROR "a refused compare wrote its table")
+endif()
+# the water reference damps at the scene's rate gamma/m, as the lattice does
+# (the mean and the closed forms: tests/reference/water_test.cpp), so the
+# damped run compares with it
+run_ok(reference ${SCENE} --kind water --out "${WORK}/water" --quiet)
+run_ok(compare "${WORK}/sim" "${WORK}/water")
+file(READ "${WORK}/water/meta.json" wmeta)
+string(JSON wrate GET "${wmeta}" reference damping_rate)
+string(JSON lrate GET "${meta}" reference damping_rate)
+if(NOT wrate STREQUAL lrate OR wrate STREQUAL "0.0")
+  message(FATAL_ERROR "water reference damping_rate ${wrate}, the scheme reference's ${lrate} (the scene's gamma/m)")
+endif()
