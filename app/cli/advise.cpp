@@ -15,10 +15,39 @@
 #include "io/build_info.hpp"
 #include "io/scene_io.hpp"
 #include "models/registry.hpp"
+#include "reference/linear_reference.hpp"
 #include "reference/model_advice.hpp"
 #include "run/check.hpp"
 
 namespace wavetank {
+
+namespace {
+
+// The scene's water (water.g, water.sigma_over_rho, bathymetry.depth, metres
+// and seconds) and its gravity-capillary minimum phase speed, the slowest
+// linear wave such water carries (docs/theory.md s.6). None without surface
+// tension (gravity waves slow down without bound as k grows) or where the
+// minimum is not interior to the search bracket (shallow enough water: the
+// phase speed only rises from sqrt(g d)).
+nlohmann::json water_summary(const Scene& sc) {
+  const WaterConstants w = water_constants(sc);
+  nlohmann::json j = {{"g", w.g}, {"sigma_over_rho", sc.water.sigma_over_rho}, {"depth_m", sc.bathymetry.depth},
+                      {"min_phase_speed", nullptr}};
+  const double kmin = 1.0, kmax = 1e5;  // rad/m: water_min_phase_speed's default bracket
+  if (!(sc.water.sigma_over_rho > 0)) {
+    j["min_phase_speed_note"] = "water.sigma_over_rho = 0: gravity waves only, the phase speed falls with k";
+    return j;
+  }
+  const SpeedMinimum mn = water_min_phase_speed(sc.bathymetry.depth, w, kmin, kmax);
+  if (!(mn.k > kmin * 1.01 && mn.k < kmax / 1.01)) {
+    j["min_phase_speed_note"] = "no minimum of the phase speed inside k = 1 .. 1e5 rad/m";
+    return j;
+  }
+  j["min_phase_speed"] = {{"c_m_per_s", mn.c}, {"k_rad_per_m", mn.k}, {"wavelength_m", 2 * M_PI / mn.k}};
+  return j;
+}
+
+}  // namespace
 
 int cmd_advise(const AdviseArgs& a) {
   return run_guarded([&]() -> int {
@@ -32,7 +61,8 @@ int cmd_advise(const AdviseArgs& a) {
       const char* env = std::getenv("WAVETANK_SOURCE");
       repo = env && *env ? env : build_info().source_dir;
     }
-    load_scene(a.scene, a.set);  // the scene as written must be valid first (throws naming the key)
+    const Scene scene = load_scene(a.scene, a.set);  // the scene as written must be valid first (throws naming the key)
+    const nlohmann::json water = water_summary(scene);
     nlohmann::json rows = nlohmann::json::array();
     const nlohmann::json* best = nullptr;
     for (const auto& s : water_setups()) {
@@ -78,6 +108,7 @@ int cmd_advise(const AdviseArgs& a) {
                                   {"error", a.error},
                                   {"error_definition", "relative l2 against exact linear water, the largest at "
                                                        "t = k t_end/4, k = 1..4"},
+                                  {"water", water},
                                   {"setups", rows},
                                   {"choice", best ? nlohmann::json(choice) : nlohmann::json()}}
                        .dump(2)
@@ -99,6 +130,14 @@ int cmd_advise(const AdviseArgs& a) {
     }
     std::printf("error: relative l2 against exact linear water (largest at t = k t_end/4), predicted from each "
                 "model's dispersion relation; cost: measured ns per node-step (results/timing or results/models)\n");
+    std::printf("water: water.g = %g m/s^2, water.sigma_over_rho = %g m^3/s^2, bathymetry.depth = %g m; ",
+                water["g"].get<double>(), water["sigma_over_rho"].get<double>(), water["depth_m"].get<double>());
+    if (water["min_phase_speed"].is_null())
+      std::printf("no minimum phase speed (%s)\n", water["min_phase_speed_note"].get<std::string>().c_str());
+    else
+      std::printf("minimum phase speed %.6g m/s at wavelength %.6g m\n",
+                  water["min_phase_speed"]["c_m_per_s"].get<double>(),
+                  water["min_phase_speed"]["wavelength_m"].get<double>());
     if (best) std::printf("cheapest meeting E = %g: %s\n", a.error, choice.c_str());
     else std::printf("no setup is predicted to meet E = %g on this grid\n", a.error);
     return 0;

@@ -9,6 +9,9 @@ error level is the measured cheapest on that grid (costs from the same table)
 except where an error lies within a factor 2 of the level (the experiment's
 borderline rule).
 
+The scene's water (water.g, water.sigma_over_rho, bathymetry.depth) and its
+gravity-capillary minimum phase speed against the closed form.
+
 usage: advise.py CLI REPO WORKDIR"""
 import csv
 import json
@@ -58,6 +61,31 @@ if meets and all(isinstance(s.get("cost_s_per_sim_s"), float) for s in meets):
     check(res["choice"] == best, "the choice is the cheapest setup predicted to meet E")
 rc, out, _ = advise(os.path.join(scenes, "basin.toml"), "--error", "1e-9")
 check(rc == 0 and json.loads(out)["choice"] is None, "no setup meets an error of 1e-9")
+
+# the scene's water constants and the gravity-capillary minimum phase speed.
+# Deep water (bathymetry.depth 1000 m: k d > 20 at the minimum, where the
+# relation drops tanh): c^2 = g / k + (sigma/rho) k, least at k* = sqrt(g /
+# (sigma/rho)), c* = (4 g sigma/rho)^(1/4). The golden section on log k finds
+# k* to ~1e-8 (c is flat there: its relative change is quadratic in log k);
+# 1e-6 on k and 1e-10 on c leave that room.
+for g, sr in ((9.81, 7.28e-5), (1.62, 2.0e-5)):
+    rc, out, err = advise(os.path.join(scenes, "basin.toml"), "--set", "water.g=%r" % g,
+                          "--set", "water.sigma_over_rho=%r" % sr, "--set", "bathymetry.depth=1000.0")
+    w = json.loads(out).get("water", {}) if rc == 0 else {}
+    mn = w.get("min_phase_speed") or {}
+    ks, cs = (g / sr) ** 0.5, (4 * g * sr) ** 0.25
+    check(rc == 0 and w.get("g") == g and w.get("sigma_over_rho") == sr and w.get("depth_m") == 1000.0,
+          "advise reports the scene's water.g %g, water.sigma_over_rho %g, bathymetry.depth (%s)" % (g, sr, err.strip()))
+    check(abs(mn.get("k_rad_per_m", 0) / ks - 1) < 1e-6 and abs(mn.get("c_m_per_s", 0) / cs - 1) < 1e-10
+          and abs(mn.get("wavelength_m", 0) * ks / (2 * 3.141592653589793) - 1) < 1e-6,
+          "g %g, sigma/rho %g: minimum phase speed %s, closed form c* = %.9g m/s at k* = %.9g rad/m" % (g, sr, mn, cs, ks))
+rc, out, _ = advise(os.path.join(scenes, "basin.toml"), "--set", "water.sigma_over_rho=0.0")
+w = json.loads(out).get("water", {}) if rc == 0 else {}
+check(rc == 0 and w.get("min_phase_speed", 0) is None and "gravity waves only" in w.get("min_phase_speed_note", ""),
+      "gravity only (water.sigma_over_rho = 0): no minimum phase speed, and the note says why")
+proc = subprocess.run([cli, "advise", os.path.join(scenes, "basin.toml"), "--set", "bathymetry.depth=1000.0"],
+                      capture_output=True, text=True)
+check(proc.returncode == 0 and "minimum phase speed" in proc.stdout, "the text output prints the minimum phase speed")
 
 # agreement with the models experiment
 table = os.path.join(repo, "results", "models", "models.csv")
