@@ -4,7 +4,8 @@
 Each experiment program writes results/<name>/ (CSV, meta.json, figures) and
 its plot script leaves a report.json there:
   {"title": str, "figures": [{"file": "x.png", "finding": "one line"}],
-   "claims": [{"claim": str, "paper": str, "measured": str, "against": str}]}
+   "claims": [{"claim": str, "paper": str, "measured": str, "against": str}],
+   "tables": [{"caption": str, "columns": [str], "rows": [[cell, ...]]}]}  (optional)
 This script only runs them and gathers those files: every number in the
 report comes from an experiment's own output.
 
@@ -107,6 +108,10 @@ def write_report(root, names, timings, failed):
             lines += ["**This experiment failed in the last run; see its output.**", ""]
         for fig in rep.get("figures", []):
             lines += ["![%s](%s/%s)" % (fig["file"], name, fig["file"]), "", "- " + fig["finding"], ""]
+        for tab in rep.get("tables", []):  # {"caption", "columns": [...], "rows": [[...], ...]}
+            lines += [tab["caption"] + ":", "", "| " + " | ".join(tab["columns"]) + " |",
+                      "|" + "---|" * len(tab["columns"])]
+            lines += ["| " + " | ".join(str(c) for c in r) + " |" for r in tab["rows"]] + [""]
         if rep.get("kernel_targets"):
             lines += ["Kernel benchmark targets, measured in this run (`wavetank_bench`, fastest of interleaved "
                       "repetitions, the median beside; all rows in [kernel_targets.md](%s/kernel_targets.md)):" % name,
