@@ -136,7 +136,7 @@ py::dict reference(const Scene& sc, const std::string& kind_name) {
   ReferenceKind kind;
   if (!parse_reference_kind(kind_name, kind) || kind == ReferenceKind::ocean)
     throw SceneError("kind", "'" + kind_name + "' is not one of: lattice, scheme, membrane, water");
-  LinearReference ref(sc, kind);
+  LinearReference ref(sc, kind, water_mapping(sc));  // water: the scene's water.g, sigma_over_rho, depth
   MemoryResult mem;
   init_columns(mem, sc);
   record_reference(sc, [&](double t, double* z, double* vz) { ref.state_at(t, z, vz); }, mem);

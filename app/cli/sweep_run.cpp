@@ -62,7 +62,7 @@ int run_as(const Spec& spec, const Run& run, const Scene& sc, io::OutputDir out)
   if (!spec.reference.empty()) {
     ReferenceKind kind{};
     parse_reference_kind(spec.reference, kind);
-    LinearReference ref(sc, kind);
+    LinearReference ref(sc, kind, water_mapping(sc));  // water: the scene's water.g, sigma_over_rho, depth
     MemorySink exact(spec.reference + " reference", sc);
     record_reference(sc, [&](double t, double* z, double* vz) { ref.state_at(t, z, vz); }, exact);
     try {
