@@ -89,3 +89,11 @@ def out_dir():
     if len(sys.argv) != 2:
         sys.exit("usage: plot.py RESULT_DIR")
     return sys.argv[1]
+
+
+def open_result(*tables):
+    """What every plot script starts from: the result directory named on the
+    command line, its meta.json and the named CSV tables in it (read_csv), as
+    (dir, meta, table, ...)."""
+    d = out_dir()
+    return (d, read_meta(d)) + tuple(read_csv(os.path.join(d, t)) for t in tables)

@@ -6,13 +6,9 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "common"))
 import numpy as np  # noqa: E402
-from plot_style import csv_rows, footer, out_dir, plt, read_csv, read_meta, save, write_report  # noqa: E402
+from plot_style import csv_rows, footer, open_result, plt, read_csv, save, write_report  # noqa: E402
 
-d = out_dir()
-meta = read_meta(d)
-M = read_csv(os.path.join(d, "modes.csv"))
-D = read_csv(os.path.join(d, "dt_sweep.csv"))
-A = read_csv(os.path.join(d, "amplitude.csv"))
+d, meta, M, D, A = open_result("modes.csv", "dt_sweep.csv", "amplitude.csv")
 wm = meta["water_mapping"]
 n = int(meta["model"]["n"])
 dt = M["dt"][0]

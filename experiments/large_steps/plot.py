@@ -9,12 +9,9 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "common"))
 import numpy as np  # noqa: E402
-from plot_style import footer, out_dir, plt, read_csv, read_meta, save, write_report  # noqa: E402
+from plot_style import footer, open_result, plt, save, write_report  # noqa: E402
 
-d = out_dir()
-meta = read_meta(d)
-ls = read_csv(os.path.join(d, "large_steps.csv"))
-dm = read_csv(os.path.join(d, "damping.csv"))
+d, meta, ls, dm = open_result("large_steps.csv", "damping.csv")
 TITLE = {"lattice": "(a) linear pre-tensioned lattice", "paper": "(b) the paper's scene",
          "stiff_c1000": "(c) stiff, c = 1000", "stiff_c10000": "(d) stiff, c = 10^4"}
 problems = [p for p in TITLE if p in set(ls["problem"])]
@@ -63,9 +60,8 @@ for k, m in enumerate(dict.fromkeys(dm["integrator"])):
     sel = (dm["integrator"] == m) & dok
     ax.loglog(dm["omega_dt"][sel], np.maximum(np.abs(dm["energy_loss_per_period"][sel]), 1e-12), "o-", ms=3,
               color=cmap(k % 20), label=m)
-ax.set_xlabel("omega dt of the mode")
-ax.set_ylabel("|energy loss per period| (floor 1e-12)")
-ax.set_title("Artificial damping: one standing mode of the undamped lattice (unstable runs left out)")
+ax.set(xlabel="omega dt of the mode", ylabel="|energy loss per period| (floor 1e-12)",
+       title="Artificial damping: one standing mode of the undamped lattice (unstable runs left out)")
 ax.legend(fontsize=7)
 footer(fig, meta)
 save(fig, d, "damping")

@@ -7,10 +7,9 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "common"))
 import numpy as np  # noqa: E402
-from plot_style import csv_rows, footer, out_dir, plt, read_csv, read_meta, save, write_report  # noqa: E402
+from plot_style import csv_rows, footer, open_result, plt, read_csv, save, write_report  # noqa: E402
 
-d = out_dir()
-meta = read_meta(d)
+d, meta = open_result()
 rows = csv_rows(read_csv(os.path.join(d, "models.csv")))
 scenes = list(dict.fromkeys(r["scene"] for r in rows))
 variants = list(dict.fromkeys(r["variant"] for r in rows))

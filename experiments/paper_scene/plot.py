@@ -6,11 +6,9 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "common"))
 import numpy as np  # noqa: E402
-from plot_style import footer, out_dir, plt, read_csv, read_meta, save, write_report  # noqa: E402
+from plot_style import footer, open_result, plt, read_csv, save, write_report  # noqa: E402
 
-d = out_dir()
-meta = read_meta(d)
-summary = read_csv(os.path.join(d, "summary.csv"))
+d, meta, summary = open_result("summary.csv")
 cases = list(summary["case"])
 titles = {"fig4_fixed_shore": "Fig. 4: fixed shore, velocity kick (amplitude 1)",
           "fig5_explosion": "Fig. 5: 'underwater explosion' (amplitude 8)",
@@ -62,9 +60,8 @@ if os.path.exists(os.path.join(cd, "positions.npy")):
     S = P.shape[0]
     for k in range(1, S):
         ax.plot(P[k, j, :, 0], P[k, j, :, 2], ".-", ms=2, lw=0.8, color=cmap(k / S), label="t = %g" % snaps["t"][k])
-    ax.set_xlabel("x (absolute, grid units)")
-    ax.set_ylabel("z")
-    ax.set_title("Fig. 5 explosion: centre row in the x-z plane (overhangs = non-single-valued)")
+    ax.set(xlabel="x (absolute, grid units)", ylabel="z",
+           title="Fig. 5 explosion: centre row in the x-z plane (overhangs = non-single-valued)")
     ax.legend(ncol=4)
     footer(fig, meta)
     save(fig, d, "fig5_explosion_side")

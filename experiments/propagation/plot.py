@@ -7,13 +7,9 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "common"))
 import numpy as np  # noqa: E402
-from plot_style import csv_rows, footer, out_dir, plt, read_csv, read_meta, save, write_report  # noqa: E402
+from plot_style import csv_rows, footer, open_result, plt, read_csv, save, write_report  # noqa: E402
 
-d = out_dir()
-meta = read_meta(d)
-S = read_csv(os.path.join(d, "summary.csv"))
-F = read_csv(os.path.join(d, "fronts.csv"))
-LAW = read_csv(os.path.join(d, "amplitude_law.csv"))
+d, meta, S, F, LAW = open_result("summary.csv", "fronts.csv", "amplitude_law.csv")
 setup = meta["setup"]
 N = len(S["case"])
 rows = csv_rows(S)

@@ -8,13 +8,9 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "common"))
 import numpy as np  # noqa: E402
-from plot_style import footer, out_dir, plt, read_csv, read_meta, save  # noqa: E402
+from plot_style import footer, open_result, plt, save  # noqa: E402
 
-d = out_dir()
-meta = read_meta(d)
-t = read_csv(os.path.join(d, "reduced_models.csv"))
-lw = read_csv(os.path.join(d, "long_waves_error.csv"))
-pr = read_csv(os.path.join(d, "long_waves_profile.csv"))
+d, meta, t, lw, pr = open_result("reduced_models.csv", "long_waves_error.csv", "long_waves_profile.csv")
 FLOOR = 1e-17  # exact zeros drawn on the floor, labelled
 
 red = [k for k in range(len(t["case"])) if t["speedup_vs_full"][k] != 1.0 or t["variant"][k] == "normals_off"]

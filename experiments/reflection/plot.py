@@ -7,13 +7,9 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "common"))
 import numpy as np  # noqa: E402
-from plot_style import footer, out_dir, plt, read_csv, read_meta, save, write_report  # noqa: E402
+from plot_style import footer, open_result, plt, read_csv, save, write_report  # noqa: E402
 
-d = out_dir()
-meta = read_meta(d)
-R = read_csv(os.path.join(d, "reflection.csv"))
-S = read_csv(os.path.join(d, "island_shadow.csv"))
-W = read_csv(os.path.join(d, "wake.csv"))
+d, meta, R, S, W = open_result("reflection.csv", "island_shadow.csv", "wake.csv")
 tag = "full spring-mass, m 4, c 7, diagonals, gamma 0, exact 1/l, symplectic Euler dt %g, double" % meta["dt"]
 
 # ---- 1. R and residual per edge / plane, linear cases

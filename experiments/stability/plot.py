@@ -10,10 +10,9 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "common"))
 import numpy as np  # noqa: E402
 from matplotlib.colors import ListedColormap  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
-from plot_style import footer, out_dir, plt, read_csv, read_meta, save, write_report  # noqa: E402
+from plot_style import footer, open_result, plt, read_csv, save, write_report  # noqa: E402
 
-d = out_dir()
-meta = read_meta(d)
+d, meta = open_result()
 
 # ---- bound against the measured bracket -------------------------------------
 sw = read_csv(os.path.join(d, "dt_max_sweep.csv"))

@@ -6,13 +6,9 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "common"))
 import numpy as np  # noqa: E402
-from plot_style import csv_rows, footer, out_dir, plt, read_csv, read_meta, save, write_report  # noqa: E402
+from plot_style import csv_rows, footer, open_result, plt, read_csv, save, write_report  # noqa: E402
 
-d = out_dir()
-meta = read_meta(d)
-S = read_csv(os.path.join(d, "summary.csv"))
-R = read_csv(os.path.join(d, "residual_series.csv"))
-SL = read_csv(os.path.join(d, "slopes.csv"))
+d, meta, S, R, SL = open_result("summary.csv", "residual_series.csv", "slopes.csv")
 setup = meta["setup"]
 rows = csv_rows(S)
 cases = list(dict.fromkeys(S["case"]))

@@ -10,14 +10,11 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "common"))
 import numpy as np  # noqa: E402
-from plot_style import footer, out_dir, plt, read_csv, read_meta, save  # noqa: E402
+from plot_style import footer, open_result, plt, save  # noqa: E402
 
 PAPER = 4.8e-3
-d = out_dir()
-meta = read_meta(d)
+d, meta, st, pa = open_result("steps.csv", "parts.csv")
 cpu = meta.get("cpu_model", "?")
-st = read_csv(os.path.join(d, "steps.csv"))
-pa = read_csv(os.path.join(d, "parts.csv"))
 INTEG = ["symplectic_euler", "symplectic_euler_fused", "velocity_verlet", "rk4", "forward_euler", "cvode_bdf",
          "arkode_erk_dormand_prince", "gsl_rk8pd"]
 MODELS = ["spring_mass", "height"]

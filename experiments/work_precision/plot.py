@@ -10,14 +10,10 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "common"))
 import numpy as np  # noqa: E402
-from plot_style import footer, out_dir, plt, read_csv, read_meta, save  # noqa: E402
+from plot_style import footer, open_result, plt, read_csv, save  # noqa: E402
 
-d = out_dir()
-meta = read_meta(d)
-wp = read_csv(os.path.join(d, "work_precision.csv"))
-pr = read_csv(os.path.join(d, "problems.csv"))
-best = read_csv(os.path.join(d, "best_per_error_level.csv"))
-cat = read_csv(os.path.join(d, "cost_at_accuracy.csv"))
+d, meta, wp, pr, best, cat = open_result(
+    "work_precision.csv", "problems.csv", "best_per_error_level.csv", "cost_at_accuracy.csv")
 FAMS = ["own", "CVODE", "ARKODE", "GSL"]
 FCOL = {"own": "C0", "CVODE": "C2", "ARKODE": "C1", "GSL": "C4"}
 TITLE = {"lattice": "(a) linear pre-tensioned lattice", "paper": "(b) paper's nonlinear scene",
