@@ -13,180 +13,22 @@
 //   inv_sqrt   s = 1, tiny amplitude: exact 1/l against the paper's fast 1/l
 //              with the paper's stretch c (1 - L/l) (hidden pre-tension).
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <sstream>
 
-#include "experiments/common/experiment.hpp"
-#include "experiments/common/field_run.hpp"
+#include "experiments/common/session.hpp"
 #include "experiments/common/fit.hpp"
-#include "experiments/propagation/front.hpp"
+#include "experiments/propagation/fronts.hpp"
 #include "io/npy.hpp"
-#include "io/scene_io.hpp"
 #include "reference/dispersion.hpp"
-#include "reference/linear_reference.hpp"
 
 using namespace wavetank;
+using namespace wavetank::propagation;
 
 namespace {
 
-const char* kName = "propagation";
-
-struct Case {
-  std::string group, name;
-  double s = 1, amp = 1, gamma = 0.05;
-  bool diag = true;
-  std::string inv_sqrt = "exact", stretch = "stable", precision = "double";
-  double t_max = 200;
-  bool snapshots = false;
-};
-
-struct Setup {
-  int n = 101;           // grid nodes per side
-  double sigma = 2.0;    // Gaussian radius of the kick
-  double r_lo = 10.0;    // fit radii [r_lo, r_stop]
-  double r_stop = 40.0;  // stop before the front reaches the wall (at n/2)
-  double threshold = 0.1;
-  double sample_dt = 0.8;  // every 2 steps of dt = 0.4
-};
-
-// The case's scene: front.toml with the case's grid, model, run length and kick.
-Scene case_scene(const exp::Args& a, const Setup& S, const Case& c) {
-  const double mid = 0.5 * (S.n - 1);
-  return exp::own_scene(a, "front.toml",
-                        {{"name", std::string(kName) + "_" + c.name},
-                         {"grid.nx", static_cast<long long>(S.n)},
-                         {"grid.ny", static_cast<long long>(S.n)},
-                         {"grid.diagonals", c.diag},
-                         {"model.s", c.s},
-                         {"model.gamma", c.gamma},
-                         {"model.inv_sqrt", c.inv_sqrt},
-                         {"model.stretch", c.stretch},
-                         {"model.precision", c.precision},
-                         {"time.t_end", c.t_max},
-                         {"disturbance.0.center", std::vector<double>{mid, mid}},
-                         {"disturbance.0.radius", S.sigma},
-                         {"disturbance.0.amplitude", c.amp}});
-}
-
-// The front thresholds beside the headline 10 % one (threshold sensitivity),
-// and the crest: where |height| peaks along the axis (the envelope's peak).
-constexpr std::array<double, 3> kOtherThresholds = {0.05, 0.2, 0.5};
-
-struct Sample {
-  double t, r_axis, r_diag, max_abs;
-  std::array<double, kOtherThresholds.size()> r_axis_thr{};  // axis fronts at kOtherThresholds
-  double r_crest = NAN;                                         // axis radius of the largest |height|
-  double min_z = NAN;                                           // lowest height on the grid (a trough?)
-};
-
-struct CaseResult {
-  exp::FieldRunResult run;
-  std::vector<Sample> samples;
-  std::vector<std::vector<double>> frames;
-  std::vector<double> frame_t;
-  exp::LineFit axis, diag;
-};
-
-// measure: -2 the diagonal 10 % front, -1 the axis 10 % front, 0.. the axis
-// front at kOtherThresholds[measure], kOtherThresholds.size() the crest.
-double measure_of(const Sample& q, int measure) {
-  if (measure == -2) return q.r_diag;
-  if (measure == -1) return q.r_axis;
-  if (measure < static_cast<int>(kOtherThresholds.size())) return q.r_axis_thr[measure];
-  return q.r_crest;
-}
-
-exp::LineFit fit_measure(const std::vector<Sample>& s, int measure, const Setup& S) {
-  std::vector<double> t, r;
-  for (const auto& q : s) {
-    const double v = measure_of(q, measure);
-    if (std::isfinite(v) && v >= S.r_lo && v <= S.r_stop) {
-      t.push_back(q.t);
-      r.push_back(v);
-    }
-  }
-  return exp::fit_line(t, r);
-}
-
-exp::LineFit fit_front(const std::vector<Sample>& s, bool diagonal, const Setup& S) {
-  return fit_measure(s, diagonal ? -2 : -1, S);
-}
-
-// The crest along the axis ray: the node of largest |height|, refined by the
-// parabola through it and its neighbours (NaN when the peak is the source node).
-double crest_radius(const std::vector<double>& z, int n, int ic, double h) {
-  int best = -1;
-  double mx = 0;
-  for (int q = 0; ic + q < n; ++q) {
-    const double v = std::abs(z[static_cast<std::size_t>(ic) * n + ic + q]);
-    if (v > mx) {
-      mx = v;
-      best = q;
-    }
-  }
-  if (best <= 0) return NAN;
-  if (ic + best + 1 >= n) return best * h;
-  const double a = std::abs(z[static_cast<std::size_t>(ic) * n + ic + best - 1]), b = mx,
-               c = std::abs(z[static_cast<std::size_t>(ic) * n + ic + best + 1]);
-  const double den = a - 2 * b + c;
-  return (best + (den < 0 ? 0.5 * (a - c) / den : 0.0)) * h;
-}
-
-// The front of one height field (the definition shared by simulation and reference).
-Sample sample_of(double t, const std::vector<double>& z, const Setup& S, double h) {
-  const int n = S.n, ic = (n - 1) / 2;
-  const exp::Ray axis{1, 0, "axis"}, diag{1, 1, "diagonal"};
-  double mx = 0;
-  for (double v : z) mx = std::max(mx, std::abs(v));
-  const double thr = S.threshold * mx;
-  Sample q{t, exp::front_radius(z, n, n, ic, ic, axis, h, thr), exp::front_radius(z, n, n, ic, ic, diag, h, thr), mx};
-  for (std::size_t k = 0; k < kOtherThresholds.size(); ++k)
-    q.r_axis_thr[k] = exp::front_radius(z, n, n, ic, ic, axis, h, kOtherThresholds[k] * mx);
-  q.r_crest = crest_radius(z, n, ic, h);
-  q.min_z = *std::min_element(z.begin(), z.end());
-  return q;
-}
-
-template <class T>
-CaseResult run_case(const Scene& sc, const Setup& S, const Case& c) {
-  CaseResult res;
-  const int n = S.n;
-  std::vector<double> z(static_cast<std::size_t>(n) * n);
-  std::vector<std::vector<double>> all;
-  res.run = exp::run_fields<T>(sc, S.sample_dt, c.t_max, [&](double t, const Model<T>& m, const T* x) {
-    if (t == 0) return true;  // a velocity kick: heights are still zero
-    m.heights(x, z.data());
-    const Sample q = sample_of(t, z, S, sc.params.h);
-    res.samples.push_back(q);
-    if (c.snapshots) all.push_back(z);
-    return !(q.r_axis >= S.r_stop || q.r_diag >= S.r_stop);
-  });
-  if (c.snapshots && !all.empty()) {  // four frames at 1/4 .. 4/4 of the run
-    for (int f = 1; f <= 4; ++f) {
-      const std::size_t k = std::min(all.size() - 1, (all.size() * f) / 4 - (f == 4 ? 1 : 0));
-      res.frames.push_back(all[k]);
-      res.frame_t.push_back(res.samples[k].t);
-    }
-  }
-  res.axis = fit_front(res.samples, false, S);
-  res.diag = fit_front(res.samples, true, S);
-  return res;
-}
-
-// The exact linear lattice (LinearReference "lattice": per-mode closed form on
-// the DST basis of the fixed box, same damping) at the simulation's sample
-// times, through the same front definition.
-std::vector<Sample> reference_fronts(const Scene& sc, const Setup& S, const std::vector<Sample>& at) {
-  LinearReference ref(sc, ReferenceKind::lattice);
-  std::vector<double> z(static_cast<std::size_t>(S.n) * S.n), vz(z.size());
-  std::vector<Sample> out;
-  for (const auto& q : at) {
-    ref.state_at(q.t, z.data(), vz.data());
-    out.push_back(sample_of(q.t, z, S, sc.params.h));
-  }
-  return out;
-}
+const char* kAbout = "front speed of circular waves: isotropy, amplitude (s = 1), pre-tension (s < 1) beside linear "
+                     "theory, exact vs fast 1/l; symplectic Euler, dt = 0.4";  // --help
 
 std::vector<Case> make_cases(bool quick) {
   std::vector<Case> cs;
@@ -228,16 +70,9 @@ std::vector<Case> make_cases(bool quick) {
 }
 
 int run(int argc, char** argv) {
-  const auto a = exp::parse_args(argc, argv, kName,
-                                 "front speed of circular waves: isotropy, amplitude (s = 1), pre-tension (s < 1) "
-                                 "beside linear theory, exact vs fast 1/l; symplectic Euler, dt = 0.4");
-  exp::Output out(a);
-  Setup S;
-  if (a.quick) {
-    S.n = 61;
-    S.r_lo = 8;
-    S.r_stop = 22;
-  }
+  exp::Session session(argc, argv, kName, kAbout, /*print_passes=*/true);
+  auto& [a, out, check] = session;
+  const Setup S = a.quick ? Setup{.n = 61, .r_lo = 8, .r_stop = 22} : Setup{};
   const auto cases = make_cases(a.quick);
   exp::Table fronts({"case", "t", "r_axis", "r_diag", "max_abs_height", "r_axis_thr0.05", "r_axis_thr0.2",
                      "r_axis_thr0.5", "r_crest_axis", "min_height"});
@@ -253,7 +88,6 @@ int run(int argc, char** argv) {
                       "speed_axis_rel_diff_exact", "rms_front_diff_axis_exact", "se_group_speed_shift"});
   exp::Table fronts_exact({"case", "t", "r_axis", "r_diag", "max_abs_height"});
   exp::Table snaps({"case", "frame", "t"});
-  exp::Checks check(kName, true);
   struct Row {
     Case c;
     CaseResult r;
@@ -265,7 +99,7 @@ int run(int argc, char** argv) {
     exp::progress(kName, "case " + std::to_string(k + 1) + "/" + std::to_string(cases.size()) + ": " + c.group +
                              " " + c.name);
     const Scene sc = case_scene(a, S, c);
-    CaseResult r = c.precision == "float" ? run_case<float>(sc, S, c) : run_case<double>(sc, S, c);
+    CaseResult r = run_case(sc, S, c);
     const LatticeDispersion L = !sc.params.paper_stretch ? lattice_dispersion(sc.params)
                               : c.precision == "float" ? lattice_dispersion_paper_stretch<float>(sc.params)
                                                        : lattice_dispersion_paper_stretch<double>(sc.params);
