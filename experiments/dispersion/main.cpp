@@ -12,7 +12,7 @@
 #include <numbers>
 
 #include "experiments/common/direct_run.hpp"
-#include "experiments/common/experiment.hpp"
+#include "experiments/common/session.hpp"
 #include "experiments/dispersion/crossings.hpp"
 #include "experiments/dispersion/parts.hpp"
 #include "io/scene_io.hpp"
@@ -105,11 +105,10 @@ ModelParams lattice(const ModeCase& c) {
 }
 
 int run(int argc, char** argv) {
-  const auto a = exp::parse_args(argc, argv, "dispersion",
-                                 "omega(k) of standing lattice modes vs lattice theory, membrane and water; s = 1 "
-                                 "amplitude dependence (symplectic Euler, periodic 32 x 32)");
-  exp::Output out(a);
-  exp::Checks check("dispersion");
+  exp::Session session(argc, argv, "dispersion",
+                       "omega(k) of standing lattice modes vs lattice theory, membrane and water; s = 1 "
+                       "amplitude dependence (symplectic Euler, periodic 32 x 32)");
+  auto& [a, out, check] = session;
   const int n = a.quick ? 16 : 32;
   const double periods = a.quick ? 6 : 20;
   // Water mapping: metres per h and depth chosen for a small tank; seconds per

@@ -14,7 +14,7 @@
 #include <cmath>
 
 #include "experiments/common/direct_run.hpp"
-#include "experiments/common/experiment.hpp"
+#include "experiments/common/session.hpp"
 #include "experiments/work_precision/problems.hpp"
 #include "experiments/work_precision/sweep.hpp"
 #include "integrators/registry.hpp"
@@ -130,11 +130,11 @@ DampingResult damping(const exp::Args& a, const std::string& integ, double dt, i
 }
 
 int run(int argc, char** argv) {
-  const auto a = exp::parse_args(argc, argv, kName,
-                                 "error and cost per simulated second against dt on the lattice, the paper's scene "
-                                 "and stiff scenes; artificial damping of the large-step methods");
-  exp::Output out(a);
-  exp::Checks check(kName, /*print_passes=*/true);
+  exp::Session session(argc, argv, kName,
+                       "error and cost per simulated second against dt on the lattice, the paper's scene "
+                       "and stiff scenes; artificial damping of the large-step methods",
+                       /*print_passes=*/true);
+  auto& [a, out, check] = session;
 
   // dt = 0.4 * 2^j; t_end a multiple of the largest dt, snapshots on every dt's grid
   const wp::Sizes sz = a.quick ? wp::Sizes{12, 12.8, 4} : wp::Sizes{16, 25.6, 4};

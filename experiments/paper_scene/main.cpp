@@ -5,7 +5,7 @@
 // (Fig. 6). The plot script draws height maps and centre profiles.
 #include <cmath>
 
-#include "experiments/common/experiment.hpp"
+#include "experiments/common/session.hpp"
 #include "integrators/registry.hpp"
 #include "io/result_writer.hpp"
 #include "models/folding.hpp"
@@ -71,9 +71,8 @@ struct Tracker {
 };
 
 int run(int argc, char** argv) {
-  const auto a =
-      exp::parse_args(argc, argv, kName, "the paper's Figs. 4-6 with its integrator (symplectic Euler, Table 1)");
-  exp::Output out(a);
+  exp::Session session(argc, argv, kName, "the paper's Figs. 4-6 with its integrator (symplectic Euler, Table 1)");
+  auto& [a, out, check] = session;
   struct Case {
     std::string name, file, figure;
   };
@@ -84,7 +83,6 @@ int run(int argc, char** argv) {
                     "ms_per_step", "max_height", "min_height", "energy_initial", "energy_final",
                     "max_folded_triangles", "first_fold_t", "max_horizontal_displacement",
                     "energy_max_rise", "modified_energy_max_rise"});
-  exp::Checks check(kName);
   for (std::size_t c = 0; c < cases.size(); ++c) {
     const auto& cs = cases[c];
     Overrides ov;

@@ -17,7 +17,7 @@
 #include <cmath>
 #include <functional>
 
-#include "experiments/common/experiment.hpp"
+#include "experiments/common/session.hpp"
 #include "experiments/common/field_run.hpp"
 #include "integrators/registry.hpp"
 #include "run/driver.hpp"
@@ -92,11 +92,10 @@ Scene long_wave_scene(const exp::Args& a, int n, double h, double m, double gamm
 }
 
 int run(int argc, char** argv) {
-  const auto a = exp::parse_args(argc, argv, kName,
-                                 "reduced models a scene allows (height-only, no normals, coarser grid for long "
-                                 "waves) against the full model: speed gained, error paid");
-  exp::Output out(a);
-  exp::Checks check(kName);
+  exp::Session session(argc, argv, kName,
+                       "reduced models a scene allows (height-only, no normals, coarser grid for long "
+                       "waves) against the full model: speed gained, error paid");
+  auto& [a, out, check] = session;
   const int reps = a.quick ? 2 : 5;
   exp::Table tab({"case", "scene", "variant", "model", "nx", "h", "dt", "integrator", "precision", "nodes", "ndof",
                   "wall_s_best", "repetitions", "speedup_vs_full", "err_max_abs", "err_rel_l2", "error_against",

@@ -9,7 +9,7 @@
 
 #include "io/scene_io.hpp"
 #include "reference/dispersion.hpp"
-#include "experiments/common/experiment.hpp"
+#include "experiments/common/session.hpp"
 #include "experiments/reflection/complex_reflection.hpp"
 #include "experiments/reflection/image_method.hpp"
 #include "experiments/reflection/island_wake.hpp"
@@ -32,30 +32,18 @@ double expected_r(EdgeKind e) { return e == EdgeKind::fixed ? -1.0 : 1.0; }
 const char* exact_plane(EdgeKind e) { return e == EdgeKind::vertical ? "half_cell_outside" : "edge_nodes"; }
 
 int run(int argc, char** argv) {
-  const auto a = exp::parse_args(argc, argv, "reflection",
-                                 "image-method reflection coefficients of fixed / vertical / half_cell edges, "
-                                 "island shadow, moving-object wake (symplectic Euler)");
-  exp::Output out(a);
-
-  exp::Checks check("reflection");
+  exp::Session session(argc, argv, "reflection",
+                       "image-method reflection coefficients of fixed / vertical / half_cell edges, "
+                       "island shadow, moving-object wake (symplectic Euler)");
+  auto& [a, out, check] = session;
   const std::vector<std::string> cols = {"geometry", "edge", "s", "amplitude", "radius", "dt", "mirror_plane",
                                          "mirror_x", "r", "residual", "norm_diff", "norm_mirror", "expected_r",
                                          "exact_plane", "status", "message"};
   exp::Table table(cols);
   // ---- 1. linear (s = 0.8, A = 0.01) coefficients, plane and round pulses
-  Setup plane_setup;
-  plane_setup.plane = true;
-  plane_setup.ny = 4;
-  Setup round_setup;
-  if (a.quick) {
-    round_setup.ny = 32;
-    round_setup.nx_w = 48;
-    round_setup.nx_f = 96;
-    round_setup.off = 36;
-    round_setup.x0 = 12;
-    round_setup.window = 24;
-    round_setup.t_end = 30;
-  }
+  const Setup plane_setup{.plane = true, .ny = 4};
+  const Setup round_setup =
+      a.quick ? Setup{.nx_w = 48, .nx_f = 96, .ny = 32, .off = 36, .x0 = 12, .window = 24, .t_end = 30} : Setup{};
   double fixed_r = NAN, fixed_res = NAN, wrong_plane_res = NAN;
   double worst_exact_err = 0, worst_exact_res = 0;
   auto add_row = [&](const char* geom, EdgeKind e, const Setup& su, const Plane& pl, const Fit& f,

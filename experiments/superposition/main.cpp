@@ -16,7 +16,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "experiments/common/experiment.hpp"
+#include "experiments/common/session.hpp"
 #include "experiments/common/field_run.hpp"
 #include "experiments/common/fit.hpp"
 #include "experiments/propagation/front.hpp"
@@ -109,19 +109,15 @@ double residual(const std::vector<double>& ab, const std::vector<double>& a, con
 }
 
 int run(int argc, char** argv) {
-  const auto a = exp::parse_args(argc, argv, kName,
-                                 "linearity residual ||z_AB - z_A - z_B|| / ||z_A + z_B|| of two crossing kicks "
-                                 "against time and amplitude: s = 1 full, s = 1 all vertical-only (Fig. 6), s = 0.9");
-  exp::Output out(a);
-  Setup S;
+  exp::Session session(argc, argv, kName,
+                       "linearity residual ||z_AB - z_A - z_B|| / ||z_A + z_B|| of two crossing kicks "
+                       "against time and amplitude: s = 1 full, s = 1 all vertical-only (Fig. 6), s = 0.9",
+                       /*print_passes=*/true);
+  auto& [a, out, check] = session;
+  const Setup S =
+      a.quick ? Setup{.n = 51, .half_sep = 6, .tau_end = 50, .t_lin = 25, .samples = 60, .travel = 18} : Setup{};
   std::vector<double> a1 = {0.01, 0.03, 0.1, 0.3, 1.0}, a09 = {1e-3, 3e-3, 0.01, 0.03, 0.1, 0.3, 1.0};
   if (a.quick) {
-    S.n = 51;
-    S.half_sep = 6;
-    S.tau_end = 50;
-    S.t_lin = 25;
-    S.samples = 60;
-    S.travel = 18;
     a1 = {0.03, 0.1, 0.3};
     a09 = {1e-3, 1e-2, 0.1};
   }
@@ -140,7 +136,6 @@ int run(int argc, char** argv) {
                       "residual_velocity_travel"});
   exp::Table slopes({"case", "gamma", "n_amplitudes", "amplitude_max_fitted", "slope", "slope_se"});
   exp::Table snapmeta({"case", "frame", "t"});
-  exp::Checks check(kName, true);
   struct End {
     std::string c;
     double g, amp, r_end, rw_trav;

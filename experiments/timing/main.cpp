@@ -12,7 +12,7 @@
 #include <set>
 #include <sstream>
 
-#include "experiments/common/experiment.hpp"
+#include "experiments/common/session.hpp"
 #include "integrators/registry.hpp"
 
 using namespace wavetank;
@@ -56,11 +56,10 @@ nlohmann::json read_json(const std::string& path) {
 }
 
 int run(int argc, char** argv) {
-  const auto a = exp::parse_args(argc, argv, kName,
-                                 "per-step cost against grid size for each model and integrator (Google Benchmark), "
-                                 "the cost of each part of a step, beside the paper's 4.8 ms per 50x50 step");
-  exp::Output out(a);
-  exp::Checks check(kName);
+  exp::Session session(argc, argv, kName,
+                       "per-step cost against grid size for each model and integrator (Google Benchmark), "
+                       "the cost of each part of a step, beside the paper's 4.8 ms per 50x50 step");
+  auto& [a, out, check] = session;
   // the benchmarks' scenes, read here too: a bad --set is a scene error before
   // any benchmark runs, and meta.json lists the files
   exp::own_scene(a, "grid.toml");
