@@ -255,34 +255,6 @@ template class IwaveModel<double>;
 // ------------------------------------------------------------ registry row
 namespace {
 
-Options& opts(Scene& s) { return s.model_options; }
-
-std::vector<Key<Scene>> iwave_keys() {
-  using S = Scene;
-  return {
-      option_key<S>("operator", KeyType::choice, opts, std::string("kernel"), {},
-                    "vertical derivative: kernel (Tessendorf's truncated convolution) or spectral (exact, FFTW; "
-                    "each axis periodic, half_cell or vertical at both ends)",
-                    {"kernel", "spectral"}),
-      option_key<S>("P", KeyType::integer, opts, 6LL, closed(1, 32),
-                    "kernel half-width: (2P + 1)^2 taps (Tessendorf: 6)"),
-      option_key<S>("kernel_sigma", KeyType::number, opts, 1.0, positive(),
-                    "kernel smoothing: symbol x exp(-kernel_sigma (k h)^2) (Tessendorf: 1)"),
-      option_key<S>("dispersion", KeyType::choice, opts, std::string("deep"), {},
-                    "omega^2: deep (g k), finite_depth (g k tanh k d), capillary ((g k + sigma/rho k^3) tanh k d); "
-                    "d = bathymetry.depth, sigma/rho = water.sigma_over_rho",
-                    {"deep", "finite_depth", "capillary"}),
-      option_key<S>("alpha", KeyType::number, opts, 0.0, non_negative(), "damping rate alpha of z_t (per time unit)"),
-  };
-}
-
-double iwave_omega(const Scene& sc, double kx, double ky) {
-  const IwaveOperatorSpec s = iwave_operator_spec(sc);
-  const double S = operator_of(sc) == IwaveOperator::spectral ? iwave_symbol(s, std::hypot(kx, ky))
-                                                              : kernel_symbol(iwave_kernel(s), s.h, kx, ky);
-  return std::sqrt(s.g * S);  // NaN where the truncated kernel's symbol is negative
-}
-
 void iwave_check(const Scene& sc) {
   if (sc.bathymetry.kind != BathymetryKind::flat)
     throw SceneError("bathymetry.kind", "model 'iwave' has one depth (bathymetry.depth, in its dispersion): it cannot "
@@ -304,6 +276,13 @@ void iwave_check(const Scene& sc) {
   }
 }
 
+double iwave_omega(const Scene& sc, double kx, double ky) {
+  const IwaveOperatorSpec s = iwave_operator_spec(sc);
+  const double S = operator_of(sc) == IwaveOperator::spectral ? iwave_symbol(s, std::hypot(kx, ky))
+                                                              : kernel_symbol(iwave_kernel(s), s.h, kx, ky);
+  return std::sqrt(s.g * S);  // NaN where the truncated kernel's symbol is negative
+}
+
 }  // namespace
 
 IwaveOperatorSpec iwave_operator_spec(const Scene& sc) {
@@ -322,21 +301,28 @@ IwaveOperatorSpec iwave_operator_spec(const Scene& sc) {
 }
 
 ModelInfo iwave_model_info() {
-  ModelInfo m;
-  m.name = "iwave";
-  m.summary = "Tessendorf's iWave z_tt + alpha z_t = -g sqrt(-lap) z: truncated kernel or exact spectral operator; "
-              "deep, finite-depth or gravity-capillary dispersion";
-  m.features.edges = {EdgeKind::fixed, EdgeKind::vertical, EdgeKind::periodic, EdgeKind::half_cell,
-                      EdgeKind::absorbing};
-  m.features.disturbances = {DisturbanceKind::velocity, DisturbanceKind::position, DisturbanceKind::force};
-  m.features.in_plane_disturbances = false;
-  m.features.bathymetry = true;  // flat only, with its depth: iwave_check refuses the others by name
-  m.features.wavemakers = true;
-  m.keys = iwave_keys();
+  ModelInfo m = model_row<IwaveModel>(
+      "iwave",
+      "Tessendorf's iWave z_tt + alpha z_t = -g sqrt(-lap) z: truncated kernel or exact spectral operator; "
+      "deep, finite-depth or gravity-capillary dispersion");
+  m.features = height_field_features();  // bathymetry: flat only, with its depth (iwave_check)
+  m.keys = {
+      model_key("operator", KeyType::choice, std::string("kernel"), {},
+                "vertical derivative: kernel (Tessendorf's truncated convolution) or spectral (exact, FFTW; "
+                "each axis periodic, half_cell or vertical at both ends)",
+                {"kernel", "spectral"}),
+      model_key("P", KeyType::integer, 6LL, closed(1, 32),
+                "kernel half-width: (2P + 1)^2 taps (Tessendorf: 6)"),
+      model_key("kernel_sigma", KeyType::number, 1.0, positive(),
+                "kernel smoothing: symbol x exp(-kernel_sigma (k h)^2) (Tessendorf: 1)"),
+      model_key("dispersion", KeyType::choice, std::string("deep"), {},
+                "omega^2: deep (g k), finite_depth (g k tanh k d), capillary ((g k + sigma/rho k^3) tanh k d); "
+                "d = bathymetry.depth, sigma/rho = water.sigma_over_rho",
+                {"deep", "finite_depth", "capillary"}),
+      model_key("alpha", KeyType::number, 0.0, non_negative(), "damping rate alpha of z_t (per time unit)"),
+  };
   m.check = iwave_check;
   m.omega = iwave_omega;
-  m.make_double = [](const Scene& s) { return std::unique_ptr<Model<double>>(new IwaveModel<double>(s)); };
-  m.make_float = [](const Scene& s) { return std::unique_ptr<Model<float>>(new IwaveModel<float>(s)); };
   return m;
 }
 

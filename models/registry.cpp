@@ -42,6 +42,14 @@ std::string list(const std::vector<E>& v, Name name) {
 
 }  // namespace
 
+ModelFeatures height_field_features() {
+  return {.edges = {EdgeKind::fixed, EdgeKind::vertical, EdgeKind::periodic, EdgeKind::half_cell, EdgeKind::absorbing},
+          .disturbances = {DisturbanceKind::velocity, DisturbanceKind::position, DisturbanceKind::force},
+          .in_plane_disturbances = false,
+          .bathymetry = true,
+          .wavemakers = true};
+}
+
 const std::vector<ModelInfo>& model_registry() {
   static const std::vector<ModelInfo> table = build_table();
   return table;

@@ -7,6 +7,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "models/keys.hpp"
@@ -43,6 +44,33 @@ struct ModelInfo {
   std::function<std::unique_ptr<Model<double>>(const Scene&)> make_double;
   std::function<std::unique_ptr<Model<float>>(const Scene&)> make_float;  // empty: double only
 };
+
+// The features of a linear height field on the mechanical base
+// (wave_equation, iwave): fixed, vertical, periodic, half-cell and absorbing
+// edges, vertical disturbances of each kind, bathymetry and wave makers.
+ModelFeatures height_field_features();
+
+// The start of every model's row: its name, its summary and its factories,
+// M<double> and M<float> built from the scene (a double-only model clears
+// make_float).
+template <template <class> class M>
+ModelInfo model_row(std::string name, std::string summary) {
+  ModelInfo m;
+  m.name = std::move(name);
+  m.summary = std::move(summary);
+  m.make_double = [](const Scene& s) { return std::unique_ptr<Model<double>>(new M<double>(s)); };
+  m.make_float = [](const Scene& s) { return std::unique_ptr<Model<float>>(new M<float>(s)); };
+  return m;
+}
+
+// A [model] key of a row: stored by name in the scene's model_options, where
+// the model reads it back (model_number, model_integer, model_text: models/water.hpp).
+inline Key<Scene> model_key(std::string name, KeyType type, KeyValue def, KeyRange range, std::string doc,
+                            std::vector<std::string> choices = {}) {
+  return option_key<Scene>(
+      std::move(name), type, [](Scene& s) -> Options& { return s.model_options; }, std::move(def), range,
+      std::move(doc), std::move(choices));
+}
 
 const std::vector<ModelInfo>& model_registry();
 const ModelInfo* find_model(const std::string& name);  // nullptr when unknown

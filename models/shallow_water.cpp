@@ -258,18 +258,16 @@ template class ShallowWaterModel<double>;
 namespace {
 
 std::vector<Key<Scene>> shallow_water_keys() {
-  using S = Scene;
-  auto opts = [](S& s) -> Options& { return s.model_options; };
   return {
-      option_key<S>("limiter", KeyType::choice, opts, std::string("minmod"), any_value(),
-                    "MUSCL slope limiter of eta, h and the velocities: minmod, mc (monotonised central) or "
-                    "first_order (no reconstruction)",
-                    {"minmod", "mc", "first_order"}),
-      option_key<S>("flux", KeyType::choice, opts, std::string("hll"), any_value(),
-                    "numerical flux at the faces: hll (dry-bed wave speeds) or rusanov (local Lax-Friedrichs)",
-                    {"hll", "rusanov"}),
-      option_key<S>("dry_tolerance", KeyType::number, opts, 1e-6, positive(),
-                    "a cell with depth at most this (length units) is dry: velocity 0, no reconstruction"),
+      model_key("limiter", KeyType::choice, std::string("minmod"), any_value(),
+                "MUSCL slope limiter of eta, h and the velocities: minmod, mc (monotonised central) or "
+                "first_order (no reconstruction)",
+                {"minmod", "mc", "first_order"}),
+      model_key("flux", KeyType::choice, std::string("hll"), any_value(),
+                "numerical flux at the faces: hll (dry-bed wave speeds) or rusanov (local Lax-Friedrichs)",
+                {"hll", "rusanov"}),
+      model_key("dry_tolerance", KeyType::number, 1e-6, positive(),
+                "a cell with depth at most this (length units) is dry: velocity 0, no reconstruction"),
   };
 }
 
@@ -299,21 +297,21 @@ double shallow_water_omega(const Scene& sc, double kx, double ky) {
 }  // namespace
 
 ModelInfo shallow_water_model_info() {
-  ModelInfo m;
-  m.name = "shallow_water";
-  m.summary = "nonlinear shallow-water equations (h, hu, hv) on the depth field: well-balanced, positive "
-              "finite volumes (hydrostatic reconstruction, MUSCL, HLL), wet/dry fronts; first-order y' = F";
+  ModelInfo m = model_row<ShallowWaterModel>(
+      "shallow_water",
+      "nonlinear shallow-water equations (h, hu, hv) on the depth field: well-balanced, positive "
+      "finite volumes (hydrostatic reconstruction, MUSCL, HLL), wet/dry fronts; first-order y' = F");
   m.second_order = false;
-  m.features.edges = {EdgeKind::vertical, EdgeKind::periodic, EdgeKind::half_cell, EdgeKind::absorbing};
-  m.features.fixed_constraints = m.features.vertical_constraints = m.features.objects = false;
-  m.features.disturbances = {DisturbanceKind::velocity, DisturbanceKind::position, DisturbanceKind::step};
-  m.features.bathymetry = true;
-  m.features.wavemakers = true;
+  m.features = {.edges = {EdgeKind::vertical, EdgeKind::periodic, EdgeKind::half_cell, EdgeKind::absorbing},
+                .fixed_constraints = false,
+                .vertical_constraints = false,
+                .objects = false,
+                .disturbances = {DisturbanceKind::velocity, DisturbanceKind::position, DisturbanceKind::step},
+                .bathymetry = true,
+                .wavemakers = true};
   m.keys = shallow_water_keys();
   m.check = check_shallow_water;
   m.omega = shallow_water_omega;
-  m.make_double = [](const Scene& s) { return std::unique_ptr<Model<double>>(new ShallowWaterModel<double>(s)); };
-  m.make_float = [](const Scene& s) { return std::unique_ptr<Model<float>>(new ShallowWaterModel<float>(s)); };
   return m;
 }
 

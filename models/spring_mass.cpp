@@ -234,28 +234,22 @@ double spring_mass_omega(const Scene& sc, double kx, double ky) {
 }  // namespace
 
 ModelInfo spring_mass_model_info() {
-  ModelInfo m;
-  m.name = "spring_mass";
-  m.summary = "the paper's grid: point masses, Hooke springs on cell sides and diagonals, 3-D motion";
+  ModelInfo m = model_row<SpringMassModel>(
+      "spring_mass", "the paper's grid: point masses, Hooke springs on cell sides and diagonals, 3-D motion");
   m.features = spring_mass_features();
   m.keys = spring_mass_keys();
   m.omega = spring_mass_omega;
-  m.make_double = [](const Scene& s) { return std::unique_ptr<Model<double>>(new SpringMassModel<double>(s)); };
-  m.make_float = [](const Scene& s) { return std::unique_ptr<Model<float>>(new SpringMassModel<float>(s)); };
   return m;
 }
 
 ModelInfo height_model_info() {
-  ModelInfo m;
-  m.name = "height";
-  m.summary = "the spring-mass grid with every node vertical-only or fixed: heights only, equal to the full model";
+  ModelInfo m = model_row<HeightModel>(
+      "height", "the spring-mass grid with every node vertical-only or fixed: heights only, equal to the full model");
   m.features = spring_mass_features();
   m.features.in_plane_disturbances = false;
   m.keys = spring_mass_keys();
   m.check = [](const Scene& s) { require_all_in_plane_held(Constraints(s.params, s)); };
   m.omega = spring_mass_omega;
-  m.make_double = [](const Scene& s) { return std::unique_ptr<Model<double>>(new HeightModel<double>(s)); };
-  m.make_float = [](const Scene& s) { return std::unique_ptr<Model<float>>(new HeightModel<float>(s)); };
   return m;
 }
 

@@ -207,22 +207,6 @@ template class WaveEquationModel<double>;
 // ------------------------------------------------------------ registry row
 namespace {
 
-Options& opts(Scene& s) { return s.model_options; }
-
-std::vector<Key<Scene>> wave_equation_keys() {
-  using S = Scene;
-  return {
-      option_key<S>("laplacian", KeyType::choice, opts, std::string("five_point"), {},
-                    "five_point (cell sides) or nine_point (sides 2/3, diagonals 1/6: isotropic to O(h^2))",
-                    {"five_point", "nine_point"}),
-      option_key<S>("speed", KeyType::choice, opts, std::string("depth"), {},
-                    "wave speed c: depth (c^2 = water.g x the [bathymetry] depth at each bond) or given (model.c)",
-                    {"depth", "given"}),
-      option_key<S>("c", KeyType::number, opts, 1.0, positive(), "the wave speed when speed = \"given\" (length / time)"),
-      option_key<S>("gamma", KeyType::number, opts, 0.0, non_negative(), "damping rate gamma of z_t (per time unit)"),
-  };
-}
-
 double wave_equation_omega(const Scene& sc, double kx, double ky) {
   const Laplacian L = laplacian_of(sc);
   const double h = sc.params.h, c2 = c2_of(sc);
@@ -234,25 +218,27 @@ double wave_equation_omega(const Scene& sc, double kx, double ky) {
 }  // namespace
 
 ModelInfo wave_equation_model_info() {
-  ModelInfo m;
-  m.name = "wave_equation";
-  m.summary = "linear wave equation height field z_tt = div(c^2 grad z) - gamma z_t, c^2 = g d or given; "
-              "5- or 9-point Laplacian";
-  m.features.edges = {EdgeKind::fixed, EdgeKind::vertical, EdgeKind::periodic, EdgeKind::half_cell,
-                      EdgeKind::absorbing};
-  m.features.disturbances = {DisturbanceKind::velocity, DisturbanceKind::position, DisturbanceKind::force};
-  m.features.in_plane_disturbances = false;
-  m.features.bathymetry = true;
-  m.features.wavemakers = true;
-  m.keys = wave_equation_keys();
+  ModelInfo m = model_row<WaveEquationModel>(
+      "wave_equation",
+      "linear wave equation height field z_tt = div(c^2 grad z) - gamma z_t, c^2 = g d or given; "
+      "5- or 9-point Laplacian");
+  m.features = height_field_features();
+  m.keys = {
+      model_key("laplacian", KeyType::choice, std::string("five_point"), {},
+                "five_point (cell sides) or nine_point (sides 2/3, diagonals 1/6: isotropic to O(h^2))",
+                {"five_point", "nine_point"}),
+      model_key("speed", KeyType::choice, std::string("depth"), {},
+                "wave speed c: depth (c^2 = water.g x the [bathymetry] depth at each bond) or given (model.c)",
+                {"depth", "given"}),
+      model_key("c", KeyType::number, 1.0, positive(), "the wave speed when speed = \"given\" (length / time)"),
+      model_key("gamma", KeyType::number, 0.0, non_negative(), "damping rate gamma of z_t (per time unit)"),
+  };
   m.check = [](const Scene& s) {
     if (speed_given(s) && s.bathymetry.kind != BathymetryKind::flat)
       throw SceneError("bathymetry.kind", "model 'wave_equation' with model.speed = \"given\" has one wave speed; a "
                                           "non-flat bathymetry needs model.speed = \"depth\"");
   };
   m.omega = wave_equation_omega;
-  m.make_double = [](const Scene& s) { return std::unique_ptr<Model<double>>(new WaveEquationModel<double>(s)); };
-  m.make_float = [](const Scene& s) { return std::unique_ptr<Model<float>>(new WaveEquationModel<float>(s)); };
   return m;
 }
 
