@@ -4,7 +4,7 @@
 # and their SIMD force kernels (models/kernels).
 add_library(wavetank_models
   constraints.cpp forcing.cpp keys.cpp model.cpp registry.cpp second_order_model.cpp spring_mass.cpp water.cpp
-  wave_equation.cpp iwave.cpp iwave_operator.cpp iwave_spectral.cpp shallow_water.cpp shallow_water_sweep.cpp
+  wave_equation.cpp iwave.cpp iwave_operator.cpp iwave_spectral.cpp fftw_api.cpp shallow_water.cpp shallow_water_sweep.cpp
   kernels/fast_forces.cpp kernels/node_centric.cpp)
 # The fast kernels: sqrt without errno so that it vectorizes (results are the
 # same IEEE values); SIMD width from -march (WAVETANK_NATIVE) at build time.

@@ -2,54 +2,16 @@
 // symbol table in each axis basis, and apply().
 #include "models/iwave_spectral.hpp"
 
-#include <fftw3.h>
-
 #include <cmath>
-#include <mutex>
 #include <numbers>
 #include <vector>
 
 #include "models/aligned.hpp"
+#include "models/fftw_api.hpp"
 
 namespace wavetank {
 
 namespace {
-
-std::mutex& fftw_planner_mutex() {  // FFTW's planner is not thread-safe
-  static std::mutex mu;
-  return mu;
-}
-
-template <class T>
-struct Fftw;
-template <>
-struct Fftw<double> {
-  using plan = fftw_plan;
-  using cpx = fftw_complex;
-  static cpx* alloc(std::size_t n) { return fftw_alloc_complex(n); }
-  static void free(cpx* p) { fftw_free(p); }
-  static plan r2c(int n0, int n1, double* in, cpx* out) { return fftw_plan_dft_r2c_2d(n0, n1, in, out, FFTW_ESTIMATE); }
-  static plan c2r(int n0, int n1, cpx* in, double* out) { return fftw_plan_dft_c2r_2d(n0, n1, in, out, FFTW_ESTIMATE); }
-  static plan r2r(int n0, int n1, double* io, fftw_r2r_kind k0, fftw_r2r_kind k1) {
-    return fftw_plan_r2r_2d(n0, n1, io, io, k0, k1, FFTW_ESTIMATE);
-  }
-  static void exec(plan p) { fftw_execute(p); }
-  static void destroy(plan p) { fftw_destroy_plan(p); }
-};
-template <>
-struct Fftw<float> {
-  using plan = fftwf_plan;
-  using cpx = fftwf_complex;
-  static cpx* alloc(std::size_t n) { return fftwf_alloc_complex(n); }
-  static void free(cpx* p) { fftwf_free(p); }
-  static plan r2c(int n0, int n1, float* in, cpx* out) { return fftwf_plan_dft_r2c_2d(n0, n1, in, out, FFTW_ESTIMATE); }
-  static plan c2r(int n0, int n1, cpx* in, float* out) { return fftwf_plan_dft_c2r_2d(n0, n1, in, out, FFTW_ESTIMATE); }
-  static plan r2r(int n0, int n1, float* io, fftwf_r2r_kind k0, fftwf_r2r_kind k1) {
-    return fftwf_plan_r2r_2d(n0, n1, io, io, k0, k1, FFTW_ESTIMATE);
-  }
-  static void exec(plan p) { fftwf_execute(p); }
-  static void destroy(plan p) { fftwf_destroy_plan(p); }
-};
 
 // The length of the periodic (even-extended) axis each basis transforms.
 double logical_length(IwaveAxis a, int n) {
@@ -85,16 +47,16 @@ double iwave_axis_k(IwaveAxis axis, int n, double h, int p) {
 // r2r coefficients in place.
 template <class T>
 struct IwaveSpectral<T>::Plans {
-  using F = Fftw<T>;
+  using F = fftw::Api<T>;
   AlignedVector<T> re;
-  typename F::cpx* spec = nullptr;
+  typename F::complex* spec = nullptr;
   typename F::plan fwd{}, bwd{};
   std::vector<T> sym;
 };
 
 template <class T>
 IwaveSpectral<T>::IwaveSpectral(const IwaveOperatorSpec& s, const ModelParams& p) : plans_(std::make_unique<Plans>()) {
-  using F = Fftw<T>;
+  using F = fftw::Api<T>;
   const int nx = p.nx, ny = p.ny;
   IwaveAxis ax = IwaveAxis::periodic, ay = IwaveAxis::periodic;
   iwave_axis(p.edge(Side::west), p.edge(Side::east), ax);
@@ -104,13 +66,13 @@ IwaveSpectral<T>::IwaveSpectral(const IwaveOperatorSpec& s, const ModelParams& p
   P.re.assign(static_cast<std::size_t>(nx) * ny, T(0));
   const double N = logical_length(ax, nx) * logical_length(ay, ny);
   auto symbol = [&](double kx, double ky) { return static_cast<T>(-s.g * iwave_symbol(s, std::hypot(kx, ky)) / N); };
-  std::lock_guard<std::mutex> lock(fftw_planner_mutex());
+  std::lock_guard<std::mutex> lock(fftw::planner_mutex());
   if (circulant_) {
     const int nc = nx / 2 + 1;
     const std::size_t ncx = static_cast<std::size_t>(ny) * nc;
-    P.spec = F::alloc(ncx);
-    P.fwd = F::r2c(ny, nx, P.re.data(), P.spec);  // row-major ny x nx, x fastest
-    P.bwd = F::c2r(ny, nx, P.spec, P.re.data());
+    P.spec = static_cast<typename F::complex*>(F::alloc(sizeof(typename F::complex) * ncx));
+    P.fwd = F::r2c_2d(ny, nx, P.re.data(), P.spec);  // row-major ny x nx, x fastest
+    P.bwd = F::c2r_2d(ny, nx, P.spec, P.re.data());
     P.sym.resize(ncx);
     for (int q = 0; q < ny; ++q)
       for (int pp = 0; pp < nc; ++pp)
@@ -121,8 +83,8 @@ IwaveSpectral<T>::IwaveSpectral(const IwaveOperatorSpec& s, const ModelParams& p
   // R2HC along a periodic axis times a cosine transform along a walled one:
   // the symbol is real and even in each k, so it multiplies the cosine and
   // the sine part of a frequency alike
-  P.fwd = F::r2r(ny, nx, P.re.data(), forward_kind(ay), forward_kind(ax));
-  P.bwd = F::r2r(ny, nx, P.re.data(), backward_kind(ay), backward_kind(ax));
+  P.fwd = F::r2r_2d(ny, nx, P.re.data(), forward_kind(ay), forward_kind(ax));
+  P.bwd = F::r2r_2d(ny, nx, P.re.data(), backward_kind(ay), backward_kind(ax));
   P.sym.resize(P.re.size());
   for (int q = 0; q < ny; ++q)
     for (int pp = 0; pp < nx; ++pp)
@@ -131,8 +93,8 @@ IwaveSpectral<T>::IwaveSpectral(const IwaveOperatorSpec& s, const ModelParams& p
 
 template <class T>
 IwaveSpectral<T>::~IwaveSpectral() {
-  using F = Fftw<T>;
-  std::lock_guard<std::mutex> lock(fftw_planner_mutex());
+  using F = fftw::Api<T>;
+  std::lock_guard<std::mutex> lock(fftw::planner_mutex());
   F::destroy(plans_->fwd);
   F::destroy(plans_->bwd);
   if (plans_->spec) F::free(plans_->spec);
@@ -140,11 +102,11 @@ IwaveSpectral<T>::~IwaveSpectral() {
 
 template <class T>
 void IwaveSpectral<T>::apply(const T* zm, T* f) {
-  using F = Fftw<T>;
+  using F = fftw::Api<T>;
   Plans& P = *plans_;
   const std::size_t n = P.re.size();
   for (std::size_t k = 0; k < n; ++k) P.re[k] = zm[k];
-  F::exec(P.fwd);
+  F::execute(P.fwd);
   if (circulant_) {
     for (std::size_t c = 0; c < P.sym.size(); ++c) {
       P.spec[c][0] *= P.sym[c];
@@ -153,7 +115,7 @@ void IwaveSpectral<T>::apply(const T* zm, T* f) {
   } else {
     for (std::size_t c = 0; c < n; ++c) P.re[c] *= P.sym[c];
   }
-  F::exec(P.bwd);
+  F::execute(P.bwd);
   for (std::size_t k = 0; k < n; ++k) f[k] = P.re[k];
 }
 

@@ -1,12 +1,12 @@
 #include "reference/fftw_plan.hpp"
 
-#include <fftw3.h>
-
 #include <map>
 #include <mutex>
 #include <new>
 #include <stdexcept>
 #include <tuple>
+
+#include "models/fftw_api.hpp"
 
 namespace wavetank {
 
@@ -30,57 +30,8 @@ double axis_norm(AxisTransform t, int n) {
 
 namespace {
 
-// One place per precision that maps to the FFTW C API.
 template <class T>
-struct Api;
-template <>
-struct Api<double> {
-  using plan = fftw_plan;
-  using iodim = fftw_iodim;
-  static void* alloc(std::size_t b) { return fftw_malloc(b); }
-  static void free(void* p) { fftw_free(p); }
-  static plan dft(const iodim* d, const iodim* hm, int hr, void* buf, int sign) {
-    auto* c = static_cast<fftw_complex*>(buf);
-    return fftw_plan_guru_dft(1, d, hr, hm, c, c, sign, FFTW_ESTIMATE);
-  }
-  static plan r2r(const iodim* d, const iodim* hm, int hr, void* buf, fftw_r2r_kind k) {
-    auto* r = static_cast<double*>(buf);
-    return fftw_plan_guru_r2r(1, d, hr, hm, r, r, &k, FFTW_ESTIMATE);
-  }
-  static void exec_dft(plan p, void* buf) {
-    auto* c = static_cast<fftw_complex*>(buf);
-    fftw_execute_dft(p, c, c);
-  }
-  static void exec_r2r(plan p, void* buf) {
-    auto* r = static_cast<double*>(buf);
-    fftw_execute_r2r(p, r, r);
-  }
-  static void destroy(plan p) { fftw_destroy_plan(p); }
-};
-template <>
-struct Api<float> {
-  using plan = fftwf_plan;
-  using iodim = fftwf_iodim;
-  static void* alloc(std::size_t b) { return fftwf_malloc(b); }
-  static void free(void* p) { fftwf_free(p); }
-  static plan dft(const iodim* d, const iodim* hm, int hr, void* buf, int sign) {
-    auto* c = static_cast<fftwf_complex*>(buf);
-    return fftwf_plan_guru_dft(1, d, hr, hm, c, c, sign, FFTW_ESTIMATE);
-  }
-  static plan r2r(const iodim* d, const iodim* hm, int hr, void* buf, fftwf_r2r_kind k) {
-    auto* r = static_cast<float*>(buf);
-    return fftwf_plan_guru_r2r(1, d, hr, hm, r, r, &k, FFTW_ESTIMATE);
-  }
-  static void exec_dft(plan p, void* buf) {
-    auto* c = static_cast<fftwf_complex*>(buf);
-    fftwf_execute_dft(p, c, c);
-  }
-  static void exec_r2r(plan p, void* buf) {
-    auto* r = static_cast<float*>(buf);
-    fftwf_execute_r2r(p, r, r);
-  }
-  static void destroy(plan p) { fftwf_destroy_plan(p); }
-};
+using Api = fftw::Api<T>;
 
 // Plans of one axis: forward and backward (the same plan for the
 // self-inverse r2r kinds).
@@ -99,13 +50,13 @@ AxisPlans<T> make_axis(int nx, int ny, int axis, AxisTransform kind, void* buf) 
   if (kind == AxisTransform::dft) {  // strides in complex elements
     if (axis == 0) { d = {nx, 1, 1}; hm[0] = {ny, nx, nx}; }
     else { d = {ny, nx, nx}; hm[0] = {nx, 1, 1}; }
-    out.fwd = A::dft(&d, hm, 1, buf, FFTW_FORWARD);
-    out.bwd = A::dft(&d, hm, 1, buf, FFTW_BACKWARD);
+    out.fwd = A::guru_dft(&d, hm, 1, buf, FFTW_FORWARD);
+    out.bwd = A::guru_dft(&d, hm, 1, buf, FFTW_BACKWARD);
   } else {  // real view: re and im parts transformed alike (second loop dim)
     if (axis == 0) { d = {nx, 2, 2}; hm[0] = {ny, 2 * nx, 2 * nx}; }
     else { d = {ny, 2 * nx, 2 * nx}; hm[0] = {nx, 2, 2}; }
     hm[1] = {2, 1, 1};
-    out.fwd = A::r2r(&d, hm, 2, buf, kind == AxisTransform::dst1 ? FFTW_RODFT00 : FFTW_REDFT00);
+    out.fwd = A::guru_r2r(&d, hm, 2, buf, kind == AxisTransform::dst1 ? FFTW_RODFT00 : FFTW_REDFT00);
     out.bwd = out.fwd;
   }
   if (!out.fwd || !out.bwd) throw std::runtime_error("FFTW could not plan a transform");
@@ -125,13 +76,6 @@ struct SpectralGrid<T>::Plans {
   }
 };
 
-namespace {
-// FFTW's planner is not thread-safe: one lock guards the cache and planning.
-std::mutex& planner_mutex() {
-  static std::mutex m;
-  return m;
-}
-}  // namespace
 
 template <class T>
 SpectralGrid<T>::SpectralGrid(int nx, int ny, AxisTransform tx, AxisTransform ty)
@@ -143,7 +87,8 @@ SpectralGrid<T>::SpectralGrid(int nx, int ny, AxisTransform tx, AxisTransform ty
   for (std::size_t k = 0; k < size(); ++k) data_[k] = 0;
   using Key = std::tuple<int, int, int, int>;
   static std::map<Key, std::weak_ptr<const Plans>> cache;
-  std::lock_guard<std::mutex> lock(planner_mutex());
+  // the planner lock (models/fftw_api.hpp) guards the cache as well as planning
+  std::lock_guard<std::mutex> lock(fftw::planner_mutex());
   const Key key{nx, ny, static_cast<int>(tx), static_cast<int>(ty)};
   plans_ = cache[key].lock();
   if (!plans_) {
@@ -160,7 +105,7 @@ SpectralGrid<T>::SpectralGrid(int nx, int ny, AxisTransform tx, AxisTransform ty
 template <class T>
 SpectralGrid<T>::~SpectralGrid() {
   {
-    std::lock_guard<std::mutex> lock(planner_mutex());
+    std::lock_guard<std::mutex> lock(fftw::planner_mutex());
     plans_.reset();  // may destroy plans: under the planner lock
   }
   Api<T>::free(data_);
@@ -169,16 +114,16 @@ SpectralGrid<T>::~SpectralGrid() {
 template <class T>
 void SpectralGrid<T>::forward() {
   for (const auto* a : {&plans_->x, &plans_->y}) {
-    if (a->kind == AxisTransform::dft) Api<T>::exec_dft(a->fwd, data_);
-    else Api<T>::exec_r2r(a->fwd, data_);
+    if (a->kind == AxisTransform::dft) Api<T>::execute_dft(a->fwd, data_);
+    else Api<T>::execute_r2r(a->fwd, data_);
   }
 }
 
 template <class T>
 void SpectralGrid<T>::backward() {
   for (const auto* a : {&plans_->y, &plans_->x}) {
-    if (a->kind == AxisTransform::dft) Api<T>::exec_dft(a->bwd, data_);
-    else Api<T>::exec_r2r(a->bwd, data_);
+    if (a->kind == AxisTransform::dft) Api<T>::execute_dft(a->bwd, data_);
+    else Api<T>::execute_r2r(a->bwd, data_);
   }
 }
 
