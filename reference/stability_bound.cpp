@@ -8,7 +8,7 @@
 
 namespace wavetank {
 
-double omega_max_squared(const SecondOrderModel<double>& m) {
+Eigen::SparseMatrix<double> rest_operator(const SecondOrderModel<double>& m) {
   AlignedVector<double> x(m.ndof(), 0.0);
   Eigen::SparseMatrix<double> J;
   m.accel_jacobian(x.data(), J);
@@ -16,13 +16,19 @@ double omega_max_squared(const SecondOrderModel<double>& m) {
   int nf = 0;
   for (std::size_t d = 0; d < m.ndof(); ++d)
     if (m.is_free(d)) free_idx[d] = nf++;
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(nf, nf);
+  std::vector<Eigen::Triplet<double>> trip;
   for (int k = 0; k < J.outerSize(); ++k)
     for (Eigen::SparseMatrix<double>::InnerIterator it(J, k); it; ++it) {
       const int r = free_idx[it.row()], c = free_idx[it.col()];
-      if (r >= 0 && c >= 0) A(r, c) = -it.value();
+      if (r >= 0 && c >= 0) trip.emplace_back(r, c, -it.value());
     }
-  A = 0.5 * (A + A.transpose());
+  Eigen::SparseMatrix<double> A(nf, nf);
+  A.setFromTriplets(trip.begin(), trip.end());
+  return 0.5 * (Eigen::SparseMatrix<double>(A.transpose()) + A);
+}
+
+double omega_max_squared(const SecondOrderModel<double>& m) {
+  const Eigen::MatrixXd A(rest_operator(m));
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(A, Eigen::EigenvaluesOnly);
   return es.eigenvalues().maxCoeff();
 }

@@ -4,15 +4,21 @@
 //   dt_max = (-g + sqrt(g^2 + 4 omega^2)) / omega^2,   g = gamma / m,
 // with omega the LARGEST frequency of the full (in-plane included) operator.
 #pragma once
+#include <Eigen/SparseCore>
 #include <cmath>
 
 #include "models/second_order_model.hpp"
 
 namespace wavetank {
 
-// omega_max^2: the largest eigenvalue of -d a / d x at the rest state,
-// restricted to the free components (where it is symmetric for uniform
-// mass), by a dense symmetric eigen-solve: exact to round-off, small grids only.
+// -d a / d x at the rest state, restricted to the free components (where it
+// is symmetric for uniform mass) and symmetrised, (A + A^T) / 2: the operator
+// whose largest eigenvalue is omega_max^2, for every solver of it.
+Eigen::SparseMatrix<double> rest_operator(const SecondOrderModel<double>& m);
+
+// omega_max^2 by a dense symmetric eigen-solve of rest_operator: exact to
+// round-off, small grids only (experiments/stability/omega_max.hpp: Lanczos
+// for large ones).
 double omega_max_squared(const SecondOrderModel<double>& m);
 
 inline double symplectic_euler_dt_bound(double omega2, double gamma_over_m) {

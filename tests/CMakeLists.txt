@@ -100,7 +100,7 @@ add_test(NAME cli.scene_keys_readme COMMAND $<TARGET_FILE:wavetank-cli> keys --c
 wavetank_test(run_test run/constraint_schedule_test.cpp run/recording_test.cpp run/frame_rate_test.cpp)
 # The dispersion experiment's GSL fit of the lattice to water.
 wavetank_test(experiments_test experiments/water_fit_test.cpp ${PROJECT_SOURCE_DIR}/experiments/dispersion/water_fit.cpp
-  experiments/stability_bracket_test.cpp)
+  experiments/stability_bracket_test.cpp experiments/omega_max_test.cpp)
 target_link_libraries(experiments_test PRIVATE wavetank::reference GSL::gsl)
 # `wavetank sweep`: locally, and as a job array on a one-node Slurm cluster (label slurm).
 add_subdirectory(sweep)

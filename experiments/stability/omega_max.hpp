@@ -1,8 +1,8 @@
 // omega_max^2 of a grid too large for reference/stability_bound's dense
 // eigen-solve (the paper's 50 x 50 has ~7000 free components): Lanczos on
-// the same operator, -d a / d x at rest restricted to the free components,
-// with full re-orthogonalisation (a few hundred vectors: cheap at this size,
-// and it keeps the Ritz values free of ghost copies). The largest Ritz value
+// the same operator (rest_operator, reference/stability_bound.hpp), with full
+// re-orthogonalisation (a few hundred vectors: cheap at this size, and it
+// keeps the Ritz values free of ghost copies). The largest Ritz value
 // theta is a Rayleigh quotient, so theta <= lambda_max; the residual
 // |beta_k s_k| bounds the distance from theta to an eigenvalue, and the
 // experiment checks the method against the dense solve on the 16 x 16 grid.
@@ -13,8 +13,8 @@
 #include <random>
 #include <vector>
 
-#include "models/aligned.hpp"
 #include "models/second_order_model.hpp"
+#include "reference/stability_bound.hpp"
 
 namespace wavetank::stability {
 
@@ -26,23 +26,8 @@ struct LanczosEstimate {
 
 inline LanczosEstimate omega_max_squared_lanczos(const SecondOrderModel<double>& m, int max_iter = 400,
                                                  double rel_tol = 1e-11) {
-  AlignedVector<double> x0(m.ndof(), 0.0);
-  Eigen::SparseMatrix<double> J;
-  m.accel_jacobian(x0.data(), J);
-  std::vector<int> free_idx(m.ndof(), -1);
-  int nf = 0;
-  for (std::size_t d = 0; d < m.ndof(); ++d)
-    if (m.is_free(d)) free_idx[d] = nf++;
-  std::vector<Eigen::Triplet<double>> trip;
-  for (int k = 0; k < J.outerSize(); ++k)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(J, k); it; ++it) {
-      const int r = free_idx[it.row()], c = free_idx[it.col()];
-      if (r >= 0 && c >= 0) trip.emplace_back(r, c, -it.value());
-    }
-  Eigen::SparseMatrix<double> A(nf, nf);
-  A.setFromTriplets(trip.begin(), trip.end());
-  A = 0.5 * (Eigen::SparseMatrix<double>(A.transpose()) + A);
-
+  const Eigen::SparseMatrix<double> A = rest_operator(m);
+  const int nf = static_cast<int>(A.rows());
   const int kmax = std::min(max_iter, nf);
   Eigen::MatrixXd V(nf, kmax + 1);
   std::mt19937_64 rng(12345);  // a fixed start vector: the estimate is reproducible
