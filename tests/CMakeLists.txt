@@ -96,8 +96,9 @@ target_link_libraries(integrators_test PRIVATE wavetank::reference)
 # The scene key table of experiments/scenes/README.md is the generated one.
 add_test(NAME cli.scene_keys_readme COMMAND $<TARGET_FILE:wavetank-cli> keys --check
   ${PROJECT_SOURCE_DIR}/experiments/scenes/README.md)
-# The driver: the same problem for every method (constraint schedule).
-wavetank_test(run_test run/constraint_schedule_test.cpp run/recording_test.cpp run/frame_rate_test.cpp)
+# The driver: the same problem for every method (constraint schedule); the sweep plan.
+wavetank_test(run_test run/constraint_schedule_test.cpp run/recording_test.cpp run/frame_rate_test.cpp
+  run/sweep_plan_test.cpp)
 # The dispersion experiment's GSL fit of the lattice to water.
 wavetank_test(experiments_test experiments/water_fit_test.cpp ${PROJECT_SOURCE_DIR}/experiments/dispersion/water_fit.cpp
   experiments/stability_bracket_test.cpp)

@@ -7,35 +7,19 @@
 #pragma once
 #include <cstdint>
 #include <nlohmann/json.hpp>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "models/keys.hpp"
 #include "models/scene.hpp"
+#include "run/sweep_plan.hpp"
 
 namespace wavetank::sweep {
 
-// A bad sweep file or command line: "FILE: KEY: problem" (exit 2).
-class SweepError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-// One [[axis]]: one key (`key`, one value per entry of `values`) or several
-// zipped keys (`keys`, each entry of `values` an array with one value per
-// key). Values are kept typed, as the typed overrides of io/scene_io.hpp.
-struct Axis {
-  std::vector<std::string> keys;
-  std::vector<std::vector<KeyValue>> values;  // [entry][key]
-};
-
-struct Run {
-  std::string id;         // deterministic, from the axis values (a directory name)
-  std::size_t index = 0;  // position in the expansion (first axis slowest)
-  Overrides set;          // the [set] overrides, then this run's axis values
-  std::vector<std::pair<std::string, std::string>> values;  // axis key -> value as TOML writes it
-};
+// SweepError, Axis (one [[axis]]: one key or several zipped keys, values
+// typed as the typed overrides of io/scene_io.hpp) and Run (one run: id,
+// index, overrides, axis values) are the engine's plan types, shared with the
+// experiments: run/sweep_plan.hpp.
 
 struct Spec {
   std::string file;         // the sweep file as given
@@ -65,9 +49,6 @@ bool parse_shard(const std::string& text, std::size_t& i, std::size_t& n);
 // The runs of shard i of n: every run whose index is i modulo n (round robin,
 // so each shard gets a share of every axis).
 std::vector<const Run*> shard_runs(const Spec& spec, std::size_t i, std::size_t n);
-
-// 64-bit FNV-1a as 16 hex digits (stable across builds and machines).
-std::string fnv1a_hex(const std::string& text);
 
 // Under a sweep's output directory.
 inline constexpr const char* kPlanFile = "sweep.json";

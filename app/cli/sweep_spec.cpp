@@ -6,10 +6,7 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
-#include <cctype>
-#include <cstdio>
 #include <filesystem>
-#include <map>
 #include <set>
 
 #include "app/cli/sweep.hpp"
@@ -57,11 +54,6 @@ KeyValue key_value(const toml::node& n, const std::string& file, const std::stri
     return v;
   }
   fail(file, key, "is not a value a scene key can take (a number, integer, boolean, string or array)");
-}
-
-std::string value_text(const KeyValue& v) {
-  if (const auto* s = std::get_if<std::string>(&v)) return *s;
-  return key_value_text(v);
 }
 
 void check_known(const toml::table& t, const std::set<std::string>& known, const std::string& file,
@@ -122,79 +114,9 @@ Axis read_axis(const toml::table& t, const std::string& file, const std::string&
   return ax;
 }
 
-// A value as part of a directory name: letters, digits and . + - _ kept;
-// spaces, brackets and quotes dropped, an array's commas become ':'
-// ("[1, 2]" -> "1:2"), anything else '~'. Two values that read the same are
-// refused by expand().
-std::string id_part(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '+' || c == '-' || c == '_') out += c;
-    else if (c == ',') out += ':';
-    else if (c != ' ' && c != '[' && c != ']' && c != '"' && c != '\'') out += '~';
-  }
-  return out.empty() ? "~" : out;
-}
-
-void expand(Spec& spec) {
-  // names in run ids: the key's last part, or the whole key where two axes share it
-  std::map<std::string, int> leaves;
-  for (const auto& k : spec.axis_keys()) ++leaves[k.substr(k.rfind('.') + 1)];
-  auto label = [&](const std::string& k) {
-    const std::string leaf = k.substr(k.rfind('.') + 1);
-    return leaves[leaf] > 1 ? k : leaf;
-  };
-  std::size_t total = 1;
-  for (const auto& ax : spec.axes) {
-    total *= ax.values.size();
-    if (total > 100000) fail(spec.file, "axis", "expands to more than 100000 runs");
-  }
-  std::map<std::string, std::size_t> seen;
-  for (std::size_t r = 0; r < total; ++r) {
-    Run run;
-    run.index = r;
-    run.set = spec.set;
-    std::size_t rest = r;
-    std::vector<std::size_t> pick(spec.axes.size());
-    for (std::size_t a = spec.axes.size(); a-- > 0;) {  // the last axis varies fastest
-      pick[a] = rest % spec.axes[a].values.size();
-      rest /= spec.axes[a].values.size();
-    }
-    std::string id;
-    for (std::size_t a = 0; a < spec.axes.size(); ++a)
-      for (std::size_t q = 0; q < spec.axes[a].keys.size(); ++q) {
-        const auto& key = spec.axes[a].keys[q];
-        const auto& v = spec.axes[a].values[pick[a]][q];
-        run.set.push_back({key, v});
-        run.values.push_back({key, value_text(v)});
-        id += (id.empty() ? "" : ",") + id_part(label(key)) + "=" + id_part(value_text(v));
-      }
-    if (id.empty()) id = "base";
-    if (id.size() > 160) id = id.substr(0, 140) + "-" + fnv1a_hex(id);  // a file name stays well under 255
-    if (const auto it = seen.find(id); it != seen.end())
-      fail(spec.file, "axis", "runs " + std::to_string(it->second) + " and " + std::to_string(r) +
-                                  " get the same id '" + id + "' (two values that read the same in a directory name)");
-    seen[id] = r;
-    run.id = id;
-    spec.runs.push_back(std::move(run));
-  }
-}
-
 }  // namespace
 
-std::vector<std::string> Spec::axis_keys() const {
-  std::vector<std::string> out;
-  for (const auto& ax : axes) out.insert(out.end(), ax.keys.begin(), ax.keys.end());
-  return out;
-}
-
-std::string fnv1a_hex(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
-}
+std::vector<std::string> Spec::axis_keys() const { return sweep::axis_keys(axes); }
 
 Spec read_spec(const std::string& path) {
   Spec spec;
@@ -249,9 +171,7 @@ Spec read_spec(const std::string& path) {
     for (std::size_t a = 0; a < arr->size(); ++a)
       spec.axes.push_back(read_axis(*(*arr)[a].as_table(), path, "axis[" + std::to_string(a) + "]"));
   }
-  std::set<std::string> keys;
-  for (const auto& k : spec.axis_keys())
-    if (!keys.insert(k).second) fail(path, "axis", "key '" + k + "' is on two axes");
+  check_axis_keys(spec.axes, path);
   if (const toml::node* cmp = root.get("compare")) {
     const auto* t = cmp->as_table();
     if (!t) fail(path, "compare", "must be a table");
@@ -264,7 +184,7 @@ Spec read_spec(const std::string& path) {
     spec.reference = ref->as_string()->get();
   }
   spec.plan_hash = fnv1a_hex(text + '\0' + spec.scene_text);
-  expand(spec);
+  spec.runs = expand(spec.set, spec.axes, spec.file);  // the engine's expansion (run/sweep_plan.hpp)
   return spec;
 }
 
