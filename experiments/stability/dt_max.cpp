@@ -11,6 +11,7 @@
 #include "experiments/stability/trials.hpp"
 #include "integrators/registry.hpp"
 #include "reference/stability_bound.hpp"
+#include "run/sweep_plan.hpp"
 
 namespace wavetank::stability {
 
@@ -43,39 +44,47 @@ void bound_against_measurement(const exp::Args& a, exp::Output& out, exp::Checks
   exp::progress(kName, "symplectic Euler's dt_max bracket against the analytic bound over c, m, gamma");
   const long steps = a.quick ? 800 : 1500;
   const double rel = a.quick ? 1e-3 : 1e-4;
-  struct P {
-    std::string param;
-    double c, m, gamma;
-  };
-  std::vector<P> sweep;
   const std::vector<double> cs = a.quick ? std::vector<double>{1, 7, 100} : std::vector<double>{1, 3, 7, 20, 100, 400};
   const std::vector<double> ms = a.quick ? std::vector<double>{1, 16} : std::vector<double>{0.5, 1, 4, 16};
   const std::vector<double> gs = a.quick ? std::vector<double>{0, 2} : std::vector<double>{0, 0.05, 0.5, 2, 8};
-  for (double c : cs) sweep.push_back({"c", c, 4, 0.05});
-  for (double m : ms) sweep.push_back({"m", 7, m, 0.05});
-  for (double g : gs) sweep.push_back({"gamma", 7, 4, g});
+  // the sweep as data: one axis per parameter, the other two at Table 1
+  // (c 7, m 4, gamma 0.05), each expanded by the sweep engine
+  struct Part {
+    std::string param;
+    Overrides fixed;
+    sweep::Axis axis;
+  };
+  const std::vector<Part> parts = {
+      {"c", {{"model.m", 4.0}, {"model.gamma", 0.05}}, sweep::Axis::of("model.c", cs)},
+      {"m", {{"model.c", 7.0}, {"model.gamma", 0.05}}, sweep::Axis::of("model.m", ms)},
+      {"gamma", {{"model.c", 7.0}, {"model.m", 4.0}}, sweep::Axis::of("model.gamma", gs)}};
   exp::Table t({"sweep", "c", "m", "gamma", "integrator", "precision", "steps_per_trial", "omega_max",
                 "dt_bound_analytic", "dt_lo_stable", "dt_hi_not_stable", "bracket_rel_width", "stop_at_hi",
                 "lo_over_bound", "hi_over_bound", "trials"});
   bool never_below = true;
   double worst_gap = 0;
-  for (const auto& p : sweep) {
-    const Scene sc = exp::own_scene(a, "probe.toml", {{"model.c", p.c}, {"model.m", p.m}, {"model.gamma", p.gamma}});
+  std::vector<std::pair<std::string, sweep::Run>> runs;  // (the parameter swept, the run)
+  for (const auto& part : parts)
+    for (auto& run : sweep::expand(part.fixed, {part.axis}, std::string(kName) + " dt_max_sweep"))
+      runs.emplace_back(part.param, std::move(run));
+  for (const auto& [param, run] : runs) {
+    const double c = run.number("model.c"), m = run.number("model.m"), gamma = run.number("model.gamma");
+    const Scene sc = exp::own_scene(a, "probe.toml", run.set);
     auto model = make_second_order_model<double>(sc);
     const double w2 = omega_max_squared(*model);
-    const double bound = symplectic_euler_dt_bound(w2, p.gamma / p.m);
+    const double bound = symplectic_euler_dt_bound(w2, gamma / m);
     const Bracket b = search(sc, "symplectic_euler", steps, rel);
     // undamped without pre-tension the vertical motion has no restoring
     // force and drifts, stretching the springs: the state leaves the rest
     // state the bound linearises about, so only damped rows are held to it
-    if (p.gamma > 0) {
+    if (gamma > 0) {
       never_below = never_below && b.hi > bound;
       worst_gap = std::max(worst_gap, std::abs(b.lo / bound - 1));
     }
-    t.row().add(p.param).add(p.c).add(p.m).add(p.gamma).add("symplectic_euler").add("double").add(steps)
+    t.row().add(param).add(c).add(m).add(gamma).add("symplectic_euler").add("double").add(steps)
         .add(std::sqrt(w2)).add(bound).add(b.lo).add(b.hi).add(b.rel_width()).add(to_string(b.at_hi))
         .add(b.lo / bound).add(b.hi / bound).add(b.trials);
-    exp::progress(kName, "  " + p.param + ": c " + fmt(p.c) + " m " + fmt(p.m) + " gamma " + fmt(p.gamma) +
+    exp::progress(kName, "  " + param + ": c " + fmt(c) + " m " + fmt(m) + " gamma " + fmt(gamma) +
                              ": bound " + fmt(bound) + ", bracket [" + fmt(b.lo) + ", " + fmt(b.hi) + "]");
   }
   t.write(out.path("dt_max_sweep.csv"));
@@ -181,8 +190,14 @@ void integrators_dt_max(const exp::Args& a, exp::Output& out, exp::Checks& check
   std::map<std::string, Bracket> found;
   std::map<std::string, Evaluations> evals;
   std::map<std::string, std::string> limited;
-  for (const auto& info : integrator_registry()) {
-    if (info.adaptive) continue;  // they choose their own steps (work_precision measures them)
+  // the sweep: one axis of every fixed-step method (adaptive ones choose
+  // their own steps; work_precision measures them), expanded by the engine
+  std::vector<std::string> fixed_step;
+  for (const auto& info : integrator_registry())
+    if (!info.adaptive) fixed_step.push_back(info.name);
+  for (const auto& run :
+       sweep::expand({}, {sweep::Axis::of("time.integrator", fixed_step)}, std::string(kName) + " dt_max_integrators")) {
+    const IntegratorInfo& info = *find_integrator(run.text("time.integrator"));
     const Bracket b = search(sc, info.name, steps, rel);
     // the same method at the bracket's lower end for four times the steps;
     // where it fails there, the bracket again at that horizon. A method with

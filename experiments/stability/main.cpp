@@ -17,6 +17,7 @@
 #include "run/driver.hpp"
 #include "models/folding.hpp"
 #include "io/scene_io.hpp"
+#include "run/sweep_plan.hpp"
 
 using namespace wavetank;
 
@@ -122,8 +123,12 @@ int run(int argc, char** argv) {
                  "status"});
   double se_plain_dev = 0, se_mod_dev = 0;
   std::string fe_status;
-  for (const std::string integ : {"symplectic_euler", "forward_euler"}) {
-    if (!find_integrator(integ)) continue;
+  std::vector<std::string> long_methods;  // the axis: those of the two this build has
+  for (const std::string integ : {"symplectic_euler", "forward_euler"})
+    if (find_integrator(integ)) long_methods.push_back(integ);
+  for (const auto& run : sweep::expand({}, {sweep::Axis::of("time.integrator", long_methods)},
+                                       std::string(kName) + " long_run")) {
+    const std::string integ = run.text("time.integrator");
     Scene sc = exp::own_scene(a, "long_run.toml");
     sc.time.t_end = long_steps * sc.time.dt;
     sc.record.series_dt = sc.time.dt;  // the observer sees every step
@@ -183,12 +188,12 @@ int run(int argc, char** argv) {
   exp::progress(kName, "folding of the explosion against dt");
   exp::Table t5({"dt", "integrator", "precision", "status", "max_folded_triangles", "first_fold_t"});
   std::vector<long> folds;
-  for (double dt : {0.4, 0.2, 0.1, 0.05}) {
-    if (a.quick && dt < 0.1) continue;
-    const Scene sc = exp::shared_scene(a, "paper_fig5_explosion.toml",
-                                       {{"time.dt", dt},
-                                        {"time.t_end", 16.0},
-                                        {"record.snapshots", std::vector<double>{2, 4, 6, 8, 10, 12, 14, 16}}});
+  const std::vector<double> fold_dts = a.quick ? std::vector<double>{0.4, 0.2, 0.1} : std::vector<double>{0.4, 0.2, 0.1, 0.05};
+  for (const auto& run : sweep::expand({{"time.t_end", 16.0},
+                                        {"record.snapshots", std::vector<double>{2, 4, 6, 8, 10, 12, 14, 16}}},
+                                       {sweep::Axis::of("time.dt", fold_dts)}, std::string(kName) + " folding_vs_dt")) {
+    const double dt = run.number("time.dt");
+    const Scene sc = exp::shared_scene(a, "paper_fig5_explosion.toml", run.set);
     auto model = make_second_order_model<double>(sc);
     auto in = make_integrator<double>("symplectic_euler");
     struct {

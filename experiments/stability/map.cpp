@@ -13,6 +13,7 @@
 #include "experiments/stability/sections.hpp"
 #include "experiments/stability/trials.hpp"
 #include "integrators/registry.hpp"
+#include "run/sweep_plan.hpp"
 
 namespace wavetank::stability {
 
@@ -78,27 +79,42 @@ void stability_maps(const exp::Args& a, exp::Output& out, exp::Checks& check, nl
   exp::Table t({"integrator", "c", "dt", "cell", "reason", "stability_steps", "accuracy_t", "error_rel_l2",
                 "error_level", "reference_floor", "message"});
   std::map<std::string, std::map<std::string, int>> tally;
-  for (const auto& m : methods) {
-    if (!find_integrator(m)) continue;
-    exp::progress(kName, "  map of " + m);
-    for (double c : cs) {
-      const Scene probe = exp::own_scene(a, "probe.toml", {{"model.c", c}});
-      const Scene acc = exp::own_scene(a, "map_accuracy.toml", {{"model.c", c}});
-      for (int k : dt_exp) {
-        const double dt = t_acc / std::ldexp(1.0, k);
-        const Trial st = run_trial(probe, m, dt, stab_steps);
-        AlignedVector<double> y;
-        const Trial at = st.stable() ? run_trial(acc, m, dt, 1L << k, &y) : st;
-        const double err = at.stable() ? rel_l2(y, refs[c], ndof) : NAN;
-        std::string cell;
-        if (at.stable()) cell = err <= level ? "accurate" : "inaccurate";
-        else if (at.stop == Stop::non_finite || at.stop == Stop::energy_growth) cell = "unstable";
-        else cell = at.stop == Stop::refused ? "refused" : "failed";
-        ++tally[m][cell];
-        t.row().add(m).add(c).add(dt).add(cell).add(to_string(at.stop)).add(stab_steps).add(t_acc).add(err)
-            .add(level).add(floors[c]).add(at.message);
-      }
+  // the map as data: method x c x dt, expanded by the sweep engine (the
+  // first axis slowest); a method this build lacks is left off its axis
+  std::vector<std::string> built;
+  for (const auto& m : methods)
+    if (find_integrator(m)) built.push_back(m);
+  std::vector<double> dts;
+  for (int k : dt_exp) dts.push_back(t_acc / std::ldexp(1.0, k));
+  const std::vector<sweep::Run> runs =
+      built.empty() ? std::vector<sweep::Run>{}
+                    : sweep::expand({}, {sweep::Axis::of("time.integrator", built), sweep::Axis::of("model.c", cs),
+                                         sweep::Axis::of("time.dt", dts)},
+                                    std::string(kName) + " stability_map");
+  std::string last_m;
+  double last_c = NAN;
+  Scene probe, acc;
+  for (const auto& run : runs) {
+    const std::string m = run.text("time.integrator");
+    const double c = run.number("model.c"), dt = run.number("time.dt");
+    if (m != last_m) exp::progress(kName, "  map of " + m);
+    if (m != last_m || c != last_c) {  // the two scenes of this c (the axes keep c fixed over the dt ladder)
+      probe = exp::own_scene(a, "probe.toml", {{"model.c", c}});
+      acc = exp::own_scene(a, "map_accuracy.toml", {{"model.c", c}});
     }
+    last_m = m, last_c = c;
+    const long acc_steps = std::lround(t_acc / dt);  // 2^k: dt = t_acc / 2^k exactly (a power-of-two division)
+    const Trial st = run_trial(probe, m, dt, stab_steps);
+    AlignedVector<double> y;
+    const Trial at = st.stable() ? run_trial(acc, m, dt, acc_steps, &y) : st;
+    const double err = at.stable() ? rel_l2(y, refs[c], ndof) : NAN;
+    std::string cell;
+    if (at.stable()) cell = err <= level ? "accurate" : "inaccurate";
+    else if (at.stop == Stop::non_finite || at.stop == Stop::energy_growth) cell = "unstable";
+    else cell = at.stop == Stop::refused ? "refused" : "failed";
+    ++tally[m][cell];
+    t.row().add(m).add(c).add(dt).add(cell).add(to_string(at.stop)).add(stab_steps).add(t_acc).add(err)
+        .add(level).add(floors[c]).add(at.message);
   }
   t.write(out.path("stability_map.csv"));
   // symplectic Euler's own cell at (0.4, 7) is the level itself: accurate by
