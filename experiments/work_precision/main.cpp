@@ -19,6 +19,7 @@
 #include "experiments/work_precision/sweep.hpp"
 #include "experiments/work_precision/tables.hpp"
 #include "integrators/registry.hpp"
+#include "run/sweep_plan.hpp"
 
 using namespace wavetank;
 
@@ -222,50 +223,77 @@ int run(int argc, char** argv) {
                                        " < 1e-9, a decade below the smallest error target 1e-8 (" + p.floor_how + ")");
     }
     // ---- the sweep ---------------------------------------------------------------------
+    // why a method's whole ladder on problem p does not run ("" when it runs)
+    auto first_skip = [&](const wp::Problem& p, const IntegratorInfo& info) -> std::string {
+      if (is_dense(info) && n != grids.front())
+        return "not run: dense-Jacobian method, its LU of the 6n unknowns grows as n^6 (smallest grid only)";
+      if (!with_dense && is_dense(info) && p.name != "lattice")
+        return "not run by default: dense-Jacobian method, its loosest run on (a) exceeded the budget (--with-dense runs it)";
+      // the loosest point would end the ladder anyway: its time at the previous
+      // grid times the node ratio (a lower bound: implicit solves grow faster);
+      // a subset's methods were chosen to run, so they get their first point
+      const auto prev = loosest.find({p.name, info.name});
+      if (!full && !subset && prev != loosest.end()) {
+        const double pred = prev->second.second * double(n) * n / (double(prev->second.first) * prev->second.first);
+        if (pred > budget_s)
+          return "not run: its loosest point at " + std::to_string(prev->second.first) + "x" +
+                 std::to_string(prev->second.first) + " took " + fmt(prev->second.second) +
+                 " s, x the node ratio " + fmt(pred) + " s > budget " + fmt(budget_s) + " s (--full runs it)";
+      }
+      return "";
+    };
+    // The plan, as data the sweep engine expands: the methods (registry
+    // order) x the ladder's rungs, zipped: rung k is dt_k for a fixed-step
+    // method and rtol_k (atol = rtol * y_scale, dt 0.4 its first step) for an
+    // adaptive one, so a method's rungs run in a row, loosest first, and the
+    // budget below can end its ladder.
+    std::vector<std::string> methods;
+    for (const auto& info : integrator_registry()) {
+      if (a.quick && std::find(quick_set.begin(), quick_set.end(), info.name) == quick_set.end()) continue;
+      if (subset && std::find(chosen.begin(), chosen.end(), info.name) == chosen.end()) continue;
+      methods.push_back(info.name);
+    }
+    const auto& dt_ladder = subset ? dts_sub : dts;
+    const auto& rtol_ladder = subset ? rtols_sub : rtols;
+    if (dt_ladder.size() != rtol_ladder.size()) throw std::logic_error("the dt and rtol ladders must have one rung each");
+    sweep::Axis rungs;
+    rungs.keys = {"time.dt", "time.rtol"};
+    for (std::size_t k = 0; k < dt_ladder.size(); ++k) rungs.values.push_back({dt_ladder[k], rtol_ladder[k]});
+    const std::vector<sweep::Run> plan =
+        methods.empty() ? std::vector<sweep::Run>{}
+                        : sweep::expand({}, {sweep::Axis::of("time.integrator", methods), rungs}, kName);
     for (const auto& p : ps) {
-      for (const auto& info : integrator_registry()) {
-        if (a.quick && std::find(quick_set.begin(), quick_set.end(), info.name) == quick_set.end()) continue;
-        if (subset && std::find(chosen.begin(), chosen.end(), info.name) == chosen.end()) continue;
-        const auto& ladder = info.adaptive ? (subset ? rtols_sub : rtols) : (subset ? dts_sub : dts);
-        std::string skip;
-        if (is_dense(info) && n != grids.front())
-          skip = "not run: dense-Jacobian method, its LU of the 6n unknowns grows as n^6 (smallest grid only)";
-        else if (!with_dense && is_dense(info) && p.name != "lattice")
-          skip = "not run by default: dense-Jacobian method, its loosest run on (a) exceeded the budget (--with-dense runs it)";
-        // the loosest point would end the ladder anyway: its time at the previous
-        // grid times the node ratio (a lower bound: implicit solves grow faster);
-        // a subset's methods were chosen to run, so they get their first point
-        const auto prev = loosest.find({p.name, info.name});
-        if (skip.empty() && !full && !subset && prev != loosest.end()) {
-          const double pred = prev->second.second * double(n) * n / (double(prev->second.first) * prev->second.first);
-          if (pred > budget_s)
-            skip = "not run: its loosest point at " + std::to_string(prev->second.first) + "x" +
-                   std::to_string(prev->second.first) + " took " + fmt(prev->second.second) +
-                   " s, x the node ratio " + fmt(pred) + " s > budget " + fmt(budget_s) + " s (--full runs it)";
+      const IntegratorInfo* method = nullptr;  // the method whose ladder is running
+      std::string skip;                        // why the rest of its ladder does not run
+      for (const auto& run : plan) {
+        if (!method || method->name != run.text("time.integrator")) {  // a new method: its ladder starts
+          method = find_integrator(run.text("time.integrator"));
+          skip = first_skip(p, *method);
         }
-        for (double q : ladder) {
-          wp::Row r{n, p.name, info.name, &info, method_set, {}, {}};
-          r.cfg.max_steps = max_steps;
-          if (info.adaptive) r.cfg.rtol = q, r.cfg.atol = q * p.y_scale, r.cfg.dt = 0.4;
-          else r.cfg.dt = q;
-          if (!skip.empty()) {
-            r.res.status = "skipped";
-            r.res.message = skip;
-          } else {
-            r.res = wp::run_case(p, info.name, r.cfg);
-            if (q == ladder.front() && r.res.reps > 0) loosest[{p.name, info.name}] = {n, r.res.wall_min};
-            if (r.res.wall_min > budget_s)
-              skip = "not run: the previous point took " + fmt(r.res.wall_min) + " s > budget " + fmt(budget_s) + " s";
-            if (info.adaptive && r.res.message.find("step_limit") != std::string::npos)
-              skip = "not run: the previous (looser) tolerance hit the step limit";
-          }
-          exp::progress(kName, "  " + n_s + " " + p.name + " " + info.name + (info.adaptive ? " rtol " : " dt ") +
-                                   fmt(q) + ": " + r.res.status +
-                                   (r.res.status == "ok" ? " err " + fmt(r.res.err_final_l2) + " wall " +
-                                                               fmt(r.res.wall_min) + " s"
-                                                         : " " + r.res.message.substr(0, 100)));
-          rows.push_back(r);
+        const IntegratorInfo& info = *method;
+        const auto& ladder = info.adaptive ? rtol_ladder : dt_ladder;
+        const double q = run.number(info.adaptive ? "time.rtol" : "time.dt");
+        wp::Row r{n, p.name, info.name, &info, method_set, {}, {}};
+        r.cfg.max_steps = max_steps;
+        if (info.adaptive) r.cfg.rtol = q, r.cfg.atol = q * p.y_scale, r.cfg.dt = 0.4;
+        else r.cfg.dt = q;
+        if (!skip.empty()) {
+          r.res.status = "skipped";
+          r.res.message = skip;
+        } else {
+          r.res = wp::run_case(p, info.name, r.cfg);
+          if (q == ladder.front() && r.res.reps > 0) loosest[{p.name, info.name}] = {n, r.res.wall_min};
+          if (r.res.wall_min > budget_s)
+            skip = "not run: the previous point took " + fmt(r.res.wall_min) + " s > budget " + fmt(budget_s) + " s";
+          if (info.adaptive && r.res.message.find("step_limit") != std::string::npos)
+            skip = "not run: the previous (looser) tolerance hit the step limit";
         }
+        exp::progress(kName, "  " + n_s + " " + p.name + " " + info.name + (info.adaptive ? " rtol " : " dt ") +
+                                 fmt(q) + ": " + r.res.status +
+                                 (r.res.status == "ok" ? " err " + fmt(r.res.err_final_l2) + " wall " +
+                                                             fmt(r.res.wall_min) + " s"
+                                                       : " " + r.res.message.substr(0, 100)));
+        rows.push_back(r);
       }
     }
     for (auto& p : ps) probs.push_back({n, std::move(p)});
