@@ -20,9 +20,9 @@
 // the largest error at the probes; beside them the error advise predicts.
 // Cost: wall seconds of the run (stepping and the driver, not the reference
 // or the measurement; the fastest of three runs) per simulated second and per
-// node-step; double precision, one thread. (Slightly over the ~400-line
-// guide: the three measurements share the loop, the setup table and the row
-// format.)
+// node-step; double precision, one thread. The findings from every run's
+// error and cost (invariants, the cheapest model per error level against
+// advise's pick) are findings.cpp.
 #include <omp.h>
 
 #include <array>
@@ -34,6 +34,7 @@
 
 #include "experiments/common/experiment.hpp"
 #include "experiments/common/field_run.hpp"
+#include "experiments/models/findings.hpp"
 #include "experiments/models/shoaling.hpp"
 #include "models/registry.hpp"
 #include "models/water.hpp"
@@ -42,6 +43,7 @@
 #include "reference/linear_reference.hpp"
 #include "reference/model_advice.hpp"
 #include "run/check.hpp"
+#include "run/sweep_plan.hpp"
 
 using namespace wavetank;
 
@@ -101,6 +103,14 @@ Timed timed_run(const Scene& sc, double sample_dt, double t_end,
   return out;
 }
 
+// The setup of reference/model_advice's table with this label (a plan's
+// value: every label comes from the same table).
+const WaterSetup& setup_named(const std::string& label) {
+  for (const auto& w : water_setups())
+    if (w.label == label) return w;
+  throw std::logic_error("models: no water setup '" + label + "'");
+}
+
 struct Errors {
   double rel_l2 = 0, rms = 0, probe = 0;
 };
@@ -118,279 +128,189 @@ int run(int argc, char** argv) {
                   "err_probe_max_m", "amplitude_m", "predicted_err_rel_l2", "error_against", "status", "reason"});
   exp::Table prof({"scene", "variant", "h", "x", "amplitude_m", "amplitude_over_incident", "shoaling_coefficient"});
   exp::Table refchk({"scene", "h", "t", "linear_water_centre_m", "cauchy_poisson_centre_m", "abs_diff_m"});
-  // (scene, variant) -> errors by h, for the checks
-  std::map<std::pair<std::string, std::string>, std::vector<double>> err_by_h;
-  struct Ran {
-    std::string scene, label;
-    double h, measured, predicted, cost;
-  };
-  std::vector<Ran> ran;
+  models_exp::ErrorsByH err_by_h;  // (scene, variant) -> errors by h, for the checks
+  std::vector<models_exp::Ran> ran;
 
   for (const auto& cs : cases()) {
     const Scene base = exp::own_scene(a, cs.file);  // listed in meta.json; each setup reloads it
     const std::string path = a.root + "/experiments/" + kName + "/scenes/" + cs.file;
     const double t_end = a.quick ? cs.t_quick : base.time.t_end;
     const double t_sample = cs.measure == Measure::shoaling ? base.wavemakers.at(0).period / 16 : t_end / 4;
-    for (const double h : a.quick ? cs.h_quick : cs.h) {
-      for (const auto& v : water_setups()) {
-        exp::progress(kName, base.name + ": " + v.label + ", h = " + fmt(h) + " m");
-        auto& row = tab.row();
-        row.add(base.name).add(v.label).add(v.model).add(v.integrator).add("double").add(h);
-        auto refuse = [&](const std::string& status, const std::string& why) {
-          const double nan = std::nan("");
-          row.add(nan).add(nan).add(nan).add(nan).add("").add(t_end).add(0L).add(nan).add(nan).add(nan).add(nan)
-              .add(nan).add(nan).add(nan).add(nan).add("").add(status).add(why);
-          exp::progress(kName, "  " + status + ": " + why);
-        };
-        if (!find_model(v.model)) {
-          refuse("not_built", "model '" + v.model + "' is not in this build's registry");
-          continue;
+    // the plan, expanded by the sweep engine: grid step x setup (a row of
+    // reference/model_advice's water_setups(), named by its label); the
+    // experiment builds each run's scene with setup_scene and measures it
+    std::vector<std::string> labels;
+    for (const auto& w : water_setups()) labels.push_back(w.label);
+    const auto plan = sweep::expand(
+        {}, {sweep::Axis::of("grid.h", a.quick ? cs.h_quick : cs.h), sweep::Axis::of("setup", labels)},
+        std::string(kName) + " " + cs.file);
+    for (const auto& plan_run : plan) {
+      const double h = plan_run.number("grid.h");
+      const WaterSetup& v = setup_named(plan_run.text("setup"));
+      exp::progress(kName, base.name + ": " + v.label + ", h = " + fmt(h) + " m");
+      auto& row = tab.row();
+      row.add(base.name).add(v.label).add(v.model).add(v.integrator).add("double").add(h);
+      auto refuse = [&](const std::string& status, const std::string& why) {
+        const double nan = std::nan("");
+        row.add(nan).add(nan).add(nan).add(nan).add("").add(t_end).add(0L).add(nan).add(nan).add(nan).add(nan)
+            .add(nan).add(nan).add(nan).add(nan).add("").add(status).add(why);
+        exp::progress(kName, "  " + status + ": " + why);
+      };
+      if (!find_model(v.model)) {
+        refuse("not_built", "model '" + v.model + "' is not in this build's registry");
+        continue;
+      }
+      Scene sc;
+      std::string rule;
+      double dt = 0;
+      try {
+        Overrides extra = {{"time.t_end", t_end}};
+        if (cs.measure == Measure::dam_break)  // the dam on a cell face of this grid
+          extra.push_back({"disturbance.0.center", std::vector<double>{5.0 - 0.5 * h, 0.0}});
+        sc = setup_scene(path, v, h, extra, a.set);
+        check_runnable(sc);
+        dt = stable_dt(sc, v, t_sample, &rule);
+        sc.time.dt = dt;
+      } catch (const SceneError& e) {
+        refuse("cannot_run", e.what());
+        continue;
+      }
+      const int nx = sc.params.nx, ny = sc.params.ny;
+      row.add(nx).add(ny).add(long(nx) * ny);
+      const ErrorPrediction pred = predict_error(sc, v, dt);
+      // the rest of the row, the run's entry for the tables and checks, its progress line
+      auto record = [&](const Timed& t, const Errors& err, double amplitude, const std::string& against,
+                        const std::string& what) {
+        const auto& r = t.r;
+        const bool ok = r.status == "completed";
+        const double nan = std::nan("");
+        row.add(dt).add(rule).add(t_end).add(r.steps).add(t.wall).add(t.wall / t_end)
+            .add(r.steps > 0 ? t.wall / (double(r.steps) * sc.params.nodes()) * 1e9 : nan)
+            .add(ok ? err.rel_l2 : nan).add(ok ? err.rms : nan).add(ok ? err.probe : nan).add(amplitude)
+            .add(pred.err_rel_l2).add(against).add(r.status).add(r.message);
+        if (ok) {
+          err_by_h[{base.name, v.label}].push_back(err.rel_l2);
+          ran.push_back({base.name, v.label, h, err.rel_l2, pred.err_rel_l2, t.wall / t_end});
         }
-        Scene sc;
-        std::string rule;
-        double dt = 0;
-        try {
-          Overrides extra = {{"time.t_end", t_end}};
-          if (cs.measure == Measure::dam_break)  // the dam on a cell face of this grid
-            extra.push_back({"disturbance.0.center", std::vector<double>{5.0 - 0.5 * h, 0.0}});
-          sc = setup_scene(path, v, h, extra, a.set);
-          check_runnable(sc);
-          dt = stable_dt(sc, v, t_sample, &rule);
-          sc.time.dt = dt;
-        } catch (const SceneError& e) {
-          refuse("cannot_run", e.what());
-          continue;
-        }
-        const int nx = sc.params.nx, ny = sc.params.ny;
-        row.add(nx).add(ny).add(long(nx) * ny);
-        const ErrorPrediction pred = predict_error(sc, v, dt);
-        // the rest of the row, the run's entry for the tables and checks, its progress line
-        auto record = [&](const Timed& t, const Errors& err, double amplitude, const std::string& against,
-                          const std::string& what) {
-          const auto& r = t.r;
-          const bool ok = r.status == "completed";
-          const double nan = std::nan("");
-          row.add(dt).add(rule).add(t_end).add(r.steps).add(t.wall).add(t.wall / t_end)
-              .add(r.steps > 0 ? t.wall / (double(r.steps) * sc.params.nodes()) * 1e9 : nan)
-              .add(ok ? err.rel_l2 : nan).add(ok ? err.rms : nan).add(ok ? err.probe : nan).add(amplitude)
-              .add(pred.err_rel_l2).add(against).add(r.status).add(r.message);
-          if (ok) {
-            err_by_h[{base.name, v.label}].push_back(err.rel_l2);
-            ran.push_back({base.name, v.label, h, err.rel_l2, pred.err_rel_l2, t.wall / t_end});
-          }
-          check(ok || r.status == "unstable", base.name + " " + v.label + " h " + fmt(h) + " ran (" + r.status +
-                                                  ": " + r.message + ")");
-          exp::progress(kName, "  dt " + fmt(dt) + ", " + std::to_string(r.steps) + " steps, " + fmt(t.wall) +
-                                   " s, " + what + " " + fmt(err.rel_l2));
-          return ok;
-        };
-        if (cs.measure == Measure::dam_break) {
-          const auto& d = sc.disturbances.at(0);
-          DamBreak db;
-          db.g = sc.water.g;
-          db.h_left = sc.bathymetry.depth;
-          db.h_right = sc.bathymetry.depth + d.amplitude;
-          db.x0 = d.center[0];
-          std::vector<double> z(sc.params.nodes());
-          Errors err;
-          const Timed run = timed_run(sc, t_sample, t_end, [&](double t, const Model<double>& m, const double* y) {
-            if (t <= 0) return;
-            m.heights(y, z.data());
-            double e1 = 0, r1 = 0, e2 = 0;
-            for (int i = 0; i < nx; ++i) {
-              const double x = i * h, hm = db.h_left + z[i], hr = db.at(x, t).h;
-              e1 += std::abs(hm - hr);
-              e2 += (hm - hr) * (hm - hr);
-              r1 += std::abs(hr);
-              if (std::abs(x - cs.probes[0][0]) < 0.5 * h) err.probe = std::max(err.probe, std::abs(hm - hr));
-            }
-            err.rel_l2 = std::max(err.rel_l2, e1 / r1);
-            err.rms = std::max(err.rms, std::sqrt(e2 / nx));
-          });
-          record(run, err, db.h_left,
-                 std::string(db.h_right > 0 ? "Stoker" : "Ritter") +
-                     " dam break (reference/dam_break): relative L1 error of the depth h along the channel, the "
-                     "larger at t_end/4 .. t_end",
-                 "L1 depth error");
-          continue;
-        }
-        if (cs.measure == Measure::shoaling) {
-          models_exp::ShoalingProbe probe(sc);
-          const Timed run = timed_run(sc, probe.sample_dt(), t_end, [&](double t, const Model<double>& m,
-                                                                     const double* y) { probe.sample(t, m, y); });
-          const auto res = probe.result();
-          const bool ok =
-              record(run, {res.err_rel, res.err_rms, res.err_shelf_m}, res.a_inc,
-                     "linear shoaling coefficient K_s(d(x)) (reference/water_waves): max |A/A_inc - K_s|/K_s over "
-                     "the slope and shelf, A by a harmonic fit over the last two periods",
-                     "amplitude error");
-          if (ok)
-            for (std::size_t i = 0; i < res.x.size(); ++i)
-              prof.row().add(base.name).add(v.label).add(h).add(res.x[i]).add(res.amplitude[i])
-                  .add(res.amplitude[i] / res.a_inc).add(res.ks[i]);
-          continue;
-        }
-        WaterMapping wm;
-        wm.metres_per_h = h;  // the scene is in metres: one length unit per metre
-        wm.seconds_per_unit = 1.0;
-        wm.depth_m = base.bathymetry.depth;
-        wm.water.g = sc.water.g;
-        wm.water.sigma = sc.water.sigma_over_rho * wm.water.rho;
-        LinearReference ref(sc, ReferenceKind::water, wm);
-        std::vector<double> z(sc.params.nodes()), zr(z.size()), vr(z.size());
-        // the trapezoid rule of the L2 norm over the tank: edge nodes of a
-        // walled axis count half (the inner product the cosine modes are
-        // orthogonal in; a plain node sum would weight the walls by O(h) more)
-        std::vector<double> weight(z.size(), 1.0);
-        for (int j = 0; j < ny; ++j)
-          for (int i = 0; i < nx; ++i) {
-            double w = 1;
-            if (sc.params.edges[0] != EdgeKind::periodic && (i == 0 || i == nx - 1)) w *= 0.5;
-            if (sc.params.edges[2] != EdgeKind::periodic && (j == 0 || j == ny - 1)) w *= 0.5;
-            weight[static_cast<std::size_t>(j) * nx + i] = w;
-          }
-        std::vector<std::size_t> probe_idx;
-        for (const auto& p : cs.probes)
-          probe_idx.push_back(static_cast<std::size_t>(std::lround(p[1] / h)) * nx +
-                              static_cast<std::size_t>(std::lround(p[0] / h)));
+        check(ok || r.status == "unstable", base.name + " " + v.label + " h " + fmt(h) + " ran (" + r.status +
+                                                ": " + r.message + ")");
+        exp::progress(kName, "  dt " + fmt(dt) + ", " + std::to_string(r.steps) + " steps, " + fmt(t.wall) +
+                                 " s, " + what + " " + fmt(err.rel_l2));
+        return ok;
+      };
+      if (cs.measure == Measure::dam_break) {
+        const auto& d = sc.disturbances.at(0);
+        DamBreak db;
+        db.g = sc.water.g;
+        db.h_left = sc.bathymetry.depth;
+        db.h_right = sc.bathymetry.depth + d.amplitude;
+        db.x0 = d.center[0];
+        std::vector<double> z(sc.params.nodes());
         Errors err;
-        double amplitude = 0;
         const Timed run = timed_run(sc, t_sample, t_end, [&](double t, const Model<double>& m, const double* y) {
+          if (t <= 0) return;
           m.heights(y, z.data());
-          ref.state_at(t, zr.data(), vr.data());
-          double e2 = 0, r2 = 0, wsum = 0;
-          for (std::size_t k = 0; k < z.size(); ++k) {
-            const double w = weight[k];
-            e2 += w * (z[k] - zr[k]) * (z[k] - zr[k]);
-            r2 += w * zr[k] * zr[k];
-            wsum += w;
-            amplitude = std::max(amplitude, std::abs(zr[k]));
+          double e1 = 0, r1 = 0, e2 = 0;
+          for (int i = 0; i < nx; ++i) {
+            const double x = i * h, hm = db.h_left + z[i], hr = db.at(x, t).h;
+            e1 += std::abs(hm - hr);
+            e2 += (hm - hr) * (hm - hr);
+            r1 += std::abs(hr);
+            if (std::abs(x - cs.probes[0][0]) < 0.5 * h) err.probe = std::max(err.probe, std::abs(hm - hr));
           }
-          if (t > 0) {
-            err.rel_l2 = std::max(err.rel_l2, std::sqrt(e2 / r2));
-            err.rms = std::max(err.rms, std::sqrt(e2 / wsum));
-            for (auto q : probe_idx) err.probe = std::max(err.probe, std::abs(z[q] - zr[q]));
-          }
+          err.rel_l2 = std::max(err.rel_l2, e1 / r1);
+          err.rms = std::max(err.rms, std::sqrt(e2 / nx));
         });
-        const bool ok = record(run, err, amplitude,
-                               "exact linear water (Fourier synthesis over the tank's modes) at t = k t_end/4, k = 1..4",
-                               "rel l2 error");
-        check(!ok || std::isfinite(err.rel_l2), base.name + " " + v.label + " h " + fmt(h) + ": a finite error");
-        // the synthesis against the Hankel-transform solution at the hump's
-        // centre (open water): aliasing of the sampled hump is below
-        // exp(-pi^2 R^2 / (2 h^2)) and the periodic images have not arrived
-        if (cs.file == "open_water.toml" && v.label == water_setups().front().label) {
-          const auto& d = base.disturbances.at(0);
-          const std::size_t c = static_cast<std::size_t>(std::lround(d.center[1] / h)) * nx +
-                                static_cast<std::size_t>(std::lround(d.center[0] / h));
-          ref.state_at(t_end, zr.data(), vr.data());
-          const double cp = cauchy_poisson_gaussian(0.0, t_end, d.amplitude, d.radius, base.bathymetry.depth, wm.water);
-          refchk.row().add(base.name).add(h).add(t_end).add(zr[c]).add(cp).add(std::abs(zr[c] - cp));
-          check(std::abs(zr[c] - cp) < 1e-4 * d.amplitude,
-                "linear water synthesis equals Cauchy-Poisson at the centre, h " + fmt(h) + " (diff " +
-                    fmt(std::abs(zr[c] - cp)) + " m)");
+        record(run, err, db.h_left,
+               std::string(db.h_right > 0 ? "Stoker" : "Ritter") +
+                   " dam break (reference/dam_break): relative L1 error of the depth h along the channel, the "
+                   "larger at t_end/4 .. t_end",
+               "L1 depth error");
+        continue;
+      }
+      if (cs.measure == Measure::shoaling) {
+        models_exp::ShoalingProbe probe(sc);
+        const Timed run = timed_run(sc, probe.sample_dt(), t_end, [&](double t, const Model<double>& m,
+                                                                   const double* y) { probe.sample(t, m, y); });
+        const auto res = probe.result();
+        const bool ok =
+            record(run, {res.err_rel, res.err_rms, res.err_shelf_m}, res.a_inc,
+                   "linear shoaling coefficient K_s(d(x)) (reference/water_waves): max |A/A_inc - K_s|/K_s over "
+                   "the slope and shelf, A by a harmonic fit over the last two periods",
+                   "amplitude error");
+        if (ok)
+          for (std::size_t i = 0; i < res.x.size(); ++i)
+            prof.row().add(base.name).add(v.label).add(h).add(res.x[i]).add(res.amplitude[i])
+                .add(res.amplitude[i] / res.a_inc).add(res.ks[i]);
+        continue;
+      }
+      WaterMapping wm;
+      wm.metres_per_h = h;  // the scene is in metres: one length unit per metre
+      wm.seconds_per_unit = 1.0;
+      wm.depth_m = base.bathymetry.depth;
+      wm.water.g = sc.water.g;
+      wm.water.sigma = sc.water.sigma_over_rho * wm.water.rho;
+      LinearReference ref(sc, ReferenceKind::water, wm);
+      std::vector<double> z(sc.params.nodes()), zr(z.size()), vr(z.size());
+      // the trapezoid rule of the L2 norm over the tank: edge nodes of a
+      // walled axis count half (the inner product the cosine modes are
+      // orthogonal in; a plain node sum would weight the walls by O(h) more)
+      std::vector<double> weight(z.size(), 1.0);
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+          double w = 1;
+          if (sc.params.edges[0] != EdgeKind::periodic && (i == 0 || i == nx - 1)) w *= 0.5;
+          if (sc.params.edges[2] != EdgeKind::periodic && (j == 0 || j == ny - 1)) w *= 0.5;
+          weight[static_cast<std::size_t>(j) * nx + i] = w;
         }
+      std::vector<std::size_t> probe_idx;
+      for (const auto& p : cs.probes)
+        probe_idx.push_back(static_cast<std::size_t>(std::lround(p[1] / h)) * nx +
+                            static_cast<std::size_t>(std::lround(p[0] / h)));
+      Errors err;
+      double amplitude = 0;
+      const Timed run = timed_run(sc, t_sample, t_end, [&](double t, const Model<double>& m, const double* y) {
+        m.heights(y, z.data());
+        ref.state_at(t, zr.data(), vr.data());
+        double e2 = 0, r2 = 0, wsum = 0;
+        for (std::size_t k = 0; k < z.size(); ++k) {
+          const double w = weight[k];
+          e2 += w * (z[k] - zr[k]) * (z[k] - zr[k]);
+          r2 += w * zr[k] * zr[k];
+          wsum += w;
+          amplitude = std::max(amplitude, std::abs(zr[k]));
+        }
+        if (t > 0) {
+          err.rel_l2 = std::max(err.rel_l2, std::sqrt(e2 / r2));
+          err.rms = std::max(err.rms, std::sqrt(e2 / wsum));
+          for (auto q : probe_idx) err.probe = std::max(err.probe, std::abs(z[q] - zr[q]));
+        }
+      });
+      const bool ok = record(run, err, amplitude,
+                             "exact linear water (Fourier synthesis over the tank's modes) at t = k t_end/4, k = 1..4",
+                             "rel l2 error");
+      check(!ok || std::isfinite(err.rel_l2), base.name + " " + v.label + " h " + fmt(h) + ": a finite error");
+      // the synthesis against the Hankel-transform solution at the hump's
+      // centre (open water): aliasing of the sampled hump is below
+      // exp(-pi^2 R^2 / (2 h^2)) and the periodic images have not arrived
+      if (cs.file == "open_water.toml" && v.label == water_setups().front().label) {
+        const auto& d = base.disturbances.at(0);
+        const std::size_t c = static_cast<std::size_t>(std::lround(d.center[1] / h)) * nx +
+                              static_cast<std::size_t>(std::lround(d.center[0] / h));
+        ref.state_at(t_end, zr.data(), vr.data());
+        const double cp = cauchy_poisson_gaussian(0.0, t_end, d.amplitude, d.radius, base.bathymetry.depth, wm.water);
+        refchk.row().add(base.name).add(h).add(t_end).add(zr[c]).add(cp).add(std::abs(zr[c] - cp));
+        check(std::abs(zr[c] - cp) < 1e-4 * d.amplitude,
+              "linear water synthesis equals Cauchy-Poisson at the centre, h " + fmt(h) + " (diff " +
+                  fmt(std::abs(zr[c] - cp)) + " m)");
       }
     }
   }
 
-  // ---- invariants the physics fixes ------------------------------------------
-  auto errs = [&](const std::string& s, const std::string& v) {
-    const auto it = err_by_h.find({s, v});
-    return it == err_by_h.end() ? std::vector<double>{} : it->second;
-  };
-  auto decreasing = [](const std::vector<double>& e) {
-    for (std::size_t q = 1; q < e.size(); ++q)
-      if (!(e[q] < e[q - 1])) return false;
-    return e.size() >= 2;
-  };
-  // no linear vertical stiffness at s = 1: the hump does not spread as water does
-  for (const char* s : {"open_water", "basin"})
-    if (const auto e = errs(s, "spring-mass s=1 (paper)"); !e.empty())
-      check(e.back() > 0.5, std::string(s) + ": the paper's s = 1 lattice misses the linear waves (error " +
-                                fmt(e.back()) + " > 0.5)");
-  // exact dispersion in space (the walled basin's cosine modes included):
-  // spectral iWave converges to water as h (and dt with it) falls
-  for (const char* s : {"open_water", "basin"})
-    if (const auto e = errs(s, "iWave spectral"); !e.empty())
-      check(decreasing(e), std::string(s) + ": iWave spectral error falls as h falls");
-  // the prediction is exact for a linear model stepped by these integrators
-  // (reference/model_advice): what remains is the nonlinearity, of relative
-  // size amplitude / depth (1e-3 in both scenes), and the sampled hump's
-  // aliasing (below exp(-pi^2 R^2 / (2 h^2)) ~ 3e-9); a model whose stated
-  // omega is not the one it steps fails this
-  for (const auto& r : ran)
-    if (r.label.rfind("shallow water", 0) != 0 && std::isfinite(r.predicted))
-      check(std::abs(r.measured - r.predicted) <= 0.01 * r.predicted + 1e-3,
-            r.scene + " " + r.label + " h " + fmt(r.h) + ": measured error " + fmt(r.measured) +
-                " equals the prediction from its dispersion relation " + fmt(r.predicted));
-  // the dam breaks: a consistent, positive scheme converges in L1 to the
-  // weak solution (first order at the shock or dry front: the error falls)
-  for (const char* s : {"dam_break_wet", "dam_break_dry"})
-    if (const auto e = errs(s, "shallow water"); !e.empty())
-      check(decreasing(e), std::string(s) + ": the shallow-water L1 error falls as h falls");
-  // dispersive scene: a non-dispersive model cannot match exact dispersion
-  {
-    const auto we = errs("open_water", "wave equation 5-pt"), iw = errs("open_water", "iWave spectral");
-    if (!we.empty() && !iw.empty())
-      check(iw.back() < we.back(), "open_water: iWave (exact dispersion) beats the wave equation at the finest h");
-  }
-
-  // ---- the cheapest model per scene and error level, measured and predicted --
-  // The prediction (reference/model_advice: what `wavetank advise` uses)
-  // leaves out nonlinearity and the splitting methods' start-up phase, so a
-  // pick may differ where an error lies within a factor kBand of the level:
-  // such cases are listed as borderline, any other disagreement fails.
-  constexpr double kBand = 2.0;
-  const std::vector<double> levels = {0.3, 0.1, 0.03, 0.01, 0.003};
-  exp::Table cheap({"scene", "error_level_rel_l2", "variant", "h", "err_rel_l2", "cost_s_per_sim_s"});
-  exp::Table agree({"scene", "h", "error_level_rel_l2", "measured_pick", "predicted_pick", "agree", "borderline"});
-  auto pick = [&](const std::string& scene, const double* h, double level, bool predicted) -> const Ran* {
-    const Ran* best = nullptr;
-    for (const auto& r : ran)
-      if (r.scene == scene && (!h || r.h == *h) && (predicted ? r.predicted : r.measured) <= level &&
-          (!best || r.cost < best->cost))
-        best = &r;
-    return best;
-  };
-  std::vector<std::pair<std::string, double>> scene_h;
-  for (const auto& r : ran)
-    if (std::find(scene_h.begin(), scene_h.end(), std::make_pair(r.scene, r.h)) == scene_h.end())
-      scene_h.emplace_back(r.scene, r.h);
-  for (const auto& cs : cases()) {
-    const std::string scene = cs.file.substr(0, cs.file.find('.'));
-    for (double lv : levels) {
-      const Ran* c = pick(scene, nullptr, lv, false);
-      cheap.row().add(scene).add(lv).add(c ? c->label : "none reaches it").add(c ? c->h : std::nan(""))
-          .add(c ? c->measured : std::nan("")).add(c ? c->cost : std::nan(""));
-    }
-  }
-  for (const auto& [scene, h] : scene_h) {
-    // a scene the prediction does not cover (absorbing edges, wave makers, bathymetry): nothing to agree on
-    const bool predicted = std::any_of(ran.begin(), ran.end(), [&, sc = scene, hh = h](const Ran& r) {
-      return r.scene == sc && r.h == hh && std::isfinite(r.predicted);
-    });
-    if (!predicted) continue;
-    for (double lv : levels) {
-      const Ran *m = pick(scene, &h, lv, false), *p = pick(scene, &h, lv, true);
-      const bool same = m == p;
-      auto near = [&](const Ran* r) {
-        return r && ((r->measured > lv / kBand && r->measured < lv * kBand) ||
-                     (r->predicted > lv / kBand && r->predicted < lv * kBand));
-      };
-      // a disagreement is borderline when a model between the picks sits near the level
-      bool border = false;
-      for (const auto& r : ran)
-        if (r.scene == scene && r.h == h && near(&r) && (r.measured <= lv) != (r.predicted <= lv)) border = true;
-      agree.row().add(scene).add(h).add(lv).add(m ? m->label : "none").add(p ? p->label : "none")
-          .add(same ? "yes" : "no").add(border ? "yes" : "no");
-      check(same || border, scene + " h " + fmt(h) + " level " + fmt(lv) + ": advise's pick (" +
-                                (p ? p->label : "none") + ") agrees with the measured cheapest (" +
-                                (m ? m->label : "none") + ")");
-    }
-  }
-  cheap.write(out.path("cheapest.csv"));
-  agree.write(out.path("advise_agreement.csv"));
+  models_exp::check_invariants(err_by_h, ran, check);
+  std::vector<std::string> scenes;  // in the order of cases()
+  for (const auto& cs : cases()) scenes.push_back(cs.file.substr(0, cs.file.find('.')));
+  models_exp::write_cheapest(scenes, ran, out, check);
   tab.write(out.path("models.csv"));
   refchk.write(out.path("reference_check.csv"));
   prof.write(out.path("shoaling_profile.csv"));
