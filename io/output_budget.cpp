@@ -29,7 +29,8 @@ OutputEstimate estimate_output(const Scene& sc) {
   const double cols = kColumns + static_cast<double>(sc.record.probes.size());
   e.series_bytes = e.series_rows * cols * kBytesPerCell;
   e.frames = static_cast<double>(sc.record.snapshots.size());
-  const double values = 1 + (sc.record.positions ? 3 : 0) + (sc.record.normals ? 3 : 0);
+  const double values =
+      1 + (sc.record.positions ? 3 : 0) + (sc.record.normals ? 3 : 0) + (sc.record.velocity ? 3 : 0);
   e.frame_bytes = static_cast<double>(sc.params.nx) * sc.params.ny * values * 8;
   e.snapshot_bytes = e.frames * (e.frame_bytes + 3 * kBytesPerCell);
   return e;
@@ -50,7 +51,8 @@ void check_output_size(const Scene& sc, double max_bytes) {
   else
     std::snprintf(buf, sizeof buf,
                   "the run would write about %s of snapshots (%s frames of %s), more than --max-output %s; "
-                  "record fewer snapshots (or no record.positions / record.normals) or raise --max-output",
+                  "record fewer snapshots (or no record.positions / record.normals / record.velocity) or raise "
+                  "--max-output",
                   size_text(e.total_bytes()).c_str(), count_text(e.frames).c_str(), size_text(e.frame_bytes).c_str(),
                   size_text(max_bytes).c_str());
   throw SceneError(series ? "record.series_dt" : "record.snapshots", buf);

@@ -3,8 +3,9 @@
 // is refused up front instead of failing hours later on a full disk:
 //   series.csv     rows x columns x at most 25 bytes, rows = t_end / series_dt
 //                  (series_dt = 0: every dt) + 2;
-//   snapshots      frames x nodes x (1 + 3 positions + 3 normals, as
-//                  recorded) x 8 bytes, plus a snapshots.csv row each.
+//   snapshots      frames x nodes x (1 + 3 positions + 3 normals + 3
+//                  velocities, as recorded) x 8 bytes, plus a snapshots.csv
+//                  row each.
 // `simulate` and `reference` refuse more than --max-output bytes (default
 // kDefaultMaxOutput) naming the key and the size; the user can raise it.
 #pragma once

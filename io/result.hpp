@@ -1,6 +1,7 @@
 // The RESULT seam: what a run (simulation or reference) produces. A sink gets
 // time-series rows and snapshots; result_writer.hpp writes them to disk as
-// series.csv, heights.npy, positions.npy, snapshots.csv and meta.json.
+// series.csv, heights.npy, positions.npy, normals.npy, velocities.npy,
+// snapshots.csv and meta.json.
 #pragma once
 #include <string>
 #include <vector>
@@ -25,6 +26,13 @@ class ResultSink {
   // heights: nx*ny; positions: 3*nx*ny absolute or nullptr; normals: 3*nx*ny or nullptr
   virtual void snapshot(double t, long step, const double* heights, const double* positions,
                         const double* normals) = 0;
+  // The same frame with the nodes' velocities (3*nx*ny, d positions / dt, or
+  // nullptr): what the recorders call. A sink that keeps no velocities (the
+  // in-memory ones) takes the frame as a snapshot without them.
+  virtual void frame(double t, long step, const double* heights, const double* positions, const double* normals,
+                     const double* /*velocities*/) {
+    snapshot(t, step, heights, positions, normals);
+  }
 };
 
 // Nearest node of each probe (x, y).

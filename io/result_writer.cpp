@@ -47,7 +47,7 @@ std::size_t ResultWriter::buffered_bytes() const {
   std::size_t n = 0;
   for (const auto* f : {&series_, &snaps_})
     if (*f) n += kBuffer;
-  for (const auto* w : {&h_, &pos_, &nrm_})
+  for (const auto* w : {&h_, &pos_, &nrm_, &vel_})
     if (*w) n += BUFSIZ;
   return n;
 }
@@ -78,26 +78,29 @@ void ResultWriter::series(const SeriesRow& r) {
   put(series_.get(), "series.csv", line);
 }
 
-void ResultWriter::snapshot(double t, long step, const double* heights, const double* positions,
-                            const double* normals) {
+void ResultWriter::frame(double t, long step, const double* heights, const double* positions,
+                         const double* normals, const double* velocities) {
   io::throw_if_interrupted();
   const std::vector<std::size_t> vec_frame{static_cast<std::size_t>(ny_), static_cast<std::size_t>(nx_), 3};
-  // positions and normals come with every frame or with none
+  // positions, normals and velocities come with every frame or with none;
+  // checked before anything is appended, so a refused frame leaves no trace
+  auto same_as_before = [&](const std::optional<NpyStreamWriter>& w, const double* data, const char* name) {
+    if (snapshots_ > 0 && w.has_value() != (data != nullptr))
+      throw std::logic_error(std::string("ResultWriter: a snapshot ") + (data ? "with " : "without ") + name +
+                             (data ? " after one without" : " after one with"));
+  };
+  same_as_before(pos_, positions, "positions.npy");
+  same_as_before(nrm_, normals, "normals.npy");
+  same_as_before(vel_, velocities, "velocities.npy");
   auto stream = [&](std::optional<NpyStreamWriter>& w, const double* data, const char* name) {
-    if (!data) {
-      if (w) throw std::logic_error(std::string("ResultWriter: a snapshot without ") + name + " after one with");
-      return;
-    }
-    if (!w) {
-      if (snapshots_ > 0)
-        throw std::logic_error(std::string("ResultWriter: a snapshot with ") + name + " after one without");
-      w.emplace(partial_path(name), vec_frame);
-    }
+    if (!data) return;
+    if (!w) w.emplace(partial_path(name), vec_frame);
     w->append(data);
   };
   h_->append(heights);
   stream(pos_, positions, "positions.npy");
   stream(nrm_, normals, "normals.npy");
+  stream(vel_, velocities, "velocities.npy");
   put(snaps_.get(), "snapshots.csv",
       std::to_string(snapshots_) + "," + num(t) + "," + std::to_string(step) + "\n");
   ++snapshots_;
@@ -106,7 +109,7 @@ void ResultWriter::snapshot(double t, long step, const double* heights, const do
 void ResultWriter::commit(const nlohmann::json& meta) {
   close_text(series_, "series.csv");
   close_text(snaps_, "snapshots.csv");
-  for (auto* w : {&h_, &pos_, &nrm_})
+  for (auto* w : {&h_, &pos_, &nrm_, &vel_})
     if (*w) (*w)->close();
   {
     std::ofstream f(partial_path("meta.json"));

@@ -7,6 +7,7 @@
 //   heights.npy     float64 [S, ny, nx]
 //   positions.npy   float64 [S, ny, nx, 3]  (when recorded)
 //   normals.npy     float64 [S, ny, nx, 3]  (when recorded)
+//   velocities.npy  float64 [S, ny, nx, 3]  (when recorded: d positions / dt)
 //   meta.json       provenance, the full resolved scene, run status, stats,
 //                   and (added at commit) "written_by": "wavetank", "files"
 // Rows and frames are streamed into the partial directory as they come
@@ -34,7 +35,11 @@ class ResultWriter final : public ResultSink {
   ~ResultWriter() override = default;  // files closed, then the uncommitted OutputDir removes its partial
   void series(const SeriesRow& row) override;
   void snapshot(double t, long step, const double* heights, const double* positions,
-                const double* normals) override;
+                const double* normals) override {
+    frame(t, step, heights, positions, normals, nullptr);
+  }
+  void frame(double t, long step, const double* heights, const double* positions, const double* normals,
+             const double* velocities) override;
   // Extra files written into the result directory before commit.
   std::string partial_path(const std::string& name) const { return out_.path(name); }
   // Closes the streamed files (patching the .npy headers), writes meta.json,
@@ -61,7 +66,7 @@ class ResultWriter final : public ResultSink {
   std::size_t snapshots_ = 0;
   File series_, snaps_;
   std::string line_;
-  std::optional<NpyStreamWriter> h_, pos_, nrm_;
+  std::optional<NpyStreamWriter> h_, pos_, nrm_, vel_;
 };
 
 // Reads a result directory back (for compare and tests), validating every

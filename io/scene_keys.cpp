@@ -145,7 +145,9 @@ std::vector<KeyTable<S>> build_scene_tables() {
                     any_value(), "[x, y] points inside the grid: heights at the nearest nodes in series.csv"),
         bool_key<S>("positions", [](S& s) -> bool& { return s.record.positions; }, true, "also write positions.npy"),
         bool_key<S>("normals", [](S& s) -> bool& { return s.record.normals; }, false,
-                    "also write normals.npy (the paper's Fig. 7 normals)")}},
+                    "also write normals.npy (the paper's Fig. 7 normals)"),
+        bool_key<S>("velocity", [](S& s) -> bool& { return s.record.velocity; }, false,
+                    "also write velocities.npy (the nodes' velocities: d positions / dt)")}},
   };
 }
 

@@ -91,7 +91,11 @@ XdmfSeriesWriter::~XdmfSeriesWriter() {
   if (file_ >= 0) H5Fclose(file_);
 }
 
-void XdmfSeriesWriter::frame(double t, const double* heights, const double* pos, const double* nrm) {
+void XdmfSeriesWriter::frame(double t, const double* heights, const double* pos, const double* nrm,
+                             const double* vel) {
+  if (velocity_ < 0) velocity_ = vel != nullptr;
+  if (velocity_ != (vel != nullptr))
+    throw std::logic_error("XdmfSeriesWriter: every frame has velocities or none does");
   const std::string name = frame_group(times_.size());
   Handle g{check(H5Gcreate2(file_, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "create " + name),
            H5Gclose};
@@ -99,6 +103,7 @@ void XdmfSeriesWriter::frame(double t, const double* heights, const double* pos,
   write_dataset(g.id, "positions", H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, {n, 3}, pos);
   write_dataset(g.id, "height", H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, {n}, heights);
   write_dataset(g.id, "normal", H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, {n, 3}, nrm);
+  if (vel) write_dataset(g.id, "velocity", H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, {n, 3}, vel);
   times_.push_back(t);
 }
 
@@ -127,10 +132,12 @@ void XdmfSeriesWriter::finish(const std::string& xdmf_path, const std::string& h
       << item(std::to_string(triangles_) + " 3", "Int", 4, "/topology") << "\n    </Topology>\n"
       << "    <Geometry GeometryType=\"XYZ\">\n     " << item(std::to_string(n) + " 3", "Float", 8, g + "/positions")
       << "\n    </Geometry>\n";
-    const char* attrs[2][3] = {{"height", "Scalar", ""}, {"normal", "Vector", " 3"}};
-    for (const auto& a : attrs)
+    const char* attrs[3][3] = {{"height", "Scalar", ""}, {"normal", "Vector", " 3"}, {"velocity", "Vector", " 3"}};
+    for (int q = 0; q < (velocity_ == 1 ? 3 : 2); ++q) {
+      const auto& a = attrs[q];
       x << "    <Attribute Name=\"" << a[0] << "\" AttributeType=\"" << a[1] << "\" Center=\"Node\">\n     "
         << item(std::to_string(n) + a[2], "Float", 8, g + "/" + a[0]) << "\n    </Attribute>\n";
+    }
     x << "   </Grid>\n";
   }
   x << "  </Grid>\n </Domain>\n</Xdmf>\n";

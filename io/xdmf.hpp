@@ -11,6 +11,8 @@
 //   /frames/NNNNNN/positions  float64 [nx ny, 3]  absolute node positions
 //   /frames/NNNNNN/height     float64 [nx ny]
 //   /frames/NNNNNN/normal     float64 [nx ny, 3]  unit vertex normals
+//   /frames/NNNNNN/velocity   float64 [nx ny, 3]  node velocities (when the
+//                                                 result recorded them)
 // Frames are written as they come (nothing but one frame in memory).
 #pragma once
 #include <array>
@@ -28,8 +30,11 @@ class XdmfSeriesWriter {
   XdmfSeriesWriter(const XdmfSeriesWriter&) = delete;
   XdmfSeriesWriter& operator=(const XdmfSeriesWriter&) = delete;
 
-  // One snapshot: nx ny heights, 3 nx ny positions and normals.
-  void frame(double t, const double* heights, const double* positions3, const double* normals3);
+  // One snapshot: nx ny heights, 3 nx ny positions and normals, and 3 nx ny
+  // velocities or nullptr (every frame alike: the attributes are listed once
+  // per frame in the same form).
+  void frame(double t, const double* heights, const double* positions3, const double* normals3,
+             const double* velocities3 = nullptr);
   // Writes /time, closes the HDF5 file, then writes the XDMF text to
   // xdmf_path, naming the HDF5 file as h5_name (relative to the .xdmf).
   void finish(const std::string& xdmf_path, const std::string& h5_name);
@@ -38,6 +43,7 @@ class XdmfSeriesWriter {
   std::int64_t file_ = -1;  // hid_t
   int nx_, ny_;
   std::size_t triangles_;
+  int velocity_ = -1;  // whether the frames carry velocities; -1 before the first frame
   std::vector<double> times_;
 };
 

@@ -88,6 +88,9 @@ class Model {
   // the central differences of positions(), one-sided at edges, wrapped when
   // periodic.
   virtual void normals(const T* y, double* n3) const;
+  // The nodes' velocities, d positions() / dt (3 per node), of the state y at
+  // time t: what record.velocity writes beside the heights.
+  virtual void velocities(double t, const T* y, double* v3) const = 0;
 
  protected:
   ModelParams params_;

@@ -84,6 +84,7 @@ struct RecordSpec {
   std::vector<std::array<double, 2>> probes;
   bool positions = false;                // also write full 3-D positions
   bool normals = false;                  // write vertex normals (paper Fig. 7)
+  bool velocity = false;                 // write node velocities (d positions / dt)
 };
 
 enum class Precision { float32, float64 };

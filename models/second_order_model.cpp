@@ -283,6 +283,20 @@ void SecondOrderModel<T>::positions(const T* x, double* p3) const {
     }
 }
 
+template <class T>
+void SecondOrderModel<T>::velocities_of(const T* v, double* v3) const {
+  const std::size_t n = nodes();
+  for (std::size_t k = 0; k < n; ++k) {
+    double* w = v3 + 3 * k;
+    if (components() == 3) {
+      for (int c = 0; c < 3; ++c) w[c] = static_cast<double>(v[c * n + k]);
+    } else {
+      w[0] = w[1] = 0.0;
+      w[2] = static_cast<double>(v[k]);
+    }
+  }
+}
+
 template class SecondOrderModel<float>;
 template class SecondOrderModel<double>;
 

@@ -66,6 +66,10 @@ class SecondOrderModel : public Model<T> {
   // y may be passed.
   void heights(const T* x, double* z) const override;
   void positions(const T* x, double* p3) const override;  // absolute (X + u), 3 per node
+  // v itself (the state's velocity half): the rest grid X does not move, so
+  // d (X + u) / dt = v; a height model's v is the vertical component.
+  void velocities(double, const T* y, double* v3) const override { velocities_of(y + ndof(), v3); }
+  void velocities_of(const T* v, double* v3) const;
 
   double node_mass(int k) const { return this->params_.m * mass_factor(k); }
   // The absorbing edges' extra damping rate at node k (models/water.hpp);

@@ -251,6 +251,16 @@ void ShallowWaterModel<T>::positions(const T* y, double* p3) const {
     }
 }
 
+template <class T>
+void ShallowWaterModel<T>::velocities(double t, const T* y, double* v3) const {
+  std::vector<T> ydot(state_size());  // once per snapshot frame, not per step
+  rhs(t, y, ydot.data());
+  for (std::size_t k = 0; k < this->nodes(); ++k) {
+    v3[3 * k] = v3[3 * k + 1] = 0.0;
+    v3[3 * k + 2] = depth(y, k) > 0 ? static_cast<double>(ydot[k]) : 0.0;
+  }
+}
+
 template class ShallowWaterModel<float>;
 template class ShallowWaterModel<double>;
 

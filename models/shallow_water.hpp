@@ -60,6 +60,10 @@ class ShallowWaterModel final : public Model<T> {
   Momentum momentum(const T* y) const override;
   void heights(const T* y, double* z) const override;
   void positions(const T* y, double* p3) const override;
+  // The cells do not move: (0, 0, d eta / dt) where wet (from rhs), 0 over dry
+  // land, where the recorded surface is the bottom. Not the flow velocity
+  // (h u / h, h v / h).
+  void velocities(double t, const T* y, double* v3) const override;
 
   double depth(const T* y, std::size_t k) const;  // max(eta - b, 0)
   double bottom(std::size_t k) const { return b_[k]; }

@@ -33,7 +33,7 @@ struct MemoryResult final : ResultSink {
   std::vector<double> rows;  // rows x columns
   std::vector<double> times;
   std::vector<long> steps;
-  std::vector<double> heights, positions, normals;
+  std::vector<double> heights, positions, normals, velocities;
   nlohmann::json meta;
   void series_row(const SeriesRow& r) {
     const double v[] = {r.t,
@@ -60,6 +60,10 @@ struct MemoryResult final : ResultSink {
     heights.insert(heights.end(), h, h + k);
     if (p) positions.insert(positions.end(), p, p + 3 * k);
     if (n) normals.insert(normals.end(), n, n + 3 * k);
+  }
+  void frame(double t, long step, const double* h, const double* p, const double* n, const double* v) override {
+    snapshot(t, step, h, p, n);
+    if (v) velocities.insert(velocities.end(), v, v + 3 * static_cast<std::size_t>(nx) * ny);
   }
 };
 
@@ -102,6 +106,7 @@ py::dict to_python(MemoryResult&& m) {
   d["heights"] = owned(std::move(m.heights), {S, ny, nx});
   if (!m.positions.empty()) d["positions"] = owned(std::move(m.positions), {S, ny, nx, 3});
   if (!m.normals.empty()) d["normals"] = owned(std::move(m.normals), {S, ny, nx, 3});
+  if (!m.velocities.empty()) d["velocities"] = owned(std::move(m.velocities), {S, ny, nx, 3});
   d["meta"] = json_to_py(m.meta);
   return d;
 }

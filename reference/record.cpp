@@ -11,9 +11,11 @@ std::size_t record_reference(const Scene& sc, const StateFn& state, ResultSink& 
   const auto model = make_second_order_model<double>(sc);
   const std::size_t n = model->nodes(), nd = model->ndof();
   const std::size_t off = model->components() == 3 ? 2 * n : 0;
-  std::vector<double> x(nd, 0.0), v(nd, 0.0), z(n), vz(n), pos, nrm;
+  std::vector<double> x(nd, 0.0), v(nd, 0.0), z(n), vz(n), pos, nrm, vel;
   if (sc.record.positions) pos.resize(3 * n);
   if (sc.record.normals) nrm.resize(3 * n);
+  if (sc.record.velocity) vel.resize(3 * n);
+  auto or_null = [](std::vector<double>& a) { return a.empty() ? nullptr : a.data(); };
   const auto probes = probe_nodes(sc.params, sc.record.probes);
   std::size_t snaps = 0;
   auto record = [&](double t, long steps, unsigned what) {
@@ -36,7 +38,8 @@ std::size_t record_reference(const Scene& sc, const StateFn& state, ResultSink& 
     if (what & kSnapshot) {
       if (!pos.empty()) model->positions(x.data(), pos.data());
       if (!nrm.empty()) model->normals(x.data(), nrm.data());
-      sink.snapshot(t, steps, z.data(), pos.empty() ? nullptr : pos.data(), nrm.empty() ? nullptr : nrm.data());
+      if (!vel.empty()) model->velocities_of(v.data(), vel.data());
+      sink.frame(t, steps, z.data(), or_null(pos), or_null(nrm), or_null(vel));
       ++snaps;
     }
   };

@@ -9,6 +9,7 @@ ResultRecorder<T>::ResultRecorder(const Scene& scene, const Model<T>& model, Res
     : sink_(sink), probes_(probe_nodes(model.params(), scene.record.probes)), heights_(model.nodes()) {
   if (scene.record.positions) pos_.resize(3 * model.nodes());
   if (scene.record.normals) nrm_.resize(3 * model.nodes());
+  if (scene.record.velocity) vel_.resize(3 * model.nodes());
 }
 
 template <class T>
@@ -29,8 +30,9 @@ bool ResultRecorder<T>::observe(const Sample<T>& s) {
   if (s.what & kSnapshot) {
     if (!pos_.empty()) s.model.positions(s.y, pos_.data());
     if (!nrm_.empty()) s.model.normals(s.y, nrm_.data());
-    sink_.snapshot(s.t, s.step, heights_.data(), pos_.empty() ? nullptr : pos_.data(),
-                   nrm_.empty() ? nullptr : nrm_.data());
+    if (!vel_.empty()) s.model.velocities(s.t, s.y, vel_.data());
+    auto or_null = [](const std::vector<double>& v) { return v.empty() ? nullptr : v.data(); };
+    sink_.frame(s.t, s.step, heights_.data(), or_null(pos_), or_null(nrm_), or_null(vel_));
   }
   return true;
 }

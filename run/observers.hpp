@@ -32,8 +32,8 @@ class Observer {
 };
 
 // The result format: a series row at every series (or end) event and a
-// snapshot frame at every snapshot event, with heights, positions and
-// normals as the scene's [record] table asks.
+// snapshot frame at every snapshot event, with heights, positions, normals
+// and velocities as the scene's [record] table asks.
 template <class T>
 class ResultRecorder final : public Observer<T> {
  public:
@@ -43,7 +43,7 @@ class ResultRecorder final : public Observer<T> {
  private:
   ResultSink& sink_;
   std::vector<int> probes_;
-  std::vector<double> heights_, pos_, nrm_;
+  std::vector<double> heights_, pos_, nrm_, vel_;
 };
 
 template <class T>

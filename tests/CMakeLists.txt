@@ -40,6 +40,10 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME cli.output_rules COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/output_rules.py
     $<TARGET_FILE:wavetank-cli> $<TARGET_FILE:paper_scene> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/output_rules)
   set_tests_properties(cli.output_rules PROPERTIES TIMEOUT 600)
+  # record.velocity: velocities.npy against central differences of the
+  # positions (spring-mass, shallow water, the lattice reference)
+  add_test(NAME cli.velocity COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/velocity.py
+    $<TARGET_FILE:wavetank-cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/velocity_work)
   # `wavetank export` (XDMF + HDF5 read back with h5py, glTF against the spec's
   # rules) and `mesh`'s normals: the files hold the result's data
   add_test(NAME cli.export COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/export.py

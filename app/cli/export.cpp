@@ -2,7 +2,8 @@
 // a result directory's surface in the formats other tools open, converted
 // after the run (so recording them never changes what is simulated):
 //   --xdmf  OUT.xdmf + OUT.h5 beside it (io/xdmf.hpp): every snapshot as an
-//           animated mesh in ParaView, with height and normal per node;
+//           animated mesh in ParaView, with height and normal per node
+//           (and velocity, when the run recorded velocities.npy);
 //   --glb   one binary glTF 2.0 file (surface/gltf.hpp): every snapshot as
 //           morph targets with an animation, or one still mesh (--snapshot).
 // Normals are the recorded ones (normals.npy) or the run's own formula on the
@@ -66,7 +67,9 @@ int export_xdmf(const ExportArgs& a) {
     for (std::size_t k : *ks) {
       io::throw_if_interrupted();
       const auto pos = surf.positions(k);
-      w.frame(surf.times()[k], surf.heights(k).data(), pos.data(), surf.normals(k, pos).data());
+      const auto vel = surf.recorded_velocities() ? surf.velocities(k) : std::vector<double>();
+      w.frame(surf.times()[k], surf.heights(k).data(), pos.data(), surf.normals(k, pos).data(),
+              vel.empty() ? nullptr : vel.data());
     }
     w.finish(xf->temp_path(), std::filesystem::path(h5).filename().string());
     hf->commit();  // the data first: an .xdmf never names an .h5 that is not there

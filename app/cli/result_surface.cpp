@@ -60,13 +60,21 @@ ResultSurface::ResultSurface(const std::string& dir) : dir_(dir) {
   if (positions_.shape != want)
     throw NpyError(pos + ": its shape " + shape_text(positions_.shape) + " is not " + shape_text(want) +
                    " (heights.npy's frames and grid, 3 coordinates)");
-  const std::string nrm = dir + "/normals.npy";
-  if (fs::exists(nrm)) {
-    normals_ = read_npy_header(nrm);
-    if (normals_->shape != positions_.shape)
-      throw NpyError(nrm + ": its shape " + shape_text(normals_->shape) + " is not positions.npy's " +
+  auto optional_vectors = [&](const char* name, std::optional<NpyHeader>& h) {
+    const std::string path = dir + "/" + name;
+    if (!fs::exists(path)) return;
+    h = read_npy_header(path);
+    if (h->shape != positions_.shape)
+      throw NpyError(path + ": its shape " + shape_text(h->shape) + " is not positions.npy's " +
                      shape_text(positions_.shape));
-  }
+  };
+  optional_vectors("normals.npy", normals_);
+  optional_vectors("velocities.npy", velocities_);
+}
+
+std::vector<double> ResultSurface::velocities(std::size_t k) const {
+  if (!velocities_) throw std::logic_error("ResultSurface::velocities: " + dir_ + " recorded none");
+  return read_npy_frames(dir_ + "/velocities.npy", *velocities_, k, 1);
 }
 
 std::vector<double> ResultSurface::heights(std::size_t k) const {

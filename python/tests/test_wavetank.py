@@ -65,6 +65,22 @@ def test_run_equals_the_command_line_result_bit_for_bit(tmp_path):
     assert disk.meta["written_by"] == "wavetank"
 
 
+@pytest.mark.skipif(not CLI, reason="needs the command-line program (WAVETANK_CLI)")
+def test_velocities_in_memory_and_from_disk(tmp_path):
+    # record.velocity: the run's velocities.npy, read back by load, equals the
+    # in-process run's; without it neither has velocities
+    sets = ["time.t_end=4.0", "record.snapshots=[0.0, 2.0, 4.0]", "record.velocity=true"]
+    out = tmp_path / "vel"
+    subprocess.run([CLI, "simulate", FIG4] + [a for s in sets for a in ("--set", s)] + ["--out", str(out), "--quiet"],
+                   check=True)
+    disk = wavetank.load(out)
+    mem = wavetank.run(wavetank.scene(FIG4, set=sets))
+    assert disk.velocities.shape == (3, 50, 50, 3)
+    assert np.array_equal(np.asarray(disk.velocities), mem.velocities)
+    assert np.any(mem.velocities[1] != 0)
+    assert wavetank.run(wavetank.scene(FIG4, set=sets[:2])).velocities is None
+
+
 def test_reference_and_compare_agree_with_a_tight_run():
     # the pre-tensioned lattice at a tiny kick: symplectic Euler at dt 0.05
     # against the scheme-exact reference differs only by the model's cubic

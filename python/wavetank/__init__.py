@@ -30,11 +30,11 @@ class SceneError(ValueError):
 
 
 class Result:
-    """A run or reference result: heights [S, ny, nx], positions/normals when
-    recorded, times and steps of the snapshots, series (a structured array:
+    """A run or reference result: heights [S, ny, nx], positions/normals/
+    velocities [S, ny, nx, 3] when recorded (velocities: d positions / dt), times and steps of the snapshots, series (a structured array:
     one field per series.csv column) and meta (meta.json as a dict)."""
 
-    def __init__(self, heights, times, steps, series, meta, positions=None, normals=None):
+    def __init__(self, heights, times, steps, series, meta, positions=None, normals=None, velocities=None):
         self.heights = heights
         self.times = np.asarray(times, dtype=float)
         self.steps = np.asarray(steps, dtype=np.int64)
@@ -42,6 +42,7 @@ class Result:
         self.meta = meta
         self.positions = positions
         self.normals = normals
+        self.velocities = velocities
 
     def to_xarray(self):
         """An xarray Dataset (needs python3-xarray): heights over (t, y, x), series over t_series."""
@@ -51,6 +52,8 @@ class Result:
         data = {"heights": (("t", "y", "x"), self.heights)}
         if self.positions is not None:
             data["positions"] = (("t", "y", "x", "c"), self.positions)
+        if self.velocities is not None:
+            data["velocities"] = (("t", "y", "x", "c"), self.velocities)
         ds = xr.Dataset(data, coords={"t": self.times, "y": np.arange(ny) * h, "x": np.arange(nx) * h})
         for name in self.series.dtype.names or ():
             if name != "t":
@@ -71,7 +74,7 @@ def _structured(columns, table):
 
 def _result(d):
     return Result(d["heights"], d["times"], d["steps"], _structured(d["columns"], d["series"]), d["meta"],
-                  d.get("positions"), d.get("normals"))
+                  d.get("positions"), d.get("normals"), d.get("velocities"))
 
 
 def _overrides(set):
@@ -178,11 +181,9 @@ def load(directory, xarray=False):
     series = _read_csv(os.path.join(d, "series.csv"))
     snaps = _read_csv(os.path.join(d, "snapshots.csv"))
     heights = np.load(os.path.join(d, "heights.npy"), mmap_mode="r")
-    pos = os.path.join(d, "positions.npy")
-    nrm = os.path.join(d, "normals.npy")
+    optional = [os.path.join(d, name) for name in ("positions.npy", "normals.npy", "velocities.npy")]
     r = Result(heights, snaps["t"], snaps["step"].astype(np.int64), series, meta,
-               np.load(pos, mmap_mode="r") if os.path.exists(pos) else None,
-               np.load(nrm, mmap_mode="r") if os.path.exists(nrm) else None)
+               *[np.load(p, mmap_mode="r") if os.path.exists(p) else None for p in optional])
     return r.to_xarray() if xarray else r
 
 

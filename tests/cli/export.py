@@ -4,10 +4,11 @@ and glTF viewers read is the result's data.
 
 A small run (a pre-tensioned 12 x 10 tank, periodic in x so the normals
 wrap, four snapshots) is written twice: once recording normals.npy (the
-run's Model::normals) and once without. Then:
+run's Model::normals) and velocities.npy, and once without. Then:
   --xdmf  the .h5's datasets equal the result's .npy snapshots (positions,
           heights bitwise; normals bitwise the recorded ones, also for the
-          run that did not record them: one formula), the .xdmf parses
+          run that did not record them: one formula; velocity bitwise, and
+          only where recorded), the .xdmf parses
           (xml.etree), its Time values are snapshots.csv's, every DataItem
           names a dataset of the .h5 with the dimensions it states;
   --glb   passes gltf_validate.py (the glTF 2.0 rules) and its decoded
@@ -60,7 +61,7 @@ def digest(path):
 shutil.rmtree(WORK, ignore_errors=True)
 os.makedirs(WORK)
 REC, BARE = os.path.join(WORK, "rec"), os.path.join(WORK, "bare")
-rc, err = run("simulate", SCENE, *SMALL, "--set", "record.normals=true", "--out", REC)
+rc, err = run("simulate", SCENE, *SMALL, "--set", "record.normals=true", "--set", "record.velocity=true", "--out", REC)
 assert rc == 0, err
 rc, err = run("simulate", SCENE, *SMALL, "--out", BARE)
 assert rc == 0, err
@@ -68,7 +69,10 @@ times = [float(line.split(",")[1]) for line in open(os.path.join(REC, "snapshots
 P = np.load(os.path.join(REC, "positions.npy"))
 H = np.load(os.path.join(REC, "heights.npy"))
 N = np.load(os.path.join(REC, "normals.npy"))
+V = np.load(os.path.join(REC, "velocities.npy"))
 S, ny, nx = H.shape
+check(V.shape == P.shape and np.any(V != 0), "velocities.npy is not [S, ny, nx, 3] of a moving surface")
+check(not os.path.exists(os.path.join(BARE, "velocities.npy")), "velocities.npy written without record.velocity")
 check(np.array_equal(P, np.load(os.path.join(BARE, "positions.npy"))), "the two runs differ (recording changed the run)")
 
 # ---- XDMF + HDF5 ------------------------------------------------------------------
@@ -88,6 +92,10 @@ for name, res in (("rec", REC), ("bare", BARE)):
         check(np.array_equal(g["height"][()], H[k].reshape(-1)), "%s frame %d heights" % (name, k))
         # bitwise: the exporter applies the run's own normal formula to the same positions
         check(np.array_equal(g["normal"][()], N[k].reshape(-1, 3)), "%s frame %d normals" % (name, k))
+        if name == "rec":
+            check(np.array_equal(g["velocity"][()], V[k].reshape(-1, 3)), "%s frame %d velocities" % (name, k))
+        else:
+            check("velocity" not in g, "%s frame %d: a velocity the result did not record" % (name, k))
     root = ET.parse(out).getroot()
     check(root.tag == "Xdmf" and root.get("Version") == "3.0", "not an XDMF 3 document")
     coll = root.find("Domain/Grid")
@@ -102,8 +110,9 @@ for name, res in (("rec", REC), ("bare", BARE)):
               "Topology is not the %d triangles" % len(tri))
         check(g.find("Geometry").get("GeometryType") == "XYZ", "Geometry is not XYZ")
         attrs = {a.get("Name"): a for a in g.findall("Attribute")}
-        check(set(attrs) == {"height", "normal"} and all(a.get("Center") == "Node" for a in attrs.values()),
-              "the attributes are not height and normal at the nodes")
+        want = {"height", "normal"} | ({"velocity"} if name == "rec" else set())
+        check(set(attrs) == want and all(a.get("Center") == "Node" for a in attrs.values()),
+              "the attributes are not %s at the nodes" % sorted(want))
         for item in g.iter("DataItem"):
             file, path = item.text.strip().split(":", 1)
             check(file == name + ".h5", "DataItem names %s" % file)

@@ -139,7 +139,7 @@ TEST(ResultWriterStream, FramesGoToDiskMemoryStaysFlat) {
   p.nx = 40;
   p.ny = 30;
   const std::size_t n = 40 * 30, frame = n * 8;
-  std::vector<double> h(n, 0.5), pos(3 * n, 1.0);
+  std::vector<double> h(n, 0.5), pos(3 * n, 1.0), vel(3 * n, -2.0);
   ResultWriter w(io::OutputDir(dir.string(), false), p, 1);
   const std::string partial = fs::path(w.partial_path("heights.npy")).parent_path().string();
   std::size_t buffered_after_10 = 0;
@@ -148,7 +148,7 @@ TEST(ResultWriterStream, FramesGoToDiskMemoryStaysFlat) {
     row.t = k;
     row.probes = {0.25};
     w.series(row);
-    w.snapshot(k, k, h.data(), pos.data(), nullptr);
+    w.frame(k, k, h.data(), pos.data(), nullptr, vel.data());
     if (k == 9) buffered_after_10 = w.buffered_bytes();
   }
   EXPECT_EQ(w.buffered_bytes(), buffered_after_10);
@@ -156,6 +156,9 @@ TEST(ResultWriterStream, FramesGoToDiskMemoryStaysFlat) {
   // 200 frames of heights (and of positions) already on disk, less what one stdio buffer holds
   EXPECT_GE(fs::file_size(partial + "/heights.npy"), 199 * frame - BUFSIZ);
   EXPECT_GE(fs::file_size(partial + "/positions.npy"), 199 * 3 * frame - BUFSIZ);
+  EXPECT_GE(fs::file_size(partial + "/velocities.npy"), 199 * 3 * frame - BUFSIZ);
+  // velocities come with every frame or with none
+  EXPECT_THROW(w.snapshot(200, 200, h.data(), pos.data(), nullptr), std::logic_error);
   EXPECT_FALSE(fs::exists(dir));
   w.commit({{"kind", "test"}});
   const ResultData r = read_result(dir.string());
@@ -165,6 +168,7 @@ TEST(ResultWriterStream, FramesGoToDiskMemoryStaysFlat) {
   EXPECT_EQ(r.times[199], 199.0);
   EXPECT_EQ(read_npy_header(dir.string() + "/positions.npy").shape, (std::vector<std::size_t>{200, 30, 40, 3}));
   EXPECT_FALSE(fs::exists(dir / "normals.npy"));
+  EXPECT_EQ(read_npy_header(dir.string() + "/velocities.npy").shape, (std::vector<std::size_t>{200, 30, 40, 3}));
   std::ifstream series(dir / "series.csv");
   std::string head, first;
   std::getline(series, head);

@@ -103,6 +103,9 @@ TEST(OutputBudget, EstimatesAndRefusesNamingTheKeyAndTheSize) {
   EXPECT_EQ(e.series_rows, 102);
   EXPECT_EQ(e.frames, 3);
   EXPECT_EQ(e.frame_bytes, 2500.0 * 4 * 8);
+  Scene with_vel = sc;  // velocities.npy: 3 more doubles per node and frame
+  with_vel.record.velocity = true;
+  EXPECT_EQ(estimate_output(with_vel).frame_bytes, 2500.0 * 7 * 8);
   EXPECT_NO_THROW(check_output_size(sc, kDefaultMaxOutput));
   sc.record.series_dt = 1e-9;
   try {
