@@ -1,117 +1,63 @@
+// Overlay (overlay.hpp) through Dear ImGui's GLFW and OpenGL 2 backends.
 #include "app/view/overlay.hpp"
 
-#include <GL/gl.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl2.h>
 
-#include <array>
-#include <cctype>
+#include <stdexcept>
 
 namespace wavetank {
 
-namespace {
-
-using Glyph = std::array<unsigned char, 7>;  // 7 rows, 5 bits each, MSB left
-
-Glyph glyph(char ch) {
-  switch (std::toupper(static_cast<unsigned char>(ch))) {
-    case '0': return {0x0E, 0x11, 0x13, 0x15, 0x19, 0x11, 0x0E};
-    case '1': return {0x04, 0x0C, 0x04, 0x04, 0x04, 0x04, 0x0E};
-    case '2': return {0x0E, 0x11, 0x01, 0x02, 0x04, 0x08, 0x1F};
-    case '3': return {0x1F, 0x02, 0x04, 0x02, 0x01, 0x11, 0x0E};
-    case '4': return {0x02, 0x06, 0x0A, 0x12, 0x1F, 0x02, 0x02};
-    case '5': return {0x1F, 0x10, 0x1E, 0x01, 0x01, 0x11, 0x0E};
-    case '6': return {0x06, 0x08, 0x10, 0x1E, 0x11, 0x11, 0x0E};
-    case '7': return {0x1F, 0x01, 0x02, 0x04, 0x08, 0x08, 0x08};
-    case '8': return {0x0E, 0x11, 0x11, 0x0E, 0x11, 0x11, 0x0E};
-    case '9': return {0x0E, 0x11, 0x11, 0x0F, 0x01, 0x02, 0x0C};
-    case 'A': return {0x0E, 0x11, 0x11, 0x1F, 0x11, 0x11, 0x11};
-    case 'B': return {0x1E, 0x11, 0x11, 0x1E, 0x11, 0x11, 0x1E};
-    case 'C': return {0x0E, 0x11, 0x10, 0x10, 0x10, 0x11, 0x0E};
-    case 'D': return {0x1C, 0x12, 0x11, 0x11, 0x11, 0x12, 0x1C};
-    case 'E': return {0x1F, 0x10, 0x10, 0x1E, 0x10, 0x10, 0x1F};
-    case 'F': return {0x1F, 0x10, 0x10, 0x1E, 0x10, 0x10, 0x10};
-    case 'G': return {0x0E, 0x11, 0x10, 0x17, 0x11, 0x11, 0x0F};
-    case 'H': return {0x11, 0x11, 0x11, 0x1F, 0x11, 0x11, 0x11};
-    case 'I': return {0x0E, 0x04, 0x04, 0x04, 0x04, 0x04, 0x0E};
-    case 'J': return {0x07, 0x02, 0x02, 0x02, 0x02, 0x12, 0x0C};
-    case 'K': return {0x11, 0x12, 0x14, 0x18, 0x14, 0x12, 0x11};
-    case 'L': return {0x10, 0x10, 0x10, 0x10, 0x10, 0x10, 0x1F};
-    case 'M': return {0x11, 0x1B, 0x15, 0x15, 0x11, 0x11, 0x11};
-    case 'N': return {0x11, 0x11, 0x19, 0x15, 0x13, 0x11, 0x11};
-    case 'O': return {0x0E, 0x11, 0x11, 0x11, 0x11, 0x11, 0x0E};
-    case 'P': return {0x1E, 0x11, 0x11, 0x1E, 0x10, 0x10, 0x10};
-    case 'Q': return {0x0E, 0x11, 0x11, 0x11, 0x15, 0x12, 0x0D};
-    case 'R': return {0x1E, 0x11, 0x11, 0x1E, 0x14, 0x12, 0x11};
-    case 'S': return {0x0F, 0x10, 0x10, 0x0E, 0x01, 0x01, 0x1E};
-    case 'T': return {0x1F, 0x04, 0x04, 0x04, 0x04, 0x04, 0x04};
-    case 'U': return {0x11, 0x11, 0x11, 0x11, 0x11, 0x11, 0x0E};
-    case 'V': return {0x11, 0x11, 0x11, 0x11, 0x11, 0x0A, 0x04};
-    case 'W': return {0x11, 0x11, 0x11, 0x15, 0x15, 0x15, 0x0A};
-    case 'X': return {0x11, 0x11, 0x0A, 0x04, 0x0A, 0x11, 0x11};
-    case 'Y': return {0x11, 0x11, 0x11, 0x0A, 0x04, 0x04, 0x04};
-    case 'Z': return {0x1F, 0x01, 0x02, 0x04, 0x08, 0x10, 0x1F};
-    case '.': return {0x00, 0x00, 0x00, 0x00, 0x00, 0x0C, 0x0C};
-    case ',': return {0x00, 0x00, 0x00, 0x00, 0x0C, 0x04, 0x08};
-    case ':': return {0x00, 0x0C, 0x0C, 0x00, 0x0C, 0x0C, 0x00};
-    case '-': return {0x00, 0x00, 0x00, 0x1F, 0x00, 0x00, 0x00};
-    case '+': return {0x00, 0x04, 0x04, 0x1F, 0x04, 0x04, 0x00};
-    case '=': return {0x00, 0x00, 0x1F, 0x00, 0x1F, 0x00, 0x00};
-    case '_': return {0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x1F};
-    case '|': return {0x04, 0x04, 0x04, 0x04, 0x04, 0x04, 0x04};
-    case '/': return {0x01, 0x01, 0x02, 0x04, 0x08, 0x10, 0x10};
-    case '(': return {0x02, 0x04, 0x08, 0x08, 0x08, 0x04, 0x02};
-    case ')': return {0x08, 0x04, 0x02, 0x02, 0x02, 0x04, 0x08};
-    default: return {0, 0, 0, 0, 0, 0, 0};  // space and anything unknown
+Overlay::Overlay(GLFWwindow* win) {
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // no imgui.ini in the working directory
+  io.LogFilename = nullptr;
+  ImGui::StyleColorsDark();
+  // The default font (ProggyClean) without horizontal oversampling and
+  // snapped to pixels: crisp text at its native 13 px, as a bitmap font.
+  ImFontConfig font;
+  font.OversampleH = 1;
+  font.PixelSnapH = true;
+  io.Fonts->AddFontDefault(&font);
+  if (!ImGui_ImplGlfw_InitForOpenGL(win, /*install_callbacks=*/false) || !ImGui_ImplOpenGL2_Init()) {
+    ImGui::DestroyContext();
+    throw std::runtime_error("Dear ImGui: cannot initialise the GLFW / OpenGL 2 backends");
   }
 }
 
-}  // namespace
+Overlay::~Overlay() {
+  ImGui_ImplOpenGL2_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+}
 
-void draw_overlay(const std::vector<std::string>& lines, int w, int h, int scale) {
-  if (lines.empty()) return;
-  std::size_t longest = 0;
-  for (const auto& l : lines) longest = std::max(longest, l.size());
-  const int adv = 6 * scale, line_h = 9 * scale, pad = 2 * scale;
-  glPushAttrib(GL_ENABLE_BIT | GL_CURRENT_BIT | GL_COLOR_BUFFER_BIT | GL_POLYGON_BIT);
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_LIGHTING);
-  glDisable(GL_CULL_FACE);
-  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  glMatrixMode(GL_PROJECTION);
-  glPushMatrix();
-  glLoadIdentity();
-  glOrtho(0, w, h, 0, -1, 1);  // y down, origin top-left
-  glMatrixMode(GL_MODELVIEW);
-  glPushMatrix();
-  glLoadIdentity();
-  // bottom-left panel: the top-left corner stays background (tests read it)
-  const float x1 = static_cast<float>(2 * pad + adv * static_cast<int>(longest));
-  const float y0 = static_cast<float>(h - (2 * pad + line_h * static_cast<int>(lines.size())));
-  glColor4f(0.f, 0.f, 0.f, 0.55f);
-  glBegin(GL_QUADS);
-  glVertex2f(0, y0), glVertex2f(x1, y0), glVertex2f(x1, static_cast<float>(h)), glVertex2f(0, static_cast<float>(h));
-  glEnd();
-  glColor4f(1.f, 1.f, 1.f, 1.f);
-  glBegin(GL_QUADS);
-  for (std::size_t l = 0; l < lines.size(); ++l)
-    for (std::size_t c = 0; c < lines[l].size(); ++c) {
-      const Glyph g = glyph(lines[l][c]);
-      for (int r = 0; r < 7; ++r)
-        for (int b = 0; b < 5; ++b) {
-          if (!(g[r] & (0x10 >> b))) continue;
-          const float x = static_cast<float>(pad + static_cast<int>(c) * adv + b * scale);
-          const float y = y0 + static_cast<float>(pad + static_cast<int>(l) * line_h + r * scale);
-          const float s = static_cast<float>(scale);
-          glVertex2f(x, y), glVertex2f(x + s, y), glVertex2f(x + s, y + s), glVertex2f(x, y + s);
-        }
-    }
-  glEnd();
-  glPopMatrix();
-  glMatrixMode(GL_PROJECTION);
-  glPopMatrix();
-  glMatrixMode(GL_MODELVIEW);
-  glPopAttrib();
+void Overlay::draw(const OverlayInfo& s, int w, int h) {
+  (void)w;
+  ImGui_ImplOpenGL2_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+  // bottom-left, sized to its text: the top-left corner stays background
+  // (the viewer's screenshot test reads it)
+  ImGui::SetNextWindowPos(ImVec2(4.f, static_cast<float>(h) - 4.f), ImGuiCond_Always, ImVec2(0.f, 1.f));
+  ImGui::SetNextWindowBgAlpha(0.6f);
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
+                                 ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoInputs;
+  if (ImGui::Begin("wavetank", nullptr, flags)) {
+    ImGui::Text("t %.3f   dt %.4g   %s", s.t, s.dt, s.integrator.c_str());
+    ImGui::Text("step %.3f ms   frame %.1f ms (%.0f fps)", s.step_ms, s.frame_ms,
+                s.frame_ms > 0 ? 1e3 / s.frame_ms : 0.0);
+    ImGui::Text("%zu triangles   %s   tau %.2g px", s.triangles, s.adaptive ? "adaptive" : "full", s.tau_px);
+    ImGui::Text("boundary %s", s.boundary.c_str());
+    if (!s.status.empty()) ImGui::TextColored(ImVec4(1.f, 0.45f, 0.35f, 1.f), "STOPPED: %s", s.status.c_str());
+    else ImGui::TextUnformatted(s.paused ? "paused" : "running");
+  }
+  ImGui::End();
+  ImGui::Render();
+  ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
 }
 
 }  // namespace wavetank

@@ -243,6 +243,15 @@ int cmd_view(const ViewArgs& a) {
   glfwSetWindowUserPointer(win, &ui);
   glfwSetKeyCallback(win, on_key);
   glfwSetMouseButtonCallback(win, on_mouse);
+  std::optional<Overlay> overlay;
+  try {
+    if (a.overlay) overlay.emplace(win);
+  } catch (const std::exception& e) {
+    std::cerr << "wavetank view: " << e.what() << " (--no-overlay runs without it)\n";
+    glfwDestroyWindow(win);
+    glfwTerminate();
+    return 4;
+  }
   AdaptiveTriangulator tri(p.nx, p.ny);
   const EdgeKind kinds[4] = {EdgeKind::fixed, EdgeKind::vertical, EdgeKind::periodic, EdgeKind::half_cell};
   int kind_idx = 0;
@@ -318,15 +327,20 @@ int cmd_view(const ViewArgs& a) {
                   ui.adaptive ? "adaptive" : "full", ui.tau, to_string(L.scene.params.edges[0]),
                   ui.paused ? " | paused" : "", L.status.empty() ? "" : (" | STOPPED: " + L.status).c_str());
     glfwSetWindowTitle(win, title);
-    if (a.overlay) {
-      char l1[128], l2[128], l3[128];
-      std::snprintf(l1, sizeof l1, "T %.1f  STEP %.3f MS  FRAME %.1f MS", L.t(), L.step_ms, frame_ms);
-      std::snprintf(l2, sizeof l2, "%zu TRIANGLES  %s  TAU %.2g PX", mesh.triangles(),
-                    ui.adaptive ? "ADAPTIVE" : "FULL", ui.tau);
-      std::snprintf(l3, sizeof l3, "BOUNDARY %s%s", to_string(L.scene.params.edges[0]), ui.paused ? "  PAUSED" : "");
-      std::vector<std::string> lines{l1, l2, l3};
-      if (!L.status.empty()) lines.push_back(L.status.substr(0, 60));
-      draw_overlay(lines, fw, fh);
+    if (overlay) {
+      OverlayInfo info;
+      info.t = L.t();
+      info.dt = L.scene.time.dt;
+      info.integrator = L.integ->name();
+      info.step_ms = L.step_ms;
+      info.frame_ms = frame_ms;
+      info.triangles = mesh.triangles();
+      info.adaptive = ui.adaptive;
+      info.tau_px = ui.tau;
+      info.boundary = to_string(L.scene.params.edges[0]);
+      info.paused = ui.paused;
+      info.status = L.status;
+      overlay->draw(info, fw, fh);
     }
     if (scripted && frame >= a.frames) {
       if (!a.screenshot.empty()) {
@@ -343,6 +357,7 @@ int cmd_view(const ViewArgs& a) {
     }
     glfwSwapBuffers(win);
   }
+  overlay.reset();  // ImGui's backends shut down while the window and its context exist
   glfwDestroyWindow(win);
   glfwTerminate();
   return rc;
