@@ -1,8 +1,8 @@
 # wavetank::experiment: what every experiment program shares (CLI11 only in
-# experiment.cpp).
-add_library(wavetank_experiment experiment.cpp)
+# experiment.cpp, GSL's line fit only in fit.cpp).
+add_library(wavetank_experiment experiment.cpp fit.cpp)
 add_library(wavetank::experiment ALIAS wavetank_experiment)
-target_link_libraries(wavetank_experiment PUBLIC wavetank::run wavetank::reference PRIVATE CLI11::CLI11)
+target_link_libraries(wavetank_experiment PUBLIC wavetank::run wavetank::reference PRIVATE CLI11::CLI11 GSL::gsl)
 
 # wavetank_experiment(NAME SOURCES s... [LIBS l...] [QUICK_CHECK script.cmake]):
 # the program experiments/bin/NAME from experiments/NAME/s..., its --quick run

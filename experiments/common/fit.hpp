@@ -1,6 +1,7 @@
-// Ordinary least-squares line y = a + b x (closed form), with the rms
-// residual and the standard error of the slope; used for front speeds
-// (radius against time) and power laws (log-log).
+// Ordinary least-squares line y = a + b x through GSL's gsl_fit_linear, with
+// the rms residual and the standard error of the slope; the one line fit of
+// the experiments: front speeds (radius against time), power laws and order
+// slopes (log-log), wake angles.
 #pragma once
 #include <cmath>
 #include <vector>
@@ -13,33 +14,8 @@ struct LineFit {
   bool ok() const { return n >= 3 && std::isfinite(slope); }
 };
 
-inline LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y) {
-  LineFit f;
-  f.n = x.size();
-  if (f.n < 2 || y.size() != f.n) return f;
-  double mx = 0, my = 0;
-  for (std::size_t i = 0; i < f.n; ++i) {
-    mx += x[i];
-    my += y[i];
-  }
-  mx /= f.n;
-  my /= f.n;
-  double sxx = 0, sxy = 0;
-  for (std::size_t i = 0; i < f.n; ++i) {
-    sxx += (x[i] - mx) * (x[i] - mx);
-    sxy += (x[i] - mx) * (y[i] - my);
-  }
-  if (sxx <= 0) return f;
-  f.slope = sxy / sxx;
-  f.intercept = my - f.slope * mx;
-  double ss = 0;
-  for (std::size_t i = 0; i < f.n; ++i) {
-    const double r = y[i] - f.intercept - f.slope * x[i];
-    ss += r * r;
-  }
-  f.rms = std::sqrt(ss / f.n);
-  f.slope_se = f.n > 2 ? std::sqrt(ss / (f.n - 2) / sxx) : NAN;
-  return f;
-}
+// NaN fields (n kept) for fewer than two points, sizes that differ, or x all
+// equal (no line); slope_se NaN for two points (no residual degree of freedom).
+LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y);
 
 }  // namespace wavetank::exp

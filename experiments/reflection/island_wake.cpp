@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "experiments/common/direct_run.hpp"
+#include "experiments/common/fit.hpp"
 #include "reference/dispersion.hpp"
 
 namespace wavetank::reflect {
@@ -91,8 +92,7 @@ double wake_half_angle_deg(const std::vector<double>& z, int nx, int ny, double 
   for (double v : z) zmax = std::max(zmax, std::abs(v));
   if (!(zmax > 0)) return NAN;
   const double yc = 0.5 * ny;
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  int n = 0;
+  std::vector<double> behind, half_width;
   for (int i = 0; i < nx; ++i) {
     const double b = x_obj - i;
     if (b < behind_min || b > behind_max) continue;
@@ -100,15 +100,12 @@ double wake_half_angle_deg(const std::vector<double>& z, int nx, int ny, double 
     for (int j = 0; j < ny; ++j)
       if (std::abs(z[static_cast<std::size_t>(j) * nx + i]) > threshold * zmax) ymax = std::max(ymax, std::abs(j - yc));
     if (ymax < 0) continue;
-    sx += b;
-    sy += ymax;
-    sxx += b * b;
-    sxy += b * ymax;
-    ++n;
+    behind.push_back(b);
+    half_width.push_back(ymax);
   }
-  if (n < 3) return NAN;
-  const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
-  return std::atan(slope) * 180.0 / 3.14159265358979323846;
+  const exp::LineFit f = exp::fit_line(behind, half_width);
+  if (!f.ok()) return NAN;
+  return std::atan(f.slope) * 180.0 / 3.14159265358979323846;
 }
 
 }  // namespace wavetank::reflect

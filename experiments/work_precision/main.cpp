@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "experiments/common/experiment.hpp"
+#include "experiments/common/fit.hpp"
 #include "experiments/work_precision/accuracy.hpp"
 #include "experiments/work_precision/problems.hpp"
 #include "experiments/work_precision/sweep.hpp"
@@ -28,15 +29,12 @@ const char* kName = "work_precision";
 
 using exp::fmt;
 
-// least-squares slope of log err against log x
+// least-squares slope of log err against log x (exp::fit_line)
 double loglog_slope(const std::vector<double>& x, const std::vector<double>& y) {
-  const double n = static_cast<double>(x.size());
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (std::size_t k = 0; k < x.size(); ++k) {
-    const double a = std::log(x[k]), b = std::log(y[k]);
-    sx += a, sy += b, sxx += a * a, sxy += a * b;
-  }
-  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  std::vector<double> lx(x.size()), ly(y.size());
+  std::transform(x.begin(), x.end(), lx.begin(), [](double v) { return std::log(v); });
+  std::transform(y.begin(), y.end(), ly.begin(), [](double v) { return std::log(v); });
+  return exp::fit_line(lx, ly).slope;
 }
 
 // "12,50,256" -> {12, 50, 256}; empty on a bad list (the caller exits 2).
