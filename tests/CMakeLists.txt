@@ -101,7 +101,8 @@ target_link_libraries(integrators_test PRIVATE wavetank::reference)
 add_test(NAME cli.scene_keys_readme COMMAND $<TARGET_FILE:wavetank-cli> keys --check
   ${PROJECT_SOURCE_DIR}/experiments/scenes/README.md)
 # The driver: the same problem for every method (constraint schedule).
-wavetank_test(run_test run/constraint_schedule_test.cpp run/recording_test.cpp run/frame_rate_test.cpp)
+wavetank_test(run_test run/constraint_schedule_test.cpp run/recording_test.cpp run/frame_rate_test.cpp
+  run/velocity_test.cpp)
 # The dispersion experiment's GSL fit of the lattice to water.
 wavetank_test(experiments_test experiments/water_fit_test.cpp ${PROJECT_SOURCE_DIR}/experiments/dispersion/water_fit.cpp
   experiments/stability_bracket_test.cpp)
