@@ -104,7 +104,7 @@ check(not np.any(V[..., :2]), "shallow water: the cells do not move in-plane")
 
 # the exact lattice reference: velocities from the exact state
 pre = os.path.join(SRC, "experiments", "scenes", "pretensioned_periodic.toml")
-dt, d, t0 = 1.0 / 8, 1.0, 6.0
+dt, d, t0 = 1.0 / 8, 1.0 / 2, 6.0
 REF = os.path.join(WORK, "ref")
 run("reference", pre, "--kind", "lattice", "--set", "time.dt=%r" % dt, "--set", "time.t_end=%r" % (t0 + 2 * d),
     "--set", snapshots(t0, d), "--set", "record.positions=true", "--set", "record.velocity=true", "--quiet",
