@@ -40,6 +40,10 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME cli.output_rules COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/output_rules.py
     $<TARGET_FILE:wavetank-cli> $<TARGET_FILE:paper_scene> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/output_rules)
   set_tests_properties(cli.output_rules PROPERTIES TIMEOUT 600)
+  # record.velocity: velocities.npy against central differences of the
+  # positions (spring-mass, shallow water, the lattice reference)
+  add_test(NAME cli.velocity COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/velocity.py
+    $<TARGET_FILE:wavetank-cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/velocity_work)
   # `wavetank export` (XDMF + HDF5 read back with h5py, glTF against the spec's
   # rules) and `mesh`'s normals: the files hold the result's data
   add_test(NAME cli.export COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/export.py
@@ -101,9 +105,10 @@ target_link_libraries(integrators_test PRIVATE wavetank::reference)
 # The scene key table of experiments/scenes/README.md is the generated one.
 add_test(NAME cli.scene_keys_readme COMMAND $<TARGET_FILE:wavetank-cli> keys --check
   ${PROJECT_SOURCE_DIR}/experiments/scenes/README.md)
-# The driver: the same problem for every method (constraint schedule); the sweep plan.
+# The driver: the same problem for every method (constraint schedule); the
+# sweep plan; recorded velocities.
 wavetank_test(run_test run/constraint_schedule_test.cpp run/recording_test.cpp run/frame_rate_test.cpp
-  run/sweep_plan_test.cpp)
+  run/sweep_plan_test.cpp run/velocity_test.cpp)
 # The dispersion experiment's GSL fit of the lattice to water.
 wavetank_test(experiments_test experiments/water_fit_test.cpp ${PROJECT_SOURCE_DIR}/experiments/dispersion/water_fit.cpp
   experiments/stability_bracket_test.cpp experiments/omega_max_test.cpp)
