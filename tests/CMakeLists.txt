@@ -68,7 +68,8 @@ add_executable(view_shot_check surface/view_shot_check.cpp)
 target_link_libraries(view_shot_check PRIVATE wavetank_image)
 add_test(NAME cli.view_xvfb COMMAND ${CMAKE_COMMAND}
   -DCLI=$<TARGET_FILE:wavetank-cli> -DCHECK=$<TARGET_FILE:view_shot_check> -DSRC=${PROJECT_SOURCE_DIR}
-  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/view_work -P ${CMAKE_CURRENT_SOURCE_DIR}/surface/view.cmake)
+  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/view_work -DSANITIZE=${WAVETANK_SANITIZE}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/surface/view.cmake)
 set_tests_properties(cli.view_xvfb PROPERTIES SKIP_REGULAR_EXPRESSION "VIEW_TEST_SKIPPED")
 wavetank_test(kernels_test kernels/kernels_test.cpp)
 wavetank_test(kernels_approx_test kernels/approx_test.cpp kernels/shade_test.cpp)

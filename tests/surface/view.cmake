@@ -8,6 +8,19 @@ if(NOT XVFB)
   message("VIEW_TEST_SKIPPED: no xvfb-run")
   return()
 endif()
+# Under the sanitizers (SANITIZE): Mesa's software GL driver (swrast_dri.so,
+# dlopened by GLX) is unloaded before LeakSanitizer looks, so the blocks its
+# globals still point to look leaked from an "<unknown module>". Preloading
+# it keeps it mapped until the end: LSan then sees those blocks reachable,
+# and nothing needs suppressing. The ASan runtime must otherwise come first
+# in the library list, hence verify_asan_link_order=0.
+if(SANITIZE)
+  find_file(SWRAST swrast_dri.so PATHS /usr/lib/x86_64-linux-gnu/dri /usr/lib/dri /usr/lib64/dri NO_DEFAULT_PATH)
+  if(SWRAST)
+    set(ENV{LD_PRELOAD} "${SWRAST}")
+    set(ENV{ASAN_OPTIONS} "$ENV{ASAN_OPTIONS}:verify_asan_link_order=0")
+  endif()
+endif()
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 set(args view ${SRC}/tests/surface/flat_view.toml --width 640 --height 480 --frames 25)
