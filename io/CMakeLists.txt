@@ -3,8 +3,10 @@
 # the models only for the scene and state types. output_dir.hpp: where
 # wavetank may write and how (the path rules, the target lock, partial
 # directories and the atomic commit that never deletes or replaces anything
-# wavetank did not write); every writer goes through it.
-add_library(wavetank_io output_dir.cpp pgm.cpp scene_io.cpp scene_keys.cpp toml_guard.cpp result.cpp result_writer.cpp
+# wavetank did not write); every writer goes through it. Its four files
+# (output_rules, output_lock, output_partials, output_dir) share
+# output_dir_detail.hpp.
+add_library(wavetank_io output_dir.cpp output_rules.cpp output_lock.cpp output_partials.cpp pgm.cpp scene_io.cpp scene_overrides.cpp scene_validate.cpp scene_keys.cpp toml_guard.cpp result.cpp result_writer.cpp
   result_reader.cpp npy.cpp provenance.cpp interrupt.cpp progress.cpp output_budget.cpp
   ${WAVETANK_BUILD_INFO_CPP})
 add_dependencies(wavetank_io wavetank_build_info)

@@ -3,25 +3,24 @@
 // finite; integers as 64-bit before narrowing) and bound; anything not
 // declared is an unknown key. Cross-key rules (snapshots within t_end, probes
 // inside the grid, paired periodic edges, what the model supports, node-level
-// constraint consistency) are checked by validate_scene. One file over the
-// ~400-line guide: the reader, the validation and the JSON echo walk the same
-// key tables and share their helpers.
+// constraint consistency) are checked by validate_scene (scene_validate.cpp,
+// with the JSON echo); --set and typed overrides are applied to the parsed
+// TOML before the scene is built (scene_overrides.cpp). The three share the
+// helpers of scene_io_detail.hpp.
 #include "io/scene_io.hpp"
 
 #include <cmath>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <toml++/toml.h>
 
 #include "integrators/registry.hpp"
-#include "io/output_budget.hpp"
 #include "io/pgm.hpp"
 #include "io/provenance.hpp"
+#include "io/scene_io_detail.hpp"
 #include "io/scene_keys.hpp"
 #include "io/toml_guard.hpp"
-#include "models/constraints.hpp"
 #include "models/registry.hpp"
 
 namespace wavetank {
@@ -47,21 +46,9 @@ bool parse_edge_kind(const std::string& s, EdgeKind& out) {
   return true;
 }
 
+using namespace scene_detail;
+
 namespace {
-
-void need(bool ok, const std::string& key, const std::string& what) {
-  if (!ok) throw SceneError(key, what);
-}
-
-std::string fmt(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
-
-std::string qualified(const std::string& prefix, const std::string& name) {
-  return prefix.empty() ? name : prefix + "." + name;
-}
 
 // ---- reading one value by its declaration -----------------------------------
 
@@ -212,79 +199,6 @@ std::vector<Spec> read_array(const toml::table& root, const KeyTable<Spec>& tabl
   return out;
 }
 
-// ---- overrides ----------------------------------------------------------------
-
-toml::node* override_parent(toml::table& root, const std::string& path, std::string& leaf) {
-  dotted_key_depth(path, path.size() > 60 ? path.substr(0, 60) + "..." : path);
-  std::vector<std::string> parts;
-  std::stringstream ss(path);
-  for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
-  if (parts.empty() || parts.back().empty()) throw SceneError(path, "override must look like key=value");
-  toml::node* cur = &root;
-  for (std::size_t q = 0; q + 1 < parts.size(); ++q) {
-    const auto& part = parts[q];
-    if (auto* t = cur->as_table()) {
-      if (!t->contains(part)) t->insert(part, toml::table{});
-      cur = t->get(part);
-    } else if (auto* a = cur->as_array()) {
-      std::size_t idx = 0;
-      try {
-        idx = std::stoul(part);
-      } catch (...) {
-        throw SceneError(path, "'" + part + "' must be an index into the array");
-      }
-      if (idx >= a->size()) throw SceneError(path, "index " + part + " is past the end of the array");
-      cur = a->get(idx);
-    } else {
-      throw SceneError(path, "'" + part + "' is not a table");
-    }
-  }
-  if (!cur->as_table()) throw SceneError(path, "parent is not a table");
-  leaf = parts.back();
-  return cur;
-}
-
-void apply_text_override(toml::table& root, const std::string& ov) {
-  const auto eq = ov.find('=');
-  if (eq == std::string::npos || eq == 0) throw SceneError(ov, "override must look like key=value");
-  const std::string path = ov.substr(0, eq), value = ov.substr(eq + 1);
-  // parse the value as TOML; a bare word becomes a string
-  toml::table vt;
-  check_toml_nesting("v = " + value, path);
-  try {
-    vt = toml::parse("v = " + value);
-  } catch (const toml::parse_error&) {
-    vt = toml::table{{"v", value}};
-  }
-  std::string leaf;
-  override_parent(root, path, leaf)->as_table()->insert_or_assign(leaf, *vt.get("v"));
-}
-
-toml::array to_toml_array(const std::vector<double>& v) {
-  toml::array a;
-  for (double d : v) a.push_back(d);
-  return a;
-}
-
-void apply_typed_override(toml::table& root, const Override& ov) {
-  std::string leaf;
-  toml::table& t = *override_parent(root, ov.key, leaf)->as_table();
-  std::visit(
-      [&](const auto& v) {
-        using V = std::decay_t<decltype(v)>;
-        if constexpr (std::is_same_v<V, long long>) t.insert_or_assign(leaf, static_cast<int64_t>(v));
-        else if constexpr (std::is_same_v<V, std::vector<double>>) t.insert_or_assign(leaf, to_toml_array(v));
-        else if constexpr (std::is_same_v<V, std::vector<std::vector<double>>>) {
-          toml::array a;
-          for (const auto& row : v) a.push_back(to_toml_array(row));
-          t.insert_or_assign(leaf, std::move(a));
-        } else {
-          t.insert_or_assign(leaf, v);
-        }
-      },
-      ov.value);
-}
-
 // ---- the whole scene ------------------------------------------------------------
 
 Scene build(const toml::table& root, const std::string& source) {
@@ -380,72 +294,6 @@ Scene build(const toml::table& root, const std::string& source) {
   return sc;
 }
 
-// Every value of a scene, in range by its declaration (for scenes changed
-// after reading).
-template <class Target>
-void check_values(const std::vector<Key<Target>>& keys, const Target& t, const std::string& prefix) {
-  for (const auto& k : keys) {
-    const KeyValue v = k.get(t);
-    const std::string key = qualified(prefix, k.name);
-    if (k.type == KeyType::number || k.type == KeyType::integer) {
-      const double d = k.type == KeyType::number ? std::get<double>(v) : static_cast<double>(std::get<long long>(v));
-      if (!std::isfinite(d)) throw SceneError(key, "must be a finite number, got " + fmt(d));
-      check_range(k, d, key);
-    } else if (k.type == KeyType::numbers) {
-      const auto& a = std::get<std::vector<double>>(v);
-      for (std::size_t q = 0; q < a.size(); ++q) {
-        need(std::isfinite(a[q]), key + "[" + std::to_string(q) + "]", "must be finite");
-        check_range(k, a[q], key + "[" + std::to_string(q) + "]");
-      }
-    }
-  }
-}
-
-}  // namespace
-
-void validate_scene(const Scene& sc) {
-  const ModelInfo& model = require_model(sc);
-  for (const auto& table : scene_tables()) check_values(table.keys, sc, table.table);
-  check_values(model.keys, sc, "model");
-  if (const IntegratorInfo* info = find_integrator(sc.time.integrator)) check_values(info->keys, sc, "integrator");
-  for (std::size_t q = 0; q < sc.disturbances.size(); ++q)
-    check_values(disturbance_table().keys, sc.disturbances[q], "disturbance[" + std::to_string(q) + "]");
-  const auto& p = sc.params;
-  need(static_cast<long long>(p.nx) * p.ny <= (1LL << 26), "grid.nx", "grid too large (nx*ny > 2^26)");
-  for (std::size_t k = 0; k < sc.record.snapshots.size(); ++k)
-    need(sc.record.snapshots[k] >= 0 && sc.record.snapshots[k] <= sc.time.t_end * (1 + 1e-12),
-         "record.snapshots[" + std::to_string(k) + "]", "must be within [0, t_end = " + fmt(sc.time.t_end) + "]");
-  check_timeline(sc);  // io/output_budget.hpp
-  const double X = (p.nx - 1) * p.h, Y = (p.ny - 1) * p.h;
-  for (std::size_t k = 0; k < sc.record.probes.size(); ++k) {
-    const auto& q = sc.record.probes[k];
-    need(q[0] >= 0 && q[0] <= X && q[1] >= 0 && q[1] <= Y, "record.probes[" + std::to_string(k) + "]",
-         "is outside the grid");
-  }
-  // a sponge lies along its absorbing edge: it must leave half of the extent across that edge
-  double across = INFINITY;
-  for (int q = 0; q < 4; ++q)
-    if (p.edges[static_cast<std::size_t>(q)] == EdgeKind::absorbing) across = std::min(across, q < 2 ? X : Y);
-  if (std::isfinite(across))
-    need(sc.sponge.width < 0.5 * across, "boundary.sponge_width",
-         "the sponge layer (" + fmt(sc.sponge.width) + ") must be narrower than half the grid across its edge (" +
-             fmt(0.5 * across) + ")");
-  if (sc.bathymetry.kind == BathymetryKind::slope)
-    need(sc.bathymetry.x_end > sc.bathymetry.x_start, "bathymetry.x_end", "a slope needs x_end > x_start");
-  for (std::size_t q = 0; q < sc.wavemakers.size(); ++q)
-    check_values(wavemaker_table().keys, sc.wavemakers[q], "wavemaker[" + std::to_string(q) + "]");
-  for (int axis = 0; axis < 2; ++axis) {
-    const bool a = p.edges[2 * axis] == EdgeKind::periodic, b = p.edges[2 * axis + 1] == EdgeKind::periodic;
-    need(a == b, axis == 0 ? "boundary.west" : "boundary.south",
-         std::string("periodic must be set on both ") + (axis == 0 ? "west and east" : "south and north") +
-             " edges");
-  }
-  // node-level consistency (contradicting constraints, masks), then what the model supports
-  Constraints cons(p, sc);
-  check_model_features(sc, model);
-}
-
-namespace {
 Scene parse_for(const std::string& text, const std::string& source, const Overrides& typed,
                 const std::vector<std::string>& overrides, const std::string* kind) {
   toml::table root;
@@ -506,53 +354,6 @@ DisturbanceSpec default_disturbance(const Scene& scene) {
   std::set<std::string> used;
   read_keys(toml::table{}, "disturbance", disturbance_table().keys, d, scene, used);
   return d;
-}
-
-namespace {
-
-nlohmann::json to_json(const KeyValue& v) {
-  return std::visit([](const auto& x) { return nlohmann::json(x); }, v);
-}
-
-template <class Target>
-void keys_json(nlohmann::json& j, const std::vector<Key<Target>>& keys, const Target& t) {
-  for (const auto& k : keys)
-    if (k.echo) j[k.name] = to_json(k.get(t));
-}
-
-template <class Spec>
-nlohmann::json array_json(const KeyTable<Spec>& table, const std::vector<Spec>& items) {
-  nlohmann::json a = nlohmann::json::array();
-  for (const auto& it : items) {
-    nlohmann::json j = nlohmann::json::object();
-    keys_json(j, table.keys, it);
-    a.push_back(j);
-  }
-  return a;
-}
-
-}  // namespace
-
-nlohmann::json scene_to_json(const Scene& sc) {
-  nlohmann::json j = nlohmann::json::object();
-  for (const auto& table : scene_tables()) {
-    if (table.table.empty()) {
-      keys_json(j, table.keys, sc);
-      continue;
-    }
-    nlohmann::json t = nlohmann::json::object();
-    keys_json(t, table.keys, sc);
-    if (table.table == "model") keys_json(t, require_model(sc).keys, sc);
-    if (table.table == "integrator")
-      if (const IntegratorInfo* info = find_integrator(sc.time.integrator)) keys_json(t, info->keys, sc);
-    j[table.table] = t;
-  }
-  j["source"] = valid_utf8(sc.source);  // a path may hold any bytes; JSON only UTF-8
-  j["constraint"] = array_json(constraint_table(), sc.constraints);
-  j["object"] = array_json(object_table(), sc.objects);
-  j["disturbance"] = array_json(disturbance_table(), sc.disturbances);
-  j["wavemaker"] = array_json(wavemaker_table(), sc.wavemakers);
-  return j;
 }
 
 }  // namespace wavetank
