@@ -70,54 +70,43 @@ class RungeKutta4 final : public FixedStepIntegrator<T> {
 };
 
 template <class T>
-class VelocityVerlet final : public FixedStepIntegrator<T> {
+class VelocityVerlet final : public KickDriftIntegrator<T> {
  public:
   std::string name() const override { return "velocity_verlet"; }
 
  protected:
   void allocate() override {
-    const std::size_t n = this->nd_;
-    a_.assign(n, T(0));
-    zero_.assign(n, T(0));
-    rate_.resize(n);
-    decay_.resize(n);
-    for (std::size_t d = 0; d < n; ++d) rate_[d] = this->so_->damping_rate(d);
+    KickDriftIntegrator<T>::allocate();
+    decay_.resize(this->nd_);
     decay_h_ = -1;
-    have_a_ = false;
   }
-  void invalidate() override { have_a_ = false; }
   bool step(double h) override {
     const std::size_t n = this->nd_;
     T* x = this->x();
     T* v = this->v();
     const auto& m = *this->so_;
     if (h != decay_h_) {  // e^{-C h/2}; recomputed only when h changes (the last, shortened step)
-      for (std::size_t d = 0; d < n; ++d) decay_[d] = static_cast<T>(std::exp(-0.5 * h * rate_[d]));
+      for (std::size_t d = 0; d < n; ++d) decay_[d] = static_cast<T>(std::exp(-0.5 * h * this->rate_[d]));
       decay_h_ = h;
     }
     // conservative acceleration at x0: reused from the previous step (FSAL)
     // unless the caller or an object projection changed x since
-    if (!have_a_ || m.has_objects()) {
-      m.accel(this->t_, x, zero_.data(), a_.data());
-      ++this->stats_.rhs_evals;
-    }
+    this->first_kick_accel(this->t_, x);
     const T hh = static_cast<T>(h), h2 = static_cast<T>(0.5 * h);
     for (std::size_t d = 0; d < n; ++d) {
-      v[d] = decay_[d] * v[d] + h2 * a_[d];
+      v[d] = decay_[d] * v[d] + h2 * this->a_[d];
       x[d] += hh * v[d];
     }
-    m.accel(this->t_ + h, x, zero_.data(), a_.data());
+    m.accel(this->t_ + h, x, this->zero_.data(), this->a_.data());
     ++this->stats_.rhs_evals;
-    for (std::size_t d = 0; d < n; ++d) v[d] = decay_[d] * (v[d] + h2 * a_[d]);
-    have_a_ = true;
+    for (std::size_t d = 0; d < n; ++d) v[d] = decay_[d] * (v[d] + h2 * this->a_[d]);
+    this->have_a_ = true;
     return true;
   }
 
  private:
-  AlignedVector<T> a_, zero_, decay_;
-  std::vector<double> rate_;
+  AlignedVector<T> decay_;
   double decay_h_ = -1;
-  bool have_a_ = false;
 };
 
 }  // namespace wavetank

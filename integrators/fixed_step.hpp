@@ -9,6 +9,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "integrators/integrator.hpp"
 #include "models/aligned.hpp"
@@ -76,6 +77,37 @@ class FixedStepIntegrator : public Integrator<T> {
   std::size_t n_ = 0;   // state size
   std::size_t nd_ = 0;  // second-order: length of x (and v); first-order: n_
   Outcome fail_;
+};
+
+// Base of the kick-drift methods with exact damping (velocity Verlet, the
+// splitting compositions): a kick uses the conservative acceleration at x
+// (zero velocity: the damping rate of each dof, rate_, is applied exactly by
+// the method), and the acceleration of a step's last kick is reused by the
+// next step's first (FSAL) until the caller changes the state or objects may
+// have moved it.
+template <class T>
+class KickDriftIntegrator : public FixedStepIntegrator<T> {
+ protected:
+  void allocate() override {
+    const std::size_t n = this->nd_;
+    a_.assign(n, T(0));
+    zero_.assign(n, T(0));
+    rate_.resize(n);
+    for (std::size_t d = 0; d < n; ++d) rate_[d] = this->so_->damping_rate(d);
+    have_a_ = false;
+  }
+  void invalidate() override { have_a_ = false; }
+  // a_ = the conservative acceleration at (t, x), unless the last kick's still holds
+  void first_kick_accel(double t, const T* x) {
+    if (!have_a_ || this->so_->has_objects()) {
+      this->so_->accel(t, x, zero_.data(), a_.data());
+      ++this->stats_.rhs_evals;
+    }
+  }
+
+  AlignedVector<T> a_, zero_;
+  std::vector<double> rate_;
+  bool have_a_ = false;
 };
 
 }  // namespace wavetank

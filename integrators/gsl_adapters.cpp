@@ -82,8 +82,7 @@ class GslIntegrator final : public Integrator<double> {
       t += h;
       t_ = t;
       ++stats_.steps;
-      for (std::size_t d = 0; d < dim_; ++d)
-        if (!std::isfinite(y_[d])) return {OutcomeStatus::non_finite, "state became non-finite at t = " + std::to_string(t)};
+      if (Outcome o = finite_state(y_, dim_, t); !o.ok()) return o;
     }
     return {};
   }
@@ -91,7 +90,7 @@ class GslIntegrator final : public Integrator<double> {
   Outcome advance_to(double t_out) override {
     if (!setup_error_.empty()) return {OutcomeStatus::library_error, setup_error_};
     const long left = cfg_.max_steps - stats_.steps;
-    if (left <= 0) return {OutcomeStatus::step_limit, "step limit of " + std::to_string(cfg_.max_steps) + " reached"};
+    if (left <= 0) return step_limit_outcome(cfg_.max_steps);
     int status = GSL_SUCCESS;
     {
       // the driver's own objects, stepped here so that the step limit is
@@ -113,9 +112,7 @@ class GslIntegrator final : public Integrator<double> {
       stats_.rejected = base_rejected_ + static_cast<long>(driver_->e->failed_steps);
     }
     if (status != GSL_SUCCESS) return to_outcome(status);
-    for (std::size_t d = 0; d < dim_; ++d)
-      if (!std::isfinite(y_[d])) return {OutcomeStatus::non_finite, "state became non-finite"};
-    return {};
+    return finite_state(y_, dim_);
   }
 
   // y changed: multistep history and FSAL values are stale

@@ -12,6 +12,7 @@
 // After the driver changes y (a disturbance, a constraint projection) it
 // calls reset(t): cached derivatives and multistep history are stale.
 #pragma once
+#include <cmath>
 #include <limits>
 #include <memory>
 #include <string>
@@ -73,6 +74,24 @@ struct Outcome {
   std::string message;
   bool ok() const { return status == OutcomeStatus::ok; }
 };
+
+// The library adapters' (SUNDIALS, GSL) checks, one wording for all: ok, or
+// non_finite when a component of y[0, n) is not finite (after a fixed step
+// at time t, or after an advance).
+inline Outcome finite_state(const double* y, std::size_t n, double t) {
+  for (std::size_t d = 0; d < n; ++d)
+    if (!std::isfinite(y[d])) return {OutcomeStatus::non_finite, "state became non-finite at t = " + std::to_string(t)};
+  return {};
+}
+inline Outcome finite_state(const double* y, std::size_t n) {
+  for (std::size_t d = 0; d < n; ++d)
+    if (!std::isfinite(y[d])) return {OutcomeStatus::non_finite, "state became non-finite"};
+  return {};
+}
+// An adaptive run that has taken its cfg.max_steps steps.
+inline Outcome step_limit_outcome(long max_steps) {
+  return {OutcomeStatus::step_limit, "step limit of " + std::to_string(max_steps) + " reached"};
+}
 
 template <class T>
 class Integrator {

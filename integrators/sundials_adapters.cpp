@@ -1,5 +1,8 @@
-// SUNDIALS adapters (one file over the ~400-line guide: CVODE and ARKODE share
-// one wrapper class, its callbacks and its linear-solver set-up). The state is the caller's buffer wrapped by
+// SUNDIALS adapters: CVODE and ARKODE share one wrapper class, its callbacks
+// and its linear-solver set-up, so that each flag, counter and restart is
+// handled in one place; what holds no integrator state (the RAII owners, the
+// per-family counter and free calls, flags to outcomes, the CSR copy, the
+// table names) is in sundials_support.cpp. The state is the caller's buffer wrapped by
 // N_VMake_Serial (no copy); y' = F(t, y) is the model's rhs and its Jacobian
 // (for a second-order model [[0, I], [d a/d x, -C]], C = diag(gamma / m) on
 // free dofs) goes to SPGMR as the model's exact product rhs_jac_vec and to the
@@ -8,9 +11,7 @@
 // The fixed-step ERK variants are driver-stepped: one ARK_ONE_STEP call per
 // step of the size the driver gives. Every SUNDIALS object has one RAII
 // owner; every return flag goes through check(); library messages are
-// captured by an error handler. (Past 400 lines: one class drives every
-// SUNDIALS family so that each flag, counter and restart is handled in one
-// place.) The IMEX variant hands ARKStep the split of
+// captured by an error handler. The IMEX variant hands ARKStep the split of
 // integrators/imex_split.hpp and KLU the CSR Jacobian of its implicit part.
 #include "integrators/sundials_adapters.hpp"
 
@@ -26,6 +27,7 @@
 #include <sunmatrix/sunmatrix_sparse.h>
 
 #include "integrators/imex_split.hpp"
+#include "integrators/sundials_support.hpp"
 
 #include <Eigen/Sparse>
 
@@ -37,15 +39,7 @@ namespace wavetank {
 
 namespace {
 
-struct CtxDel { void operator()(SUNContext c) const { SUNContext_Free(&c); } };
-struct VecDel { void operator()(N_Vector v) const { N_VDestroy(v); } };
-struct LsDel { void operator()(SUNLinearSolver s) const { SUNLinSolFree(s); } };
-struct MatDel { void operator()(SUNMatrix m) const { SUNMatDestroy(m); } };
-using CtxPtr = std::unique_ptr<std::remove_pointer_t<SUNContext>, CtxDel>;
-using VecPtr = std::unique_ptr<std::remove_pointer_t<N_Vector>, VecDel>;
-using LsPtr = std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LsDel>;
-using MatPtr = std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatDel>;
-
+using namespace sundials_detail;
 
 class SundialsIntegrator final : public Integrator<double> {
  public:
@@ -109,8 +103,7 @@ class SundialsIntegrator final : public Integrator<double> {
       if (flag < 0) return to_outcome(flag);
       t += h;
       t_ = t;
-      for (std::size_t d = 0; d < n_; ++d)
-        if (!std::isfinite(y_[d])) return {OutcomeStatus::non_finite, "state became non-finite at t = " + std::to_string(t)};
+      if (Outcome o = finite_state(y_, n_, t); !o.ok()) return o;
     }
     return {};
   }
@@ -118,8 +111,7 @@ class SundialsIntegrator final : public Integrator<double> {
   Outcome advance_to(double t_out) override {
     if (!setup_error_.empty()) return {OutcomeStatus::library_error, setup_error_};
     const long left = cfg_.max_steps - stats_.steps;
-    if (left <= 0)
-      return {OutcomeStatus::step_limit, "step limit of " + std::to_string(cfg_.max_steps) + " reached"};
+    if (left <= 0) return step_limit_outcome(cfg_.max_steps);
     last_msg_.clear();
     double tret = t_;
     int flag = 0;
@@ -146,8 +138,7 @@ class SundialsIntegrator final : public Integrator<double> {
     t_ = tret;
     collect();
     if (flag < 0) return to_outcome(flag);
-    for (std::size_t d = 0; d < n_; ++d)
-      if (!std::isfinite(y_[d])) return {OutcomeStatus::non_finite, "state became non-finite"};
+    if (Outcome o = finite_state(y_, n_); !o.ok()) return o;
     t_ = t_out;
     return {};
   }
@@ -193,14 +184,8 @@ class SundialsIntegrator final : public Integrator<double> {
   static int sparse_jac(double, N_Vector y, N_Vector, SUNMatrix J, void* ud, N_Vector, N_Vector, N_Vector) {
     auto* self = static_cast<SundialsIntegrator*>(ud);
     auto& sp = self->split_;
-    if (SM_NNZ_S(J) < static_cast<sunindextype>(sp.nnz()) && SUNSparseMatrix_Reallocate(J, sp.nnz()) != 0) return -1;
     sp.jacobian(N_VGetArrayPointer(y), self->jval_);
-    for (std::size_t i = 0; i < sp.row_ptr().size(); ++i) SM_INDEXPTRS_S(J)[i] = sp.row_ptr()[i];
-    for (std::size_t q = 0; q < sp.nnz(); ++q) {
-      SM_INDEXVALS_S(J)[q] = sp.col_idx()[q];
-      SM_DATA_S(J)[q] = self->jval_[q];
-    }
-    return 0;
+    return write_csr(J, sp.row_ptr().size(), sp.nnz(), sp.row_ptr().data(), sp.col_idx().data(), self->jval_.data());
   }
   // CVODE with KLU: the model's exact Jacobian, duplicates summed into CSR by
   // Eigen (row-major), written with its pattern every call (KLU refactors
@@ -215,14 +200,8 @@ class SundialsIntegrator final : public Integrator<double> {
     auto& A = self->jcsr_;
     A.setFromTriplets(self->jx_.begin(), self->jx_.end());
     A.makeCompressed();
-    const auto nnz = static_cast<sunindextype>(A.nonZeros());
-    if (SM_NNZ_S(J) < nnz && SUNSparseMatrix_Reallocate(J, nnz) != 0) return -1;
-    for (Eigen::Index i = 0; i <= A.rows(); ++i) SM_INDEXPTRS_S(J)[i] = A.outerIndexPtr()[i];
-    for (sunindextype q = 0; q < nnz; ++q) {
-      SM_INDEXVALS_S(J)[q] = A.innerIndexPtr()[q];
-      SM_DATA_S(J)[q] = A.valuePtr()[q];
-    }
-    return 0;
+    return write_csr(J, static_cast<std::size_t>(A.rows()) + 1, static_cast<std::size_t>(A.nonZeros()),
+                     A.outerIndexPtr(), A.innerIndexPtr(), A.valuePtr());
   }
   static int jtimes(N_Vector w, N_Vector Jw, double t, N_Vector y, N_Vector, void* ud, N_Vector) {
     auto* self = static_cast<SundialsIntegrator*>(ud);
@@ -349,45 +328,7 @@ class SundialsIntegrator final : public Integrator<double> {
 
   // counters since the last (Re)Init, added to the accumulated ones
   void collect() {
-    IntegratorStats s;
-    long nfi = 0;
-    switch (spec_.kind) {
-      case SundialsKind::cvode_adams:
-      case SundialsKind::cvode_bdf: {
-        long lin_rhs = 0;
-        CVodeGetNumSteps(mem_, &s.steps);
-        CVodeGetNumRhsEvals(mem_, &s.rhs_evals);
-        CVodeGetNumLinRhsEvals(mem_, &lin_rhs);
-        s.rhs_evals += lin_rhs;
-        CVodeGetNumJacEvals(mem_, &s.jac_evals);
-        CVodeGetNumJtimesEvals(mem_, &s.jv_evals);
-        CVodeGetNumLinIters(mem_, &s.lin_iters);
-        CVodeGetNumNonlinSolvIters(mem_, &s.nonlin_iters);
-        CVodeGetNumErrTestFails(mem_, &s.rejected);
-        CVodeGetNumNonlinSolvConvFails(mem_, &s.failures);
-        break;
-      }
-      case SundialsKind::arkode_erk:
-        ERKStepGetNumSteps(mem_, &s.steps);
-        ERKStepGetNumRhsEvals(mem_, &s.rhs_evals);
-        ERKStepGetNumErrTestFails(mem_, &s.rejected);
-        break;
-      case SundialsKind::arkode_dirk:
-      case SundialsKind::arkode_imex: {
-        long fe = 0, lin_rhs = 0;
-        ARKStepGetNumSteps(mem_, &s.steps);
-        ARKStepGetNumRhsEvals(mem_, &fe, &nfi);
-        ARKStepGetNumLinRhsEvals(mem_, &lin_rhs);
-        s.rhs_evals = fe + nfi + lin_rhs;
-        ARKStepGetNumJacEvals(mem_, &s.jac_evals);
-        ARKStepGetNumJtimesEvals(mem_, &s.jv_evals);
-        ARKStepGetNumLinIters(mem_, &s.lin_iters);
-        ARKStepGetNumNonlinSolvIters(mem_, &s.nonlin_iters);
-        ARKStepGetNumErrTestFails(mem_, &s.rejected);
-        ARKStepGetNumNonlinSolvConvFails(mem_, &s.failures);
-        break;
-      }
-    }
+    const IntegratorStats s = read_counters(spec_.kind, mem_);
     stats_.steps = base_.steps + s.steps;
     stats_.rhs_evals = base_.rhs_evals + s.rhs_evals;
     stats_.jac_evals = base_.jac_evals + s.jac_evals;
@@ -398,31 +339,11 @@ class SundialsIntegrator final : public Integrator<double> {
     stats_.failures = base_.failures + s.failures;
   }
 
-  // The one place where SUNDIALS flags become outcomes (CV_* and ARK_* share values).
-  Outcome to_outcome(int flag) const {
-    static_assert(CV_TOO_MUCH_WORK == ARK_TOO_MUCH_WORK && CV_ERR_FAILURE == ARK_ERR_FAILURE &&
-                  CV_CONV_FAILURE == ARK_CONV_FAILURE);
-    const std::string msg = last_msg_.empty() ? "flag " + std::to_string(flag) : last_msg_;
-    switch (flag) {
-      case CV_TOO_MUCH_WORK: return {OutcomeStatus::step_limit, msg};
-      case CV_ERR_FAILURE:
-      case CV_CONV_FAILURE:
-      case CV_LSETUP_FAIL:
-      case CV_LSOLVE_FAIL: return {OutcomeStatus::convergence_failure, msg};
-      default: return {OutcomeStatus::library_error, msg};
-    }
-  }
+  Outcome to_outcome(int flag) const { return sundials_detail::to_outcome(flag, last_msg_); }
 
   void free_mem() {
     if (!mem_) return;
-    switch (spec_.kind) {
-      case SundialsKind::cvode_adams:
-      case SundialsKind::cvode_bdf: CVodeFree(&mem_); break;
-      case SundialsKind::arkode_erk: ERKStepFree(&mem_); break;
-      case SundialsKind::arkode_dirk:
-      case SundialsKind::arkode_imex: ARKStepFree(&mem_); break;
-    }
-    mem_ = nullptr;
+    free_memory(spec_.kind, mem_);
     ls_.reset();
     A_.reset();
     yv_.reset();
@@ -454,24 +375,6 @@ class SundialsIntegrator final : public Integrator<double> {
 
 std::unique_ptr<Integrator<double>> make_sundials(const SundialsSpec& spec) {
   return std::make_unique<SundialsIntegrator>(spec);
-}
-
-int arkode_erk_table(const std::string& id) {
-  if (id == "ARKODE_HEUN_EULER_2_1_2") return ARKODE_HEUN_EULER_2_1_2;
-  if (id == "ARKODE_BOGACKI_SHAMPINE_4_2_3") return ARKODE_BOGACKI_SHAMPINE_4_2_3;
-  if (id == "ARKODE_ZONNEVELD_5_3_4") return ARKODE_ZONNEVELD_5_3_4;
-  if (id == "ARKODE_DORMAND_PRINCE_7_4_5") return ARKODE_DORMAND_PRINCE_7_4_5;
-  if (id == "ARKODE_VERNER_8_5_6") return ARKODE_VERNER_8_5_6;
-  if (id == "ARKODE_FEHLBERG_13_7_8") return ARKODE_FEHLBERG_13_7_8;
-  if (id == "ARKODE_ARK436L2SA_ERK_6_3_4") return ARKODE_ARK436L2SA_ERK_6_3_4;
-  throw std::invalid_argument("unknown ERK table " + id);
-}
-
-int arkode_dirk_table(const std::string& id) {
-  if (id == "ARKODE_SDIRK_5_3_4") return ARKODE_SDIRK_5_3_4;
-  if (id == "ARKODE_SDIRK_2_1_2") return ARKODE_SDIRK_2_1_2;
-  if (id == "ARKODE_ARK436L2SA_DIRK_6_3_4") return ARKODE_ARK436L2SA_DIRK_6_3_4;
-  throw std::invalid_argument("unknown DIRK table " + id);
 }
 
 }  // namespace wavetank

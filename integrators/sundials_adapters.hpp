@@ -5,8 +5,8 @@
 // ARKStep with an implicit DIRK table (Newton + SPGMR), and ARKStep IMEX
 // (additive ARK 4(3)6L: the springs implicit, damping and external forces
 // explicit; Newton with the sparse CSR Jacobian and SUNDIALS' KLU). The
-// SUNDIALS headers stay in sundials_adapters.cpp; the registry sees only
-// this spec.
+// SUNDIALS headers stay in sundials_adapters.cpp and sundials_support.*;
+// the registry sees only this spec.
 #pragma once
 #include <memory>
 #include <string>

@@ -41,21 +41,15 @@ Splitting yoshida4_splitting();
 Splitting blanes_moan4_splitting();
 
 template <class T>
-class SplittingIntegrator : public FixedStepIntegrator<T> {
+class SplittingIntegrator : public KickDriftIntegrator<T> {
  public:
   explicit SplittingIntegrator(Splitting s) : s_(std::move(s)) {}
 
  protected:
   void allocate() override {
-    const std::size_t n = this->nd_;
-    a_.assign(n, T(0));
-    zero_.assign(n, T(0));
-    rate_.resize(n);
-    for (std::size_t d = 0; d < n; ++d) rate_[d] = this->so_->damping_rate(d);
+    KickDriftIntegrator<T>::allocate();
     tables_h_ = -1;
-    have_a_ = false;
   }
-  void invalidate() override { have_a_ = false; }
   bool step(double h) override {
     if (h != tables_h_) make_tables(h);
     const std::size_t n = this->nd_;
@@ -65,14 +59,11 @@ class SplittingIntegrator : public FixedStepIntegrator<T> {
     double t = this->t_;
     // FSAL: the first kick's acceleration is the previous step's last one
     // unless the caller changed the state (reset) or objects may have moved it
-    if (!have_a_ || m.has_objects()) {
-      m.accel(t, x, zero_.data(), a_.data());
-      ++this->stats_.rhs_evals;
-    }
+    this->first_kick_accel(t, x);
     const std::size_t s = s_.a.size();
     for (std::size_t i = 0; i < s; ++i) {
       const T kb = static_cast<T>(s_.b[i] * h);
-      for (std::size_t d = 0; d < n; ++d) v[d] += kb * a_[d];
+      for (std::size_t d = 0; d < n; ++d) v[d] += kb * this->a_[d];
       const T* ax = drift_x_[i].data();
       const T* av = drift_v_[i].data();
       for (std::size_t d = 0; d < n; ++d) {
@@ -80,12 +71,12 @@ class SplittingIntegrator : public FixedStepIntegrator<T> {
         v[d] *= av[d];
       }
       t += s_.a[i] * h;
-      m.accel(t, x, zero_.data(), a_.data());
+      m.accel(t, x, this->zero_.data(), this->a_.data());
       ++this->stats_.rhs_evals;
     }
     const T kb = static_cast<T>(s_.b[s] * h);
-    for (std::size_t d = 0; d < n; ++d) v[d] += kb * a_[d];
-    have_a_ = true;
+    for (std::size_t d = 0; d < n; ++d) v[d] += kb * this->a_[d];
+    this->have_a_ = true;
     return true;
   }
 
@@ -98,7 +89,7 @@ class SplittingIntegrator : public FixedStepIntegrator<T> {
     for (std::size_t i = 0; i < s; ++i) {
       const double tau = s_.a[i] * h;
       for (std::size_t d = 0; d < n; ++d) {
-        const double r = rate_[d];
+        const double r = this->rate_[d];
         drift_x_[i][d] = static_cast<T>(r > 0 ? -std::expm1(-r * tau) / r : tau);
         drift_v_[i][d] = static_cast<T>(std::exp(-r * tau));
       }
@@ -107,11 +98,8 @@ class SplittingIntegrator : public FixedStepIntegrator<T> {
   }
 
   Splitting s_;
-  AlignedVector<T> a_, zero_;
-  std::vector<double> rate_;
   std::vector<AlignedVector<T>> drift_x_, drift_v_;
   double tables_h_ = -1;
-  bool have_a_ = false;
 };
 
 template <class T>
