@@ -13,6 +13,7 @@
 
 #include <string>
 
+#include "experiments/bench/bench_common.hpp"
 #include "io/scene_io.hpp"
 #include "models/aligned.hpp"
 #include "models/iwave.hpp"
@@ -43,12 +44,10 @@ void counters(benchmark::State& st, std::size_t nodes, int threads) {
   st.counters["threads"] = threads;
 }
 
-template <class T>
-void BM_WaveEquation(benchmark::State& st) {
-  const int N = static_cast<int>(st.range(0)), threads = static_cast<int>(st.range(3));
-  const bool fast = st.range(1) != 0, bar = st.range(2) != 0;
-  const std::string bathy = bar ? "kind = \"bar\"\ncenter = 2.0\nwidth = 1.0\nshallow = 0.2\n" : "";
-  WaveEquationModel<T> m(height_scene(N, "kind = \"wave_equation\"\nlaplacian = \"nine_point\"", "vertical", bathy));
+// The force pass of model m on a fixed ripple, clear (reference) or fast, on
+// `threads` threads: the loop every clear/fast row times.
+template <class T, class M>
+void time_force_pass(benchmark::State& st, M& m, bool fast, int threads) {
   m.set_threads(threads);
   auto z = ripple<T>(m.nodes());
   AlignedVector<T> f(m.nodes());
@@ -61,19 +60,20 @@ void BM_WaveEquation(benchmark::State& st) {
 }
 
 template <class T>
+void BM_WaveEquation(benchmark::State& st) {
+  const int N = static_cast<int>(st.range(0)), threads = static_cast<int>(st.range(3));
+  const bool fast = st.range(1) != 0, bar = st.range(2) != 0;
+  const std::string bathy = bar ? "kind = \"bar\"\ncenter = 2.0\nwidth = 1.0\nshallow = 0.2\n" : "";
+  WaveEquationModel<T> m(height_scene(N, "kind = \"wave_equation\"\nlaplacian = \"nine_point\"", "vertical", bathy));
+  time_force_pass<T>(st, m, fast, threads);
+}
+
+template <class T>
 void BM_Iwave(benchmark::State& st) {
   const int N = static_cast<int>(st.range(0)), threads = static_cast<int>(st.range(2));
   const bool fast = st.range(1) != 0;
   IwaveModel<T> m(height_scene(N, "kind = \"iwave\"\nP = 6", "fixed"));
-  m.set_threads(threads);
-  auto z = ripple<T>(m.nodes());
-  AlignedVector<T> f(m.nodes());
-  for (auto _ : st) {
-    if (fast) m.fast_spring_forces(z.data(), f.data());
-    else m.reference_spring_forces(z.data(), f.data());
-    benchmark::DoNotOptimize(f.data());
-  }
-  counters(st, m.nodes(), threads);
+  time_force_pass<T>(st, m, fast, threads);
 }
 
 template <class T>
@@ -90,28 +90,20 @@ void BM_IwaveSpectral(benchmark::State& st) {
   counters(st, m.nodes(), 1);
 }
 
-void sizes(benchmark::internal::Benchmark* b, const std::vector<std::vector<int64_t>>& rest, bool big) {
-  std::vector<int64_t> ns = {50, 128, 256, 512, 1024};
-  if (big) ns.push_back(2048);
-  std::vector<std::vector<int64_t>> args = {ns};
-  for (const auto& r : rest) args.push_back(r);
-  b->ArgsProduct(args)->UseRealTime()->MinTime(0.05)->Unit(benchmark::kMicrosecond);
-}
-
 }  // namespace
 
 void register_height_field_benchmarks(bool big) {
   // the clear rows run one thread; the fast rows one and two
-  sizes(benchmark::RegisterBenchmark("BM_WaveEquation<float>", BM_WaveEquation<float>), {{0}, {0, 1}, {1}}, big);
-  sizes(benchmark::RegisterBenchmark("BM_WaveEquation<float>", BM_WaveEquation<float>), {{1}, {0, 1}, {1, 2}}, big);
-  sizes(benchmark::RegisterBenchmark("BM_WaveEquation<double>", BM_WaveEquation<double>), {{0}, {0, 1}, {1}}, big);
-  sizes(benchmark::RegisterBenchmark("BM_WaveEquation<double>", BM_WaveEquation<double>), {{1}, {0, 1}, {1, 2}}, big);
-  sizes(benchmark::RegisterBenchmark("BM_Iwave<float>", BM_Iwave<float>), {{0}, {1}}, big);
-  sizes(benchmark::RegisterBenchmark("BM_Iwave<float>", BM_Iwave<float>), {{1}, {1, 2}}, big);
-  sizes(benchmark::RegisterBenchmark("BM_Iwave<double>", BM_Iwave<double>), {{0}, {1}}, big);
-  sizes(benchmark::RegisterBenchmark("BM_Iwave<double>", BM_Iwave<double>), {{1}, {1, 2}}, big);
-  sizes(benchmark::RegisterBenchmark("BM_IwaveSpectral<float>", BM_IwaveSpectral<float>), {}, big);
-  sizes(benchmark::RegisterBenchmark("BM_IwaveSpectral<double>", BM_IwaveSpectral<double>), {}, big);
+  grid_sizes(benchmark::RegisterBenchmark("BM_WaveEquation<float>", BM_WaveEquation<float>), {{0}, {0, 1}, {1}}, big);
+  grid_sizes(benchmark::RegisterBenchmark("BM_WaveEquation<float>", BM_WaveEquation<float>), {{1}, {0, 1}, {1, 2}}, big);
+  grid_sizes(benchmark::RegisterBenchmark("BM_WaveEquation<double>", BM_WaveEquation<double>), {{0}, {0, 1}, {1}}, big);
+  grid_sizes(benchmark::RegisterBenchmark("BM_WaveEquation<double>", BM_WaveEquation<double>), {{1}, {0, 1}, {1, 2}}, big);
+  grid_sizes(benchmark::RegisterBenchmark("BM_Iwave<float>", BM_Iwave<float>), {{0}, {1}}, big);
+  grid_sizes(benchmark::RegisterBenchmark("BM_Iwave<float>", BM_Iwave<float>), {{1}, {1, 2}}, big);
+  grid_sizes(benchmark::RegisterBenchmark("BM_Iwave<double>", BM_Iwave<double>), {{0}, {1}}, big);
+  grid_sizes(benchmark::RegisterBenchmark("BM_Iwave<double>", BM_Iwave<double>), {{1}, {1, 2}}, big);
+  grid_sizes(benchmark::RegisterBenchmark("BM_IwaveSpectral<float>", BM_IwaveSpectral<float>), {}, big);
+  grid_sizes(benchmark::RegisterBenchmark("BM_IwaveSpectral<double>", BM_IwaveSpectral<double>), {}, big);
 }
 
 }  // namespace wavetank::bench
