@@ -34,6 +34,9 @@ int run_guarded(const std::function<int()>& body);
 // any work; on refusal prints "wavetank: refused: PATH: rule" and returns
 // nothing (the caller exits 2).
 std::optional<io::OutputDir> open_output_dir(const std::string& out, bool force);
+// The same for one output file of `kind` (io::OutputFile, emplaced into
+// `file`): false after printing "wavetank: refused: ..." (the caller exits 2).
+bool open_output_file(std::optional<io::OutputFile>& file, const std::string& path, bool force, io::FileKind kind);
 
 struct SimulateArgs {
   std::string scene;

@@ -23,14 +23,8 @@ bool is_compare_table(const std::string& path) {
 int cmd_compare(const std::string& a, const std::string& b, const std::string& out, bool force) {
   // the output rules and the lock first: a refused --out costs no work
   std::optional<io::OutputFile> file;
-  if (!out.empty()) {
-    try {
-      file.emplace(out, force, io::FileKind{"a table written by wavetank compare", is_compare_table});
-    } catch (const std::exception& e) {
-      std::cerr << "wavetank: refused: " << e.what() << "\n";
-      return 2;
-    }
-  }
+  if (!out.empty() && !open_output_file(file, out, force, {"a table written by wavetank compare", is_compare_table}))
+    return 2;
   ResultData ra, rb;
   try {
     ra = read_result(a);

@@ -50,13 +50,9 @@ int export_xdmf(const ExportArgs& a) {
   }
   const std::string h5 = a.xdmf.substr(0, a.xdmf.size() - 5) + ".h5";
   std::optional<io::OutputFile> xf, hf;
-  try {
-    xf.emplace(a.xdmf, a.force, io::FileKind{"an XDMF file written by wavetank", io::is_wavetank_xdmf});
-    hf.emplace(h5, a.force, io::FileKind{"an HDF5 file written by wavetank", io::is_wavetank_h5});
-  } catch (const std::exception& e) {
-    std::cerr << "wavetank: refused: " << e.what() << "\n";
+  if (!open_output_file(xf, a.xdmf, a.force, {"an XDMF file written by wavetank", io::is_wavetank_xdmf}) ||
+      !open_output_file(hf, h5, a.force, {"an HDF5 file written by wavetank", io::is_wavetank_h5}))
     return 2;
-  }
   return run_guarded([&] {
     const ResultSurface surf(a.result);
     const auto ks = pick_frames(surf, a.snapshot);
@@ -82,12 +78,7 @@ int export_glb(const ExportArgs& a) {
     return 2;
   }
   std::optional<io::OutputFile> file;
-  try {
-    file.emplace(a.glb, a.force, io::FileKind{"a glTF file written by wavetank", is_wavetank_glb});
-  } catch (const std::exception& e) {
-    std::cerr << "wavetank: refused: " << e.what() << "\n";
-    return 2;
-  }
+  if (!open_output_file(file, a.glb, a.force, {"a glTF file written by wavetank", is_wavetank_glb})) return 2;
   return run_guarded([&] {
     const ResultSurface surf(a.result);
     const auto ks = pick_frames(surf, a.snapshot);

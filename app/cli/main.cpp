@@ -7,6 +7,37 @@
 #include "io/interrupt.hpp"
 #include "io/provenance.hpp"
 
+namespace {
+
+// The scene argument and --set of every command that reads a scene.
+void add_scene(CLI::App* a, std::string& scene, std::vector<std::string>& set, const std::string& set_help) {
+  a->add_option("scene", scene, "scene TOML file")->required();
+  a->add_option("--set", set, set_help);
+}
+
+// --out and --force of every command that writes a result directory.
+void add_result_out(CLI::App* a, std::string& out, bool& force) {
+  a->add_option("--out", out, "result directory (a new path, or a wavetank result to replace with --force)")
+      ->required();
+  a->add_flag("--force", force, "replace an existing wavetank result at --out (never anything else)");
+}
+
+// --quiet and --max-output of every command that runs a scene into results.
+void add_run_limits(CLI::App* a, bool& quiet, const std::string& quiet_help, std::string& max_output,
+                    const std::string& max_help) {
+  a->add_flag("--quiet", quiet, quiet_help);
+  a->add_option("--max-output", max_output, max_help)->capture_default_str();
+}
+
+// The result directory every command that reads one back takes.
+void add_result_in(CLI::App* a, std::string& result) {
+  a->add_option("result", result, "result directory (with positions.npy)")->required();
+}
+
+const char* const kQuietHelp = "no progress line (there is none when stderr is not a terminal)";
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace wavetank;
   set_command_line(argc, argv);
@@ -15,34 +46,25 @@ int main(int argc, char** argv) {
 
   SimulateArgs sim;
   auto* s = app.add_subcommand("simulate", "run a scene with an integrator and write a result directory");
-  s->add_option("scene", sim.scene, "scene TOML file")->required();
-  s->add_option("--set", sim.set, "override a scene key: key=value (repeatable), e.g. --set model.c=10");
+  add_scene(s, sim.scene, sim.set, "override a scene key: key=value (repeatable), e.g. --set model.c=10");
   s->add_option("--integrator", sim.integrator, "integrator name (see `wavetank integrators`)");
   s->add_option("--dt", sim.dt, "time step (fixed-step methods; step hint for adaptive ones)");
   s->add_option("--rtol", sim.rtol, "relative tolerance (adaptive methods)");
   s->add_option("--atol", sim.atol, "absolute tolerance (adaptive methods)");
-  s->add_option("--out", sim.out, "result directory (a new path, or a wavetank result to replace with --force)")
-      ->required();
-  s->add_flag("--force", sim.force, "replace an existing wavetank result at --out (never anything else)");
-  s->add_flag("--quiet", sim.quiet, "no progress line (there is none when stderr is not a terminal)");
-  s->add_option("--max-output", sim.max_output,
-                "refuse a run whose files would exceed SIZE (estimated from the scene; e.g. 500MB, 10GiB)")
-      ->capture_default_str();
+  add_result_out(s, sim.out, sim.force);
+  add_run_limits(s, sim.quiet, kQuietHelp, sim.max_output,
+                 "refuse a run whose files would exceed SIZE (estimated from the scene; e.g. 500MB, 10GiB)");
 
   std::string vscene;
   std::vector<std::string> vset;
   auto* v = app.add_subcommand("validate", "check a scene and print it fully resolved (JSON)");
-  v->add_option("scene", vscene, "scene TOML file")->required();
-  v->add_option("--set", vset, "override a scene key: key=value");
+  add_scene(v, vscene, vset, "override a scene key: key=value");
 
   ReferenceArgs ref;
   auto* r = app.add_subcommand("reference", "compute an exact/spectral reference for a scene (same result format)");
-  r->add_option("scene", ref.scene, "scene TOML file")->required();
-  r->add_option("--set", ref.set, "override a scene key: key=value (repeatable)");
+  add_scene(r, ref.scene, ref.set, "override a scene key: key=value (repeatable)");
   r->add_option("--kind", ref.kind, "lattice | scheme | membrane | water | ocean");
-  r->add_option("--out", ref.out, "result directory (a new path, or a wavetank result to replace with --force)")
-      ->required();
-  r->add_flag("--force", ref.force, "replace an existing wavetank result at --out (never anything else)");
+  add_result_out(r, ref.out, ref.force);
   r->add_option("--metres-per-h", ref.metres_per_h, "water/ocean: metres per grid step h");
   r->add_option("--seconds-per-unit", ref.seconds_per_unit,
                 "water/ocean: seconds per scene time unit (water: 0 = match the lattice)");
@@ -53,9 +75,7 @@ int main(int argc, char** argv) {
   r->add_option("--wind-dir", ref.wind_dir_deg, "ocean: wind direction in degrees from +x");
   r->add_option("--fetch", ref.fetch_m, "ocean (jonswap): fetch in metres");
   r->add_option("--seed", ref.seed, "ocean: random seed (std::mt19937_64)")->check(CLI::NonNegativeNumber);
-  r->add_flag("--quiet", ref.quiet, "no progress line");
-  r->add_option("--max-output", ref.max_output, "refuse a reference whose files would exceed SIZE")
-      ->capture_default_str();
+  add_run_limits(r, ref.quiet, "no progress line", ref.max_output, "refuse a reference whose files would exceed SIZE");
 
   std::string ca, cb, cout_csv;
   bool cforce = false;
@@ -70,7 +90,7 @@ int main(int argc, char** argv) {
   long msnap = 0;
   bool mascii = false, mforce = false;
   auto* me = app.add_subcommand("mesh", "export a snapshot of a result directory as a PLY triangle mesh");
-  me->add_option("result", mresult, "result directory (with positions.npy)")->required();
+  add_result_in(me, mresult);
   me->add_option("--snapshot", msnap, "snapshot index (see snapshots.csv)");
   me->add_option("--out", mout, "PLY file (a new path, or a PLY written by wavetank to replace with --force)")
       ->required();
@@ -79,7 +99,7 @@ int main(int argc, char** argv) {
 
   ExportArgs ex;
   auto* xp = app.add_subcommand("export", "a result's surface for ParaView (XDMF + HDF5) or Blender (glTF .glb)");
-  xp->add_option("result", ex.result, "result directory (with positions.npy)")->required();
+  add_result_in(xp, ex.result);
   xp->add_option("--xdmf", ex.xdmf, "OUT.xdmf (+ OUT.h5 beside it): every snapshot as an animated mesh");
   xp->add_option("--glb", ex.glb, "OUT.glb: binary glTF 2.0, the snapshots as morph targets with an animation");
   xp->add_option("--snapshot", ex.snapshot, "only this snapshot (see snapshots.csv)");
@@ -87,7 +107,7 @@ int main(int argc, char** argv) {
 
   RenderArgs rd;
   auto* rn = app.add_subcommand("render", "every snapshot of a result drawn off-screen and encoded by ffmpeg");
-  rn->add_option("result", rd.result, "result directory (with positions.npy)")->required();
+  add_result_in(rn, rd.result);
   rn->add_option("--mp4", rd.mp4, "OUT.mp4 (a new path, or a video written by wavetank to replace with --force)")
       ->required();
   rn->add_option("--fps", rd.fps, "snapshots per second of video")->capture_default_str();
@@ -111,16 +131,14 @@ int main(int argc, char** argv) {
   AdviseArgs adv;
   auto* ad = app.add_subcommand("advise", "which model a scene needs: each model's support, predicted error against "
                                           "exact water, measured cost, and the cheapest that meets --error");
-  ad->add_option("scene", adv.scene, "scene TOML file")->required();
-  ad->add_option("--set", adv.set, "override a scene key: key=value (repeatable)");
+  add_scene(ad, adv.scene, adv.set, "override a scene key: key=value (repeatable)");
   ad->add_option("--error", adv.error, "the relative l2 error to meet (default 0.05)");
   ad->add_option("--results", adv.results_root, "repository whose results/ hold the measured costs");
   ad->add_flag("--json", adv.json, "machine-readable");
 
   ViewArgs view;
   auto* vw = app.add_subcommand("view", "run a scene live in a window (GLFW + OpenGL); keys in the title/--help");
-  vw->add_option("scene", view.scene, "scene TOML file")->required();
-  vw->add_option("--set", view.set, "override a scene key: key=value");
+  add_scene(vw, view.scene, view.set, "override a scene key: key=value");
   vw->add_option("--width", view.width, "window width, pixels");
   vw->add_option("--height", view.height, "window height, pixels");
   vw->add_option("--tau", view.tau_px, "adaptive triangulation error bound, pixels");
@@ -147,8 +165,7 @@ int main(int argc, char** argv) {
   swp->add_option("--sbatch", sw.sbatch, "--slurm: an extra #SBATCH line, e.g. --sbatch=--partition=debug");
   swp->add_option("--merge", sw.merge, "tabulate DIR's runs (meta, series figures, errors) into DIR/merged.csv");
   swp->add_flag("--list", sw.list, "validate every run and print its id and axis values; run nothing");
-  swp->add_flag("--quiet", sw.quiet, "no progress line (there is none when stderr is not a terminal)");
-  swp->add_option("--max-output", sw.max_output, "refuse a run whose files would exceed SIZE")->capture_default_str();
+  add_run_limits(swp, sw.quiet, kQuietHelp, sw.max_output, "refuse a run whose files would exceed SIZE");
   swp->add_option("--run-one", sw.run_one, "run one run by id (how --jobs starts each run)")->group("");
 
   auto dispatch = [&]() -> int {

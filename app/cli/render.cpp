@@ -146,12 +146,7 @@ int cmd_render(const RenderArgs& a) {
     return 2;
   }
   std::optional<io::OutputFile> file;
-  try {
-    file.emplace(a.mp4, a.force, io::FileKind{"an MP4 video written by wavetank", is_wavetank_mp4});
-  } catch (const std::exception& e) {
-    std::cerr << "wavetank: refused: " << e.what() << "\n";
-    return 2;
-  }
+  if (!open_output_file(file, a.mp4, a.force, {"an MP4 video written by wavetank", is_wavetank_mp4})) return 2;
   return run_guarded([&] {
     const ResultSurface surf(a.result);  // refuses a result without snapshots
     const auto& p = surf.params();

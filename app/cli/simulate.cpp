@@ -101,6 +101,16 @@ std::optional<io::OutputDir> open_output_dir(const std::string& out, bool force)
   return std::nullopt;
 }
 
+bool open_output_file(std::optional<io::OutputFile>& file, const std::string& path, bool force, io::FileKind kind) {
+  try {
+    file.emplace(path, force, std::move(kind));
+    return true;
+  } catch (const std::exception& e) {
+    std::cerr << "wavetank: refused: " << e.what() << "\n";
+    return false;
+  }
+}
+
 int run_guarded(const std::function<int()>& body) {
   try {
     return body();
