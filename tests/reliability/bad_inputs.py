@@ -30,7 +30,6 @@ Fixture contents ("files": {path: spec}): a string (text), or an object:
   {"dir": true}                    a folder
   {"absent": true}                 no file here (removed from @RES@)
 """
-import hashlib
 import json
 import os
 import re
@@ -40,6 +39,8 @@ import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(os.path.dirname(HERE), "cli"))
+from file_tree import tree  # noqa: E402 - the one before/after comparison of the output tests
 TABLE = os.path.join(HERE, "bad_inputs.json")
 
 
@@ -231,23 +232,6 @@ def write_fixture(path, spec, env):
         raise SystemExit("fixture %s: unknown spec %s" % (path, spec))
     with open(path, "wb") as f:
         f.write(data)
-
-
-def tree(root):
-    out = {}
-    for r, dirs, files in os.walk(root):
-        for d in dirs:
-            out[os.path.relpath(os.path.join(r, d), root)] = "dir"
-        for f in files:
-            p = os.path.join(r, f)
-            rel = os.path.relpath(p, root)
-            if os.path.islink(p):
-                out[rel] = "link"
-            elif os.path.getsize(p) > (8 << 20):
-                out[rel] = "size %d" % os.path.getsize(p)  # a sparse fixture: not read through
-            else:
-                out[rel] = hashlib.sha256(open(p, "rb").read()).hexdigest()
-    return out
 
 
 def make_result(cli, src, work):
