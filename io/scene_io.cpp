@@ -33,6 +33,7 @@ const char* to_string(EdgeKind k) {
     case EdgeKind::periodic: return "periodic";
     case EdgeKind::half_cell: return "half_cell";
     case EdgeKind::absorbing: return "absorbing";
+    case EdgeKind::free: return "free";
   }
   return "?";
 }
@@ -43,6 +44,7 @@ bool parse_edge_kind(const std::string& s, EdgeKind& out) {
   else if (s == "periodic") out = EdgeKind::periodic;
   else if (s == "half_cell") out = EdgeKind::half_cell;
   else if (s == "absorbing") out = EdgeKind::absorbing;
+  else if (s == "free") out = EdgeKind::free;
   else return false;
   return true;
 }

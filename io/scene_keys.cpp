@@ -20,7 +20,7 @@ KeyValue grid_centre(const Scene& sc) {
 std::vector<std::pair<std::string, EdgeKind>> edge_kinds() {
   return {{"fixed", EdgeKind::fixed},         {"vertical", EdgeKind::vertical},
           {"periodic", EdgeKind::periodic},   {"half_cell", EdgeKind::half_cell},
-          {"absorbing", EdgeKind::absorbing}};
+          {"absorbing", EdgeKind::absorbing}, {"free", EdgeKind::free}};
 }
 
 Key<S> edge_key(const char* side, int q, const char* doc) {

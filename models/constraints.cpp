@@ -62,8 +62,9 @@ Constraints::Constraints(const ModelParams& p, const Scene& scene) {
   auto raise = [&](int k, NodeKind kd) {
     if (static_cast<int>(kd) > static_cast<int>(kind_[k])) kind_[k] = kd;
   };
+  // a free edge holds nothing (its nodes keep only their in-grid springs)
   auto edge_kind = [](EdgeKind e) {
-    return e == EdgeKind::fixed ? NodeKind::fixed : NodeKind::vertical;
+    return e == EdgeKind::fixed ? NodeKind::fixed : e == EdgeKind::free ? NodeKind::free : NodeKind::vertical;
   };
   for (int j = 0; j < p.ny; ++j)
     for (int i = 0; i < p.nx; ++i) {

@@ -15,7 +15,10 @@ namespace wavetank {
 // edge-parallel springs half stiffness, which makes DCT-I exact (docs/theory.md s.3).
 // absorbing is a reflecting (vertical-only) wall behind a sponge layer of
 // width boundary.sponge_width in which waves are damped (models/water.hpp).
-enum class EdgeKind { fixed, vertical, periodic, half_cell, absorbing };
+// free: the edge nodes are unconstrained and feel only their in-grid springs
+// (nothing outside the grid pulls on them): an all-free grid is an isolated
+// body whose linear and angular momenta are conserved.
+enum class EdgeKind { fixed, vertical, periodic, half_cell, absorbing, free };
 
 enum class Side { west = 0, east = 1, south = 2, north = 3 };  // i=0, i=nx-1, j=0, j=ny-1
 

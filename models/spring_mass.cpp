@@ -218,7 +218,8 @@ std::vector<Key<Scene>> spring_mass_keys() {
 
 ModelFeatures spring_mass_features() {
   ModelFeatures f;
-  f.edges = {EdgeKind::fixed, EdgeKind::vertical, EdgeKind::periodic, EdgeKind::half_cell, EdgeKind::absorbing};
+  f.edges = {EdgeKind::fixed, EdgeKind::vertical, EdgeKind::periodic, EdgeKind::half_cell, EdgeKind::absorbing,
+             EdgeKind::free};
   f.disturbances = {DisturbanceKind::velocity, DisturbanceKind::position, DisturbanceKind::force,
                      DisturbanceKind::noise};
   f.wavemakers = true;

@@ -156,6 +156,7 @@ TEST(ApproxArithmetic, OneFusedStepWithinTheSummedBound) {
       {g50, {"model.s=0.8", "boundary.kind=\"vertical\""}, 2},  // two chunks: front and last rows
       {g50 + island, {"grid.diagonals=false"}, 1},
       {"[grid]\nnx = 64\nny = 9\n", {"boundary.kind=\"vertical\""}, 2},  // rows a multiple of W: the Q flush
+      {g50, {"boundary.kind=\"free\""}, 2},  // nothing held: the top row moves (no all-fixed shortcut)
       {"[grid]\nnx = 33\nny = 40\n", {}, 1},      // just over 2 W (AVX-512)
       {"[grid]\nnx = 17\nny = 12\n", {}, 1},      // narrow: the two-pass approximate sweep
       {"[grid]\nnx = 1030\nny = 7\n", {}, 2},     // one-row blocks (ping-pong rows)

@@ -27,16 +27,19 @@ inline std::vector<Options> every_combination(const std::vector<Group>& groups) 
   return out;
 }
 
-// every edge kind, and two mixes of them
+// every edge kind, and three mixes of them
 inline Group edge_kinds() {
   return {{"boundary.kind=\"fixed\""},
           {"boundary.kind=\"vertical\""},
           {"boundary.kind=\"periodic\""},
           {"boundary.kind=\"half_cell\""},
+          {"boundary.kind=\"free\""},
           {"boundary.west=\"periodic\"", "boundary.east=\"periodic\"", "boundary.south=\"fixed\"",
            "boundary.north=\"half_cell\""},
           {"boundary.west=\"half_cell\"", "boundary.east=\"vertical\"", "boundary.south=\"periodic\"",
-           "boundary.north=\"periodic\""}};
+           "boundary.north=\"periodic\""},
+          {"boundary.west=\"free\"", "boundary.east=\"fixed\"", "boundary.south=\"free\"",
+           "boundary.north=\"vertical\""}};
 }
 
 // exact 1/l, and the fast 1/l with each of these Newton step counts
