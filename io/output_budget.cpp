@@ -11,7 +11,10 @@ namespace wavetank {
 
 namespace {
 constexpr double kBytesPerCell = 25;  // "%.17g" of a double and a comma, at most
-constexpr double kColumns = 13;       // t, step, energies (3), momenta (6), max/min height
+// t, step, energies (3), momenta (6), max/min height, and the modified energy
+// (only symplectic Euler and velocity Verlet write it: counted for every
+// method, so the estimate stays an upper bound)
+constexpr double kColumns = 14;
 // A count as a whole number while it is one, else in exponent form.
 std::string count_text(double n) {
   char buf[40];

@@ -3,6 +3,7 @@
 // series.csv, heights.npy, positions.npy, snapshots.csv and meta.json.
 #pragma once
 #include <string>
+#include <optional>
 #include <vector>
 
 #include "models/model.hpp"
@@ -15,6 +16,9 @@ struct SeriesRow {
   Energy energy;
   Momentum momentum;
   double max_height = 0, min_height = 0;
+  // the method's modified energy (run/modified_energy.hpp): a series.csv
+  // column after min_height when the method has one, absent otherwise
+  std::optional<double> modified_energy;
   std::vector<double> probes;  // heights at the probe nodes
 };
 

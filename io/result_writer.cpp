@@ -17,9 +17,7 @@ std::string num(double v) {
 
 ResultWriter::ResultWriter(io::OutputDir out, const ModelParams& p, std::size_t n_probes)
     : out_(std::move(out)), nx_(p.nx), ny_(p.ny), n_probes_(n_probes) {
-  std::string head = "t,step,kinetic,potential,energy_total,px,py,pz,lx,ly,lz,max_height,min_height";
-  for (std::size_t k = 0; k < n_probes_; ++k) head += ",probe" + std::to_string(k) + "_height";
-  series_ = open_text("series.csv", head + "\n");
+  series_ = open_text("series.csv", "");  // the header comes with the first row (series_header)
   snaps_ = open_text("snapshots.csv", "index,t,step\n");
   h_.emplace(partial_path("heights.npy"),
              std::vector<std::size_t>{static_cast<std::size_t>(ny_), static_cast<std::size_t>(nx_)});
@@ -52,8 +50,21 @@ std::size_t ResultWriter::buffered_bytes() const {
   return n;
 }
 
+// The header: the modified_energy column follows min_height (every older
+// column keeps its place) when the rows carry it; the first row decides.
+void ResultWriter::series_header(bool modified) {
+  std::string head = "t,step,kinetic,potential,energy_total,px,py,pz,lx,ly,lz,max_height,min_height";
+  if (modified) head += ",modified_energy";
+  for (std::size_t k = 0; k < n_probes_; ++k) head += ",probe" + std::to_string(k) + "_height";
+  put(series_.get(), "series.csv", head + "\n");
+  header_ = modified ? 2 : 1;
+}
+
 void ResultWriter::series(const SeriesRow& r) {
   io::throw_if_interrupted();
+  if (header_ == 0) series_header(r.modified_energy.has_value());
+  if ((header_ == 2) != r.modified_energy.has_value())
+    throw std::logic_error("ResultWriter: series rows with and without modified_energy");
   std::string& line = line_;  // reused: no allocation per row
   line.clear();
   auto add = [&](double v) {
@@ -73,6 +84,7 @@ void ResultWriter::series(const SeriesRow& r) {
   for (double v : r.momentum.angular) add(v);
   add(r.max_height);
   add(r.min_height);
+  if (r.modified_energy) add(*r.modified_energy);
   for (double v : r.probes) add(v);
   line += '\n';
   put(series_.get(), "series.csv", line);
@@ -104,6 +116,7 @@ void ResultWriter::snapshot(double t, long step, const double* heights, const do
 }
 
 void ResultWriter::commit(const nlohmann::json& meta) {
+  if (header_ == 0) series_header(false);
   close_text(series_, "series.csv");
   close_text(snaps_, "snapshots.csv");
   for (auto* w : {&h_, &pos_, &nrm_})

@@ -2,7 +2,8 @@
 // path rules, the lock, this run's own DIR.partial-<pid>-<random> renamed (or
 // swapped) into place only when complete, so an interrupted run leaves
 // nothing that looks finished and never loses what was there. Layout:
-//   series.csv      t, step, energies, momenta, max/min height, probe heights
+//   series.csv      t, step, energies, momenta, max/min height, the modified
+//                   energy (symplectic Euler, velocity Verlet), probe heights
 //   snapshots.csv   index, t, step
 //   heights.npy     float64 [S, ny, nx]
 //   positions.npy   float64 [S, ny, nx, 3]  (when recorded)
@@ -54,11 +55,13 @@ class ResultWriter final : public ResultSink {
   File open_text(const std::string& name, const std::string& header);
   void put(std::FILE* f, const std::string& name, const std::string& line);
   void close_text(File& f, const std::string& name);
+  void series_header(bool modified);
 
   io::OutputDir out_;  // first: destroyed last, after the files below are closed
   int nx_, ny_;
   std::size_t n_probes_;
   std::size_t snapshots_ = 0;
+  int header_ = 0;  // series.csv header: 0 not yet, 1 written, 2 written with modified_energy
   File series_, snaps_;
   std::string line_;
   std::optional<NpyStreamWriter> h_, pos_, nrm_;

@@ -49,7 +49,11 @@ struct MemoryResult final : ResultSink {
                         r.momentum.angular[2],
                         r.max_height,
                         r.min_height};
+    // the modified energy's column follows min_height as in series.csv; the
+    // first row decides (the driver gives it to every row or to none)
+    if (rows.empty() && r.modified_energy) columns.insert(columns.begin() + std::size(v), "modified_energy");
     rows.insert(rows.end(), std::begin(v), std::end(v));
+    if (r.modified_energy) rows.push_back(*r.modified_energy);
     rows.insert(rows.end(), r.probes.begin(), r.probes.end());
   }
   void series(const SeriesRow& r) override { series_row(r); }

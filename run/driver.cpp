@@ -32,8 +32,20 @@ namespace {
 
 // The automatic bound: the energy of MOTION (total minus the rest state's,
 // which is the stored pre-tension energy when s < 1) may not exceed this
-// many times its value right after the disturbances.
+// many times its value right after the disturbances. For a method with a
+// modified energy (run/modified_energy.hpp) the bound is on THAT: the plain
+// energy of a stable mode at theta = omega dt swings up to 1 / (1 - theta / 2)
+// times it (docs/theory.md), unboundedly near the stability limit, while the
+// modified energy stays put.
 constexpr double kGrowth = 100.0;
+// ... and the plain motion energy of such a method may not exceed this many
+// times the modified one's reference: past the limit the modified energy is
+// indefinite and the growing mode keeps it constant, so only the plain energy
+// sees a linear instability. A stable linear run keeps E <= E~ / (1 - theta_max
+// / 2), so it cannot reach 1e6 E~ unless dt lies within 2e-6 of the limit
+// (theta_max > 2 (1 - 1e-6)); an unstable mode gets there after
+// ln(1e6) / ln|lambda| steps (|lambda| the growth per step).
+constexpr double kLinearGrowth = 1e6;
 
 template <class T>
 bool all_finite(const T* y, std::size_t n) {
@@ -43,6 +55,13 @@ bool all_finite(const T* y, std::size_t n) {
 }
 
 bool is_finite_double(double v) { return std::isfinite(v); }
+
+// a time as the other messages print it (ostream's default format)
+std::string fmt_time(double t) {
+  std::ostringstream s;
+  s << t;
+  return s.str();
+}
 
 }  // namespace
 
@@ -57,9 +76,12 @@ Driver<T>::Driver(const Scene& scene, const Model<T>& model, Integrator<T>& inte
   tol_ = 1e-9 * std::max(1.0, scene.time.t_end);
   applied_.assign(model.forcing().impulses.size(), false);
   auto_bound_ = model.forcing().forces.empty();
+  // fixed-step symplectic splits only: the form belongs to the step dt
+  if (!integ.adaptive()) modified_ = ModifiedEnergy<T>(model, modified_energy_form(integ.name()), cfg.dt);
   {
     const AlignedVector<T> zero(model.state_size(), T(0));
     e_rest_ = model.energy(zero.data()).potential;
+    if (modified_.available()) em_rest_ = modified_(zero.data(), e_rest_);
   }
   if (integ.adaptive()) {
     sched_ = std::make_unique<Schedule>(scene, model.forcing(), model.has_objects());
@@ -99,6 +121,16 @@ void Driver<T>::start() {
   started_ = true;
   model_.project(0.0, y_.data());
   integ_.init(model_, y_.data(), 0.0, cfg_);
+  // a caller's initial state (a lattice mode written before start()) is the
+  // first disturbance: its motion energy is the growth bound's first reference
+  {
+    const double e0 = model_.energy(y_.data()).total();
+    if (std::isfinite(e0)) e_ref_ = std::max(0.0, e0 - e_rest_);
+    if (modified_.available()) {
+      const double em0 = modified_(y_.data(), e0);
+      if (std::isfinite(em0)) em_ref_ = std::max(0.0, em0 - em_rest_);
+    }
+  }
   Event e0;
   if (clock_) {
     e0 = clock_->start();
@@ -149,7 +181,19 @@ bool Driver<T>::process_event(double t, unsigned what, double requested, double 
     fail(RunStatus::unstable, m.str(), t);
     return false;
   }
-  if (changed) e_ref_ = std::max(e_ref_, en.total() - e_rest_);
+  const double em = modified_.available() ? modified_(y, en.total()) : NAN;
+  // the reference: the motion energy right after the disturbances (or of the
+  // caller's initial state, start())
+  if (changed) {
+    e_ref_ = std::max(e_ref_, en.total() - e_rest_);
+    if (modified_.available()) em_ref_ = std::max(em_ref_, em - em_rest_);
+  }
+  if (!std::isfinite(em) && modified_.available()) {
+    std::ostringstream m;
+    m << "unstable at step " << step << ", t = " << t << " (the modified energy overflowed)";
+    fail(RunStatus::unstable, m.str(), t);
+    return false;
+  }
   if (scene_.time.energy_bound > 0 && en.total() > scene_.time.energy_bound) {
     std::ostringstream m;
     m << "unstable at step " << step << ", t = " << t << " (energy " << en.total() << " > bound "
@@ -157,7 +201,20 @@ bool Driver<T>::process_event(double t, unsigned what, double requested, double 
     fail(RunStatus::unstable, m.str(), t);
     return false;
   }
-  if (auto_bound_ && e_ref_ > 0 && en.total() - e_rest_ > kGrowth * e_ref_) {
+  if (auto_bound_ && modified_.available() && em_ref_ > 0) {
+    std::ostringstream m;
+    if (em - em_rest_ > kGrowth * em_ref_)
+      m << "modified energy " << em << " > " << kGrowth << " x the modified motion energy " << em_ref_
+        << " after the disturbances, above its rest value " << em_rest_;
+    else if (en.total() - e_rest_ > kLinearGrowth * em_ref_)
+      m << "energy " << en.total() << " > " << kLinearGrowth << " x the modified motion energy " << em_ref_
+        << " after the disturbances, above the rest energy " << e_rest_ << ": a mode past the stability limit";
+    if (!m.str().empty()) {
+      fail(RunStatus::unstable, "unstable at step " + std::to_string(step) + ", t = " + fmt_time(t) + " (" + m.str() + ")",
+           t);
+      return false;
+    }
+  } else if (auto_bound_ && e_ref_ > 0 && en.total() - e_rest_ > kGrowth * e_ref_) {
     std::ostringstream m;
     m << "unstable at step " << step << ", t = " << t << " (energy " << en.total() << " > " << kGrowth
       << " x the motion energy " << e_ref_ << " after the disturbances, above the rest energy " << e_rest_ << ")";
@@ -166,7 +223,7 @@ bool Driver<T>::process_event(double t, unsigned what, double requested, double 
   }
   rep_.t_stop = t;
   if (obs_ && (what & (kRecordEvents | kEnd))) {
-    const Sample<T> s{label, requested, step, what, model_, y, en};
+    const Sample<T> s{label, requested, step, what, model_, y, en, em};
     if (!obs_->observe(s)) {
       rep_.stopped_early = true;
       finished_ = true;

@@ -6,7 +6,10 @@
 // method), restarts the method after it changed the state, records through
 // observers, and detects instability: a non-finite state or energy past the
 // scene's bound stops the run and is recorded as "unstable at step k, t =
-// ...", never written as NaNs. Every caller (the CLI, the experiments, the
+// ...", never written as NaNs. For symplectic Euler and velocity Verlet the
+// growth bound follows the modified energy (run/modified_energy.hpp), which a
+// stable run conserves, with a second bound on the plain energy for a mode
+// past the stability limit (driver.cpp, kLinearGrowth). Every caller (the CLI, the experiments, the
 // viewer, the references' recorder, the benchmarks' set-up) runs through it.
 #pragma once
 #include <chrono>
@@ -17,6 +20,7 @@
 #include "integrators/integrator.hpp"
 #include "io/result.hpp"
 #include "models/aligned.hpp"
+#include "run/modified_energy.hpp"
 #include "run/observers.hpp"
 #include "run/schedule.hpp"
 
@@ -93,6 +97,8 @@ class Driver {
   std::unique_ptr<Schedule> sched_;    // adaptive methods
   std::vector<bool> applied_;          // impulses applied
   double t_ = 0, e_ref_ = 0, e_rest_ = 0, tol_ = 0;
+  ModifiedEnergy<T> modified_;           // symplectic splits: what the growth bound follows
+  double em_ref_ = 0, em_rest_ = 0;      // its reference and rest values
   bool auto_bound_ = true, started_ = false, finished_ = false;
   bool have_pending_ = false;
   Segment pending_seg_;

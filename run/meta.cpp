@@ -3,6 +3,7 @@
 #include "integrators/registry.hpp"
 #include "io/provenance.hpp"
 #include "io/scene_io.hpp"
+#include "run/modified_energy.hpp"
 
 namespace wavetank {
 
@@ -35,6 +36,8 @@ nlohmann::json run_meta(const Scene& sc, const Model<T>& model, const RunReport&
     integ["symplectic"] = info->symplectic;
     integ["library"] = info->library;
   }
+  // what series.csv's modified_energy column holds, or why there is none
+  integ["modified_energy"] = modified_energy_note(sc.time.integrator);
   m["integrator"] = integ;
   m["run"] = {{"status", to_string(rep.status)},
               {"message", rep.message},

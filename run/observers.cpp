@@ -1,6 +1,7 @@
 #include "run/observers.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace wavetank {
 
@@ -23,6 +24,7 @@ bool ResultRecorder<T>::observe(const Sample<T>& s) {
     const auto [mn, mx] = std::minmax_element(heights_.begin(), heights_.end());
     row.min_height = *mn;
     row.max_height = *mx;
+    if (!std::isnan(s.modified_energy)) row.modified_energy = s.modified_energy;
     for (int k : probes_) row.probes.push_back(heights_[static_cast<std::size_t>(k)]);
     sink_.series(row);
   }

@@ -4,6 +4,7 @@
 // and snapshot heights kept in memory.
 #pragma once
 #include <functional>
+#include <limits>
 #include <vector>
 
 #include "io/result.hpp"
@@ -21,6 +22,8 @@ struct Sample {
   const Model<T>& model;
   const T* y;
   const Energy& energy;
+  // the method's modified energy (run/modified_energy.hpp); NaN when it has none
+  double modified_energy = std::numeric_limits<double>::quiet_NaN();
 };
 
 template <class T>

@@ -14,7 +14,8 @@ wavetank_test(models_test
   models/spring_mass_test.cpp
   models/scene_test.cpp
   models/model_physics_test.cpp
-  models/water_features_test.cpp)
+  models/water_features_test.cpp
+  models/free_edge_test.cpp)
 # The height-field models: wave equation and iWave (fast = clear, energy, walls,
 # dispersion, convergence, kernel error, refusals, masks).
 wavetank_test(height_fields_test models/wave_equation_test.cpp models/iwave_test.cpp models/iwave_walls_test.cpp)
@@ -98,6 +99,9 @@ add_test(NAME cli.scene_keys_readme COMMAND $<TARGET_FILE:wavetank-cli> keys --c
   ${PROJECT_SOURCE_DIR}/experiments/scenes/README.md)
 # The driver: the same problem for every method (constraint schedule).
 wavetank_test(run_test run/constraint_schedule_test.cpp run/recording_test.cpp run/frame_rate_test.cpp)
+# The instability detector at 0.999 and 1.01 of an exactly known limit.
+wavetank_test(detector_test run/detector_test.cpp)
+target_link_libraries(detector_test PRIVATE wavetank::reference)
 # The dispersion experiment's GSL fit of the lattice to water.
 wavetank_test(experiments_test experiments/water_fit_test.cpp ${PROJECT_SOURCE_DIR}/experiments/dispersion/water_fit.cpp
   experiments/stability_bracket_test.cpp)

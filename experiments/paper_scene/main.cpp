@@ -29,10 +29,11 @@ struct Tracker {
   double zmax = -1e300, zmin = 1e300, e0 = NAN, e1 = NAN;
   // Symplectic Euler (kick, then drift) conserves the modified energy
   // H~ = H + (dt/2) v . f(x) to O(dt^2), not H (docs/theory.md s.4): H
-  // oscillates by O(dt) about it. Tracked beside H at every series row.
-  double dt = 0, em0 = NAN, e_rise = 0, em_rise = 0;
+  // oscillates by O(dt) about it. Tracked beside H at every series row (the
+  // driver evaluates it, run/modified_energy.hpp).
+  double em0 = NAN, e_rise = 0, em_rise = 0;
   exp::Table* energy = nullptr;  // t, H, H~ per series row
-  std::vector<double> z, pos, force;
+  std::vector<double> z, pos;
   bool observe(const Sample<double>& s) {
     if (s.what & (kSeries | kEnd)) {
       z.resize(s.model.nodes());
@@ -42,13 +43,8 @@ struct Tracker {
       zmin = std::min(zmin, *mn);
       if (std::isnan(e0)) e0 = s.energy.total();
       e1 = s.energy.total();
-      if (const auto* so = s.model.second_order()) {
-        const std::size_t nd = so->ndof();
-        force.resize(nd);
-        so->spring_forces(s.y, force.data());
-        double vf = 0;
-        for (std::size_t d = 0; d < nd; ++d) vf += s.y[nd + d] * force[d];
-        const double em = e1 + 0.5 * dt * vf;
+      if (!std::isnan(s.modified_energy)) {
+        const double em = s.modified_energy;
         if (std::isnan(em0)) em0 = em;
         e_rise = std::max(e_rise, e1 / e0 - 1);
         em_rise = std::max(em_rise, em / em0 - 1);
@@ -100,7 +96,6 @@ int run(int argc, char** argv) {
     ResultRecorder<double> rec(sc, *model, w);
     Tracker tr;
     tr.p = sc.params;
-    tr.dt = sc.time.dt;
     exp::Table energy({"t", "energy", "modified_energy"});
     tr.energy = &energy;
     CallbackObserver<double> track([&](const Sample<double>& s) { return tr.observe(s); });
