@@ -2,14 +2,16 @@
 
 #include <Eigen/Dense>
 #include <Eigen/SparseCore>
+#include <algorithm>
 #include <vector>
 
 #include "models/aligned.hpp"
 
 namespace wavetank {
 
-double omega_max_squared(const SecondOrderModel<double>& m) {
+double omega_max_squared(const SecondOrderModel<double>& m, const double* at) {
   AlignedVector<double> x(m.ndof(), 0.0);
+  if (at) std::copy(at, at + m.ndof(), x.begin());
   Eigen::SparseMatrix<double> J;
   m.accel_jacobian(x.data(), J);
   std::vector<int> free_idx(m.ndof(), -1);

@@ -13,7 +13,10 @@ namespace wavetank {
 // omega_max^2: the largest eigenvalue of -d a / d x at the rest state,
 // restricted to the free components (where it is symmetric for uniform
 // mass), by a dense symmetric eigen-solve: exact to round-off, small grids only.
-double omega_max_squared(const SecondOrderModel<double>& m);
+// With x (displacements, ndof values): the same of the lattice linearised
+// about that state instead of rest (how far a moving state's stiffness has
+// drifted from the bound's).
+double omega_max_squared(const SecondOrderModel<double>& m, const double* x = nullptr);
 
 inline double symplectic_euler_dt_bound(double omega2, double gamma_over_m) {
   const double g = gamma_over_m;

@@ -94,13 +94,11 @@ void bound_against_measurement(const exp::Args& a, exp::Output& out, exp::Checks
         "damped rows: every bracket's lower end lies within 1e-3 of the bound (worst " + fmt(worst_gap) + ")");
 
   // ---- the detector just below and just above the limit, undamped, long runs
-  // The driver's growth bound follows the plain energy, which symplectic
-  // Euler does not conserve: a mode at theta = omega dt swings it by up to
-  // 1 / (1 - theta / 2). From the noise start the top mode holds about 1/n of
-  // the energy (n free components), so at 0.999 of the limit the swing adds
-  // about 1000 / n of the start's energy, far below the factor 100: the run must
-  // complete however long it is, and the same run at 1.001 must be caught.
-  // Pre-tensioned (s = 0.9): every mode has a restoring force, so the
+  // The driver's growth bound follows symplectic Euler's modified energy,
+  // which a stable run keeps, and bounds the plain energy only far above it
+  // (docs/theory.md s.4), so the top mode's swing of the plain energy by up
+  // to 1 / (1 - theta / 2) is no false alarm; the same run at 1.001 must be
+  // caught. Pre-tensioned (s = 0.9): every mode has a restoring force, so the
   // undamped state stays near the rest state the bound is for (without
   // pre-tension the vertical motion drifts and the lattice stiffens).
   {
@@ -113,10 +111,10 @@ void bound_against_measurement(const exp::Args& a, exp::Output& out, exp::Checks
       const Trial tr = run_trial(sc, "symplectic_euler", f * bound, long_steps);
       d.row().add("noise").add(0.0).add(0.9).add(f).add(f * bound).add(long_steps).add(tr.stable() ? "completed" : to_string(tr.stop))
           .add(tr.message);
-      // Just below the bound the long undamped run is recorded, not checked:
-      // over the full horizon it blows up (a non-finite state, so not the
-      // detector's false alarm) although the linear theory says stable, a
-      // slow finite-amplitude instability this experiment does not resolve.
+      // Just below the bound the long undamped run at this amplitude is
+      // recorded, not checked: over the full horizon it blows up, a real
+      // finite-amplitude instability (near_limit.cpp measures why, and checks
+      // a smaller amplitude instead).
       if (f > 1) check(!tr.stable(), "undamped, pre-tensioned, noise start, 1.001 of the bound: detected as unstable");
     }
     d.write(out.path("detector_near_limit.csv"));

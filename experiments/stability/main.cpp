@@ -15,6 +15,7 @@
 #include "experiments/stability/sections.hpp"
 #include "integrators/registry.hpp"
 #include "run/driver.hpp"
+#include "run/modified_energy.hpp"
 #include "models/folding.hpp"
 #include "io/scene_io.hpp"
 
@@ -34,10 +35,13 @@ int run(int argc, char** argv) {
   nlohmann::json meta = {{"model", "spring_mass, exact 1/l, stable stretch unless a row says otherwise"},
                          {"probe_scene", "experiments/stability/scenes/probe.toml"},
                          {"stability_criterion", "completed without a non-finite state and with the motion energy "
-                                                 "below 100 x its value after the kick (the driver's detector)"}};
+                                                 "(symplectic Euler, velocity Verlet: the modified one, and the plain "
+                                                 "one below 1e6 x it) below 100 x its value after the kick (the "
+                                                 "driver's detector)"}};
 
   // ---- 1. and 2. dt_max brackets (dt_max.cpp) ----------------------------------
   stability::bound_against_measurement(a, out, check, meta);
+  stability::near_limit_cause(a, out, check, meta);
   stability::integrators_dt_max(a, out, check, meta);
 
   // ---- 3. hard cases at the paper's dt ----------------------------------------
@@ -129,15 +133,12 @@ int run(int argc, char** argv) {
     sc.record.series_dt = sc.time.dt;  // the observer sees every step
     auto model = make_second_order_model<double>(sc);
     auto in = make_integrator<double>(integ);
-    const std::size_t nd = model->ndof();
-    AlignedVector<double> f(nd);
+    // symplectic Euler's form for both rows (forward Euler has none of its
+    // own: its row shows the same quantity failing to stay put)
+    ModifiedEnergy<double> modified(*model, ModifiedEnergyForm::kick_drift, sc.time.dt);
     auto energies = [&](const double* y, double& e, double& em) {
-      const Energy en = model->energy(y, y + nd);
-      model->spring_forces(y, f.data());
-      double vf = 0;
-      for (std::size_t d = 0; d < nd; ++d) vf += y[nd + d] * f[d];
-      e = en.total();
-      em = e + 0.5 * sc.time.dt * vf;
+      e = model->energy(y).total();
+      em = modified(y, e);
     };
     double e0 = NAN, em0 = NAN;
     const long every = long_steps / 200;

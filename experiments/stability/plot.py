@@ -175,6 +175,10 @@ def rowtxt(n):
         it["dt_max_per_rhs_eval"][i])
 
 
+nl = read_csv(os.path.join(d, "near_limit_cause.csv"))
+nl_txt = "; ".join("amplitude %g at %g x the bound: %s after %d steps (modulation %.2g of the margin)" % (
+    a, f, st, n, sw_) for a, f, st, n, sw_ in zip(nl["amplitude"], nl["dt_over_bound"], nl["status"], nl["steps"],
+                                                  nl["swing_over_margin"]))
 tally = meta["stability_map"]["cells"]
 rep = {
     "title": "stability: largest stable dt as a bracket, stability maps, hard cases, long runs",
@@ -216,7 +220,12 @@ rep = {
          "paper": "-",
          "measured": "c = 1000 at dt = 0.4: %s; at dt = 0.02: %s" % (hard["stiff_c1000"][1] or hard["stiff_c1000"][0],
                                                                    hard["stiff_c1000_dt0.02"][0]),
-         "against": "instability detector (non-finite, or motion energy > 100 x its value after the kick)"},
+         "against": "instability detector (non-finite; or the modified motion energy > 100 x its value after the "
+                    "kick, or the plain one > 1e6 x it)"},
+        {"claim": "Just below the linear bound a finite amplitude blows up (a parametric resonance, not a false alarm)",
+         "paper": "-",
+         "measured": nl_txt,
+         "against": "undamped, pre-tensioned 16 x 16 from seeded noise; the top mode's stiffness about the moving state"},
     ],
 }
 write_report(d, rep)

@@ -13,6 +13,9 @@ inline const char* kName = "stability";
 // (16 x 16), and the bound of the paper's 50 x 50 grid with its measured
 // dt_max: dt_max_sweep.csv, bound_grids.csv.
 void bound_against_measurement(const exp::Args& a, exp::Output& out, exp::Checks& check, nlohmann::json& meta);
+// Why a long undamped run just below the bound can blow up: the top mode's
+// stiffness about the moving state per noise amplitude: near_limit_cause.csv.
+void near_limit_cause(const exp::Args& a, exp::Output& out, exp::Checks& check, nlohmann::json& meta);
 // Every fixed-step integrator's dt_max at Table 1: bracket, precision, what
 // stopped it, horizon dependence, evaluations per step: dt_max_integrators.csv.
 void integrators_dt_max(const exp::Args& a, exp::Output& out, exp::Checks& check, nlohmann::json& meta);
