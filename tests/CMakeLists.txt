@@ -14,8 +14,9 @@ wavetank_test(models_test
   models/spring_mass_test.cpp
   models/scene_test.cpp
   models/model_physics_test.cpp
-  models/water_features_test.cpp
-  models/free_edge_test.cpp)
+  models/water_features_test.cpp)
+# The free edge: momenta of an isolated grid, refusals.
+wavetank_test(free_edge_test models/free_edge_test.cpp)
 # The height-field models: wave equation and iWave (fast = clear, energy, walls,
 # dispersion, convergence, kernel error, refusals, masks).
 wavetank_test(height_fields_test models/wave_equation_test.cpp models/iwave_test.cpp models/iwave_walls_test.cpp)
