@@ -15,6 +15,7 @@
 // stiffness shift eps: mean, extremes, and its swing over the margin), the
 // exact omega_max^2 of the lattice linearised about sampled states (dense
 // solve), and the run's outcome: near_limit_cause.csv.
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Dense>
