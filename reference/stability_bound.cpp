@@ -2,14 +2,16 @@
 
 #include <Eigen/Dense>
 #include <Eigen/SparseCore>
+#include <algorithm>
 #include <vector>
 
 #include "models/aligned.hpp"
 
 namespace wavetank {
 
-Eigen::SparseMatrix<double> rest_operator(const SecondOrderModel<double>& m) {
+Eigen::SparseMatrix<double> rest_operator(const SecondOrderModel<double>& m, const double* at) {
   AlignedVector<double> x(m.ndof(), 0.0);
+  if (at) std::copy(at, at + m.ndof(), x.begin());
   Eigen::SparseMatrix<double> J;
   m.accel_jacobian(x.data(), J);
   std::vector<int> free_idx(m.ndof(), -1);
@@ -27,8 +29,8 @@ Eigen::SparseMatrix<double> rest_operator(const SecondOrderModel<double>& m) {
   return 0.5 * (Eigen::SparseMatrix<double>(A.transpose()) + A);
 }
 
-double omega_max_squared(const SecondOrderModel<double>& m) {
-  const Eigen::MatrixXd A(rest_operator(m));
+double omega_max_squared(const SecondOrderModel<double>& m, const double* at) {
+  const Eigen::MatrixXd A(rest_operator(m, at));
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(A, Eigen::EigenvaluesOnly);
   return es.eigenvalues().maxCoeff();
 }

@@ -13,13 +13,16 @@ namespace wavetank {
 
 // -d a / d x at the rest state, restricted to the free components (where it
 // is symmetric for uniform mass) and symmetrised, (A + A^T) / 2: the operator
-// whose largest eigenvalue is omega_max^2, for every solver of it.
-Eigen::SparseMatrix<double> rest_operator(const SecondOrderModel<double>& m);
+// whose largest eigenvalue is omega_max^2, for every solver of it. With x
+// (displacements, ndof values): the same of the lattice linearised about that
+// state instead of rest (how far a moving state's stiffness has drifted from
+// the bound's).
+Eigen::SparseMatrix<double> rest_operator(const SecondOrderModel<double>& m, const double* x = nullptr);
 
-// omega_max^2 by a dense symmetric eigen-solve of rest_operator: exact to
-// round-off, small grids only (experiments/stability/omega_max.hpp: Lanczos
-// for large ones).
-double omega_max_squared(const SecondOrderModel<double>& m);
+// omega_max^2 by a dense symmetric eigen-solve of rest_operator (at rest, or
+// about x): exact to round-off, small grids only (experiments/stability/
+// omega_max.hpp: Lanczos for large ones).
+double omega_max_squared(const SecondOrderModel<double>& m, const double* x = nullptr);
 
 inline double symplectic_euler_dt_bound(double omega2, double gamma_over_m) {
   const double g = gamma_over_m;
