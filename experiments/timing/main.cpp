@@ -38,7 +38,7 @@ double to_seconds(const nlohmann::json& b, const char* key) {
 }
 
 // s in single quotes for the shell
-std::string quoted(const std::string& s) {
+std::string shell_quoted(const std::string& s) {
   std::string q = "'";
   for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return q + "'";
@@ -70,10 +70,10 @@ int run(int argc, char** argv) {
   // single thread for every row (SUNDIALS and GSL are serial; the fused kernel
   // would take both cores at >= 2^16 nodes); OMP passive so idle threads sleep;
   // their scenes from this run's repository (--root or the default)
-  const std::string root_env = "WAVETANK_SOURCE=" + quoted(a.root) + " ";
+  const std::string root_env = "WAVETANK_SOURCE=" + shell_quoted(a.root) + " ";
   const std::string env = "OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive " + root_env;
   std::string scene_set;  // --set reaches the benchmarks' scenes
-  for (const auto& kv : a.set) scene_set += " --scene_set=" + quoted(kv);
+  for (const auto& kv : a.set) scene_set += " --scene_set=" + shell_quoted(kv);
   const int rc = run_command(env + "'" WAVETANK_TIMING_BENCH "' --timing_sizes=" + sizes +
                              (a.quick ? " --timing_quick" : "") + scene_set +
                              " --benchmark_format=console --benchmark_out_format=json --benchmark_out='" + tb_json +
