@@ -143,7 +143,9 @@ LinearReference::LinearReference(const Scene& sc, ReferenceKind kind, const Wate
       // lattice damps its modes; 0 for the water models, whose damping is not
       // model.gamma), and the k = 0 mode kept (lambda = 0 in both, so the
       // mean moves as the lattice's). Undamped water is model.gamma = 0.
-      g_ = p.gamma / p.m;
+      // The other models carry no spring mass (m = 0 in their parameters):
+      // their water is undamped, never 0/0.
+      g_ = p.gamma > 0 && p.m > 0 ? p.gamma / p.m : 0.0;
       const double m_per_len = water_.metres_per_h / p.h;  // metres per scene length unit
       double spu = water_.seconds_per_unit;
       double lam_h = water_.match_wavelength_h;

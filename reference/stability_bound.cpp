@@ -35,4 +35,17 @@ double omega_max_squared(const SecondOrderModel<double>& m, const double* at) {
   return es.eigenvalues().maxCoeff();
 }
 
+std::vector<double> top_rest_mode(const SecondOrderModel<double>& m, double* omega2) {
+  const Eigen::MatrixXd A(rest_operator(m));
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(A);
+  const Eigen::Index top = A.rows() - 1;
+  if (omega2) *omega2 = es.eigenvalues()(top);
+  // rest_operator numbers the free components in order
+  std::vector<double> u(m.ndof(), 0.0);
+  Eigen::Index r = 0;
+  for (std::size_t d = 0; d < m.ndof(); ++d)
+    if (m.is_free(d)) u[d] = es.eigenvectors()(r++, top);
+  return u;
+}
+
 }  // namespace wavetank

@@ -4,6 +4,7 @@
 //   dt_max = (-g + sqrt(g^2 + 4 omega^2)) / omega^2,   g = gamma / m,
 // with omega the LARGEST frequency of the full (in-plane included) operator.
 #pragma once
+#include <vector>
 #include <Eigen/SparseCore>
 #include <cmath>
 
@@ -23,6 +24,11 @@ Eigen::SparseMatrix<double> rest_operator(const SecondOrderModel<double>& m, con
 // about x): exact to round-off, small grids only (experiments/stability/
 // omega_max.hpp: Lanczos for large ones).
 double omega_max_squared(const SecondOrderModel<double>& m, const double* x = nullptr);
+
+// The top eigenvector of rest_operator (the mode omega_max belongs to) as a
+// full-length displacement vector (zero on the held components), norm 1; its
+// eigenvalue in *omega2 when given. Dense: small grids only.
+std::vector<double> top_rest_mode(const SecondOrderModel<double>& m, double* omega2 = nullptr);
 
 inline double symplectic_euler_dt_bound(double omega2, double gamma_over_m) {
   const double g = gamma_over_m;

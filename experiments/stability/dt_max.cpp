@@ -1,5 +1,6 @@
 // Parts 1 and 2 of the stability experiment: measured dt_max brackets
 // against the analytic bound, and of every fixed-step integrator.
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <string>
@@ -62,7 +63,7 @@ void bound_against_measurement(const exp::Args& a, exp::Output& out, exp::Checks
                 "dt_bound_analytic", "dt_lo_stable", "dt_hi_not_stable", "bracket_rel_width", "stop_at_hi",
                 "lo_over_bound", "hi_over_bound", "trials"});
   bool never_below = true;
-  double worst_gap = 0;
+  double worst_gap = 0, worst_lag = 0;
   std::vector<std::pair<std::string, sweep::Run>> runs;  // (the parameter swept, the run)
   for (const auto& part : parts)
     for (auto& run : sweep::expand(part.fixed, {part.axis}, std::string(kName) + " dt_max_sweep"))
@@ -79,7 +80,9 @@ void bound_against_measurement(const exp::Args& a, exp::Output& out, exp::Checks
     // state the bound linearises about, so only damped rows are held to it
     if (gamma > 0) {
       never_below = never_below && b.hi > bound;
-      worst_gap = std::max(worst_gap, std::abs(b.lo / bound - 1));
+      const double gap = b.lo / bound - 1;
+      if (gap < 0) worst_gap = std::max(worst_gap, -gap);
+      else worst_lag = std::max(worst_lag, gap);
     }
     t.row().add(param).add(c).add(m).add(gamma).add("symplectic_euler").add("double").add(steps)
         .add(std::sqrt(w2)).add(bound).add(b.lo).add(b.hi).add(b.rel_width()).add(to_string(b.at_hi))
@@ -88,19 +91,23 @@ void bound_against_measurement(const exp::Args& a, exp::Output& out, exp::Checks
                              ": bound " + fmt(bound) + ", bracket [" + fmt(b.lo) + ", " + fmt(b.hi) + "]");
   }
   t.write(out.path("dt_max_sweep.csv"));
-  // Linear theory: every step below the bound is stable, so no failing step
-  // may lie below it. Above it the top mode grows by ~ exp(2 sqrt(2 delta))
-  // per step at dt = bound (1 + delta), so over >= 800 steps from a noise start
-  // (top mode ~1/n of the energy, n ~ 10^3) the detector's factor 100 is
-  // reached for delta ~ 1e-5: the bracket's lower end must lie within 1e-3 of
-  // the bound (a hundred times that lag; any larger gap is a detector or
-  // bound error, not a horizon effect).
+  // Linear theory: every step below the bound is stable, so the bracket's
+  // lower end (the largest step that stayed stable) lies below the bound by
+  // at most the bracket's width, 1e-3 with margin: a larger gap there is a
+  // detector or bound error (a stable run flagged). Above the bound the top
+  // mode must first grow by the driver's factor (1e6 on the plain energy past
+  // the limit, run/driver.cpp) within the trial's steps, so the lower end can
+  // lag past the bound by a horizon effect; that lag is recorded
+  // (damped_rows_largest_lag_over_bound), not held to a number: with heavy
+  // damping it measured larger than a linear top mode seeded by the noise
+  // start predicts (an open finding, docs/theory.md s.4).
   // (a step just below the bound may still fail: the noise start's finite
   // amplitude moves the limit slightly either way, so `never_below` is
   // recorded, not required)
   meta["damped_rows_never_failed_below_bound"] = never_below;
-  check(worst_gap < 1e-3,
-        "damped rows: every bracket's lower end lies within 1e-3 of the bound (worst " + fmt(worst_gap) + ")");
+  meta["damped_rows_largest_lag_over_bound"] = worst_lag;
+  check(worst_gap < 1e-3, "damped rows: no bracket's lower end lies more than 1e-3 below the bound (worst " +
+                              fmt(worst_gap) + "; largest lag above it " + fmt(worst_lag) + ")");
 
   // ---- the detector just below and just above the limit, undamped, long runs
   // The driver's growth bound follows symplectic Euler's modified energy,

@@ -32,27 +32,6 @@ namespace {
 
 using exp::fmt;
 
-// The top eigenvector of -d a / d x at rest on the free components (the
-// bound's operator), full length, unit norm.
-std::vector<double> top_rest_mode(const SecondOrderModel<double>& m) {
-  AlignedVector<double> x(m.ndof(), 0.0);
-  Eigen::SparseMatrix<double> J;
-  m.accel_jacobian(x.data(), J);
-  std::vector<int> idx(m.ndof(), -1);
-  int nf = 0;
-  for (std::size_t d = 0; d < m.ndof(); ++d)
-    if (m.is_free(d)) idx[d] = nf++;
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(nf, nf);
-  for (int k = 0; k < J.outerSize(); ++k)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(J, k); it; ++it)
-      if (idx[it.row()] >= 0 && idx[it.col()] >= 0) A(idx[it.row()], idx[it.col()]) = -it.value();
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(0.5 * (A + A.transpose()));
-  std::vector<double> u(m.ndof(), 0.0);
-  for (std::size_t d = 0; d < m.ndof(); ++d)
-    if (idx[d] >= 0) u[d] = es.eigenvectors()(idx[d], nf - 1);
-  return u;
-}
-
 }  // namespace
 
 void near_limit_cause(const exp::Args& a, exp::Output& out, exp::Checks& check, nlohmann::json& meta) {

@@ -27,25 +27,7 @@ const char* kScene =
 
 // The top mode of -d a / d x at rest on the free components (the operator
 // omega_max_squared solves), as a full-length displacement vector, norm 1.
-std::vector<double> top_mode(const SecondOrderModel<double>& m, double& omega2) {
-  AlignedVector<double> x(m.ndof(), 0.0);
-  Eigen::SparseMatrix<double> J;
-  m.accel_jacobian(x.data(), J);
-  std::vector<int> idx(m.ndof(), -1);
-  int nf = 0;
-  for (std::size_t d = 0; d < m.ndof(); ++d)
-    if (m.is_free(d)) idx[d] = nf++;
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(nf, nf);
-  for (int k = 0; k < J.outerSize(); ++k)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(J, k); it; ++it)
-      if (idx[it.row()] >= 0 && idx[it.col()] >= 0) A(idx[it.row()], idx[it.col()]) = -it.value();
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(0.5 * (A + A.transpose()));
-  omega2 = es.eigenvalues()(nf - 1);
-  std::vector<double> u(m.ndof(), 0.0);
-  for (std::size_t d = 0; d < m.ndof(); ++d)
-    if (idx[d] >= 0) u[d] = es.eigenvectors()(idx[d], nf - 1);
-  return u;
-}
+std::vector<double> top_mode(const SecondOrderModel<double>& m, double& omega2) { return top_rest_mode(m, &omega2); }
 
 struct NearLimit {
   RunReport rep;
