@@ -10,7 +10,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "common"))
 import numpy as np  # noqa: E402
-from plot_style import footer, open_result, plt, save  # noqa: E402
+from plot_style import footer, open_result, plt, read_csv, save  # noqa: E402
 
 PAPER = 4.8e-3
 d, meta, st, pa = open_result("steps.csv", "parts.csv")
