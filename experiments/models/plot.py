@@ -80,11 +80,12 @@ for s in scenes:
     best = min((r for r in ran if r["scene"] == s), key=lambda r: r["err_rel_l2"], default=None)
     if best:
         claims.append({"claim": "The most accurate model on %s" % s, "paper": "-",
-                       "measured": "%s at h %g: relative l2 %.3g (RMS %.3g m), %.3g s per simulated s" % (
+                       "measured": "%s at h %g: error %.3g (RMS %.3g m), %.3g s per simulated s" % (
                            best["variant"], best["h"], best["err_rel_l2"], best["err_rms_m"],
                            best["cost_s_per_sim_s"]),
-                       "against": "exact linear water; %s, dt %.3g (%s), double, 1 thread" % (
-                           best["integrator"], best["dt"], best["step_rule"])})
+                       # the error's definition and reference are the scene's (models.csv error_against)
+                       "against": "%s; %s, dt %.3g (%s), double, 1 thread" % (
+                           best["error_against"], best["integrator"], best["dt"], best["step_rule"])})
 for s, v, st, why in refused:
     claims.append({"claim": "%s cannot run %s" % (v, s), "paper": "-", "measured": st, "against": why})
 write_report(d, {"title": "Models: which model a scene needs", "figures": figures, "claims": claims})

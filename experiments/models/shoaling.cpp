@@ -60,7 +60,8 @@ ShoalingProbe::Result ShoalingProbe::result() const {
     if (r.x[i] < x0 || r.x[i] > x_sponge - 0.5) continue;
     const double rel = r.amplitude[i] / r.a_inc - r.ks[i];
     r.err_rel = std::max(r.err_rel, std::abs(rel) / r.ks[i]);
-    s2 += rel * rel;
+    const double dm = rel * r.a_inc;  // amplitude error in metres (models.csv err_rms_m)
+    s2 += dm * dm;
     ++n;
     if (std::abs(r.x[i] - x_mid) < best_mid) {
       best_mid = std::abs(r.x[i] - x_mid);

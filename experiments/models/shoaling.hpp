@@ -25,7 +25,7 @@ class ShoalingProbe {
   void sample(double t, const Model<double>& m, const double* y);
   struct Result {
     double err_rel = 0;     // largest relative amplitude error over the slope and shelf
-    double err_rms = 0;     // RMS of A / A_inc - K_s over the same nodes (dimensionless)
+    double err_rms = 0;     // RMS of A - A_inc K_s over the same nodes (metres)
     double err_shelf_m = 0; // |A - A_inc K_s| at the shelf's middle, metres
     double a_inc = 0;       // metres
     std::vector<double> x, amplitude, ks;  // the profile, for the figure
