@@ -55,6 +55,10 @@ IwaveModel<T>::IwaveModel(const Scene& scene)
   const std::size_t n = this->nodes();
   mask_.assign(n, T(1));
   for (int k : this->constraints_.fixed_nodes()) mask_[static_cast<std::size_t>(k)] = T(0);
+  // a wave maker's edge is held too, but it is water whose height is given:
+  // masked, the operator would never see it and no wave would enter
+  for (const auto& w : this->wavemakers())
+    for (int k : w.nodes()) mask_[static_cast<std::size_t>(k)] = T(1);
   const ModelParams& p = this->params_;
   if (op_ == IwaveOperator::spectral) {
     fft_ = std::make_unique<IwaveSpectral<T>>(s, p);

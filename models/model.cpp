@@ -11,23 +11,31 @@
 
 namespace wavetank {
 
-namespace {
-// The wavenumber of angular frequency omega along x by the model's own
-// dispersion relation (bisection: omega(k) increases on [0, pi / h]); NaN
-// when the model has no linear waves there.
+// (models/registry.hpp)
 double k_of_omega(const Scene& sc, const ModelInfo& info, double omega) {
-  if (!info.omega) return std::numeric_limits<double>::quiet_NaN();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (!info.omega) return nan;
+  // the first of 64 steps across [0, pi / h] where omega(k) reaches omega
+  // brackets it (a truncated operator's omega can turn NaN before pi / h:
+  // its symbol goes negative there), then bisection inside the bracket
   const double kmax = 3.141592653589793 / sc.params.h;
-  double lo = 0, hi = kmax;
-  const double top = info.omega(sc, hi, 0);
-  if (!std::isfinite(top) || top < omega) return std::numeric_limits<double>::quiet_NaN();
+  double lo = 0, hi = 0;
+  for (int j = 1; j <= 64; ++j) {
+    const double k = kmax * j / 64, w = info.omega(sc, k, 0);
+    if (!std::isfinite(w)) return nan;
+    if (w >= omega) {
+      hi = k;
+      break;
+    }
+    lo = k;
+  }
+  if (hi == 0) return nan;
   for (int it = 0; it < 100; ++it) {
     const double mid = 0.5 * (lo + hi);
     (info.omega(sc, mid, 0) < omega ? lo : hi) = mid;
   }
   return 0.5 * (lo + hi);
 }
-}  // namespace
 
 template <class T>
 Model<T>::Model(const Scene& scene)

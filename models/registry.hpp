@@ -80,5 +80,10 @@ const ModelInfo& require_model(const Scene& scene);
 // Refuses (SceneError naming the key) a scene that asks `info` for a feature
 // it lacks; then runs info.check.
 void check_model_features(const Scene& scene, const ModelInfo& info);
+// The wavenumber along x of angular frequency omega by the model's own
+// dispersion relation (info.omega, bisection on [0, pi / h], where it
+// increases); NaN when the model has no linear waves of that frequency on
+// this grid. The wave makers' phase along an oblique edge uses it.
+double k_of_omega(const Scene& sc, const ModelInfo& info, double omega);
 
 }  // namespace wavetank

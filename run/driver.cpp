@@ -46,6 +46,13 @@ constexpr double kGrowth = 100.0;
 // (theta_max > 2 (1 - 1e-6)); an unstable mode gets there after
 // ln(1e6) / ln|lambda| steps (|lambda| the growth per step).
 constexpr double kLinearGrowth = 1e6;
+// A run driven from rest by wave makers alone has no motion energy after the
+// disturbances to measure growth against: its scale is the wave makers'
+// amplitude A. Heights that moved more than this many times A from where
+// they started are unstable: the energy equivalent of kLinearGrowth
+// (energy ~ amplitude^2), far past a linear tank's bounded response (at a
+// resonance it grows only linearly in time); a growing mode gets there.
+constexpr double kDrivenGrowth = 1e3;
 
 template <class T>
 bool all_finite(const T* y, std::size_t n) {
@@ -83,6 +90,7 @@ Driver<T>::Driver(const Scene& scene, const Model<T>& model, Integrator<T>& inte
     e_rest_ = model.energy(zero.data()).potential;
     if (modified_.available()) em_rest_ = modified_(zero.data(), e_rest_);
   }
+  for (const auto& w : model.wavemakers()) driven_amplitude_ = std::max(driven_amplitude_, w.spec().amplitude);
   if (integ.adaptive()) {
     sched_ = std::make_unique<Schedule>(scene, model.forcing(), model.has_objects());
     rep_.recording = "the method stops at every output time";
@@ -116,6 +124,19 @@ bool Driver<T>::check_outcome(const Outcome& o) {
 }
 
 template <class T>
+bool Driver<T>::driven_heights_ok(const T* y, long step, double t) {
+  double moved = 0;
+  model_.heights(y, z_now_.data());
+  for (std::size_t k = 0; k < z_now_.size(); ++k) moved = std::max(moved, std::abs(z_now_[k] - z_start_[k]));
+  if (moved <= kDrivenGrowth * driven_amplitude_) return true;
+  std::ostringstream m;
+  m << "unstable at step " << step << ", t = " << t << " (a height moved " << moved << " > " << kDrivenGrowth
+    << " x the wave makers' amplitude " << driven_amplitude_ << " in a run driven from rest)";
+  fail(RunStatus::unstable, m.str(), t);
+  return false;
+}
+
+template <class T>
 void Driver<T>::start() {
   t_start_ = std::chrono::steady_clock::now();
   started_ = true;
@@ -130,6 +151,11 @@ void Driver<T>::start() {
       const double em0 = modified_(y_.data(), e0);
       if (std::isfinite(em0)) em_ref_ = std::max(0.0, em0 - em_rest_);
     }
+  }
+  if (driven_amplitude_ > 0) {
+    z_start_.resize(model_.nodes());
+    z_now_.resize(model_.nodes());
+    model_.heights(y_.data(), z_start_.data());
   }
   Event e0;
   if (clock_) {
@@ -219,6 +245,8 @@ bool Driver<T>::process_event(double t, unsigned what, double requested, double 
     m << "unstable at step " << step << ", t = " << t << " (energy " << en.total() << " > " << kGrowth
       << " x the motion energy " << e_ref_ << " after the disturbances, above the rest energy " << e_rest_ << ")";
     fail(RunStatus::unstable, m.str(), t);
+    return false;
+  } else if (auto_bound_ && e_ref_ <= 0 && driven_amplitude_ > 0 && !driven_heights_ok(y, step, t)) {
     return false;
   }
   rep_.t_stop = t;

@@ -86,6 +86,7 @@ class Driver {
   bool adaptive_event(const Event& e);
   void fail(RunStatus st, const std::string& msg, double t);
   bool check_outcome(const Outcome& o);
+  bool driven_heights_ok(const T* y, long step, double t);  // the wave-maker runs' growth bound
 
   Scene scene_;
   const Model<T>& model_;
@@ -99,6 +100,8 @@ class Driver {
   double t_ = 0, e_ref_ = 0, e_rest_ = 0, tol_ = 0;
   ModifiedEnergy<T> modified_;           // symplectic splits: what the growth bound follows
   double em_ref_ = 0, em_rest_ = 0;      // its reference and rest values
+  double driven_amplitude_ = 0;          // the wave makers' largest amplitude (0: none)
+  std::vector<double> z_start_, z_now_;  // heights at the start and now (driven runs only)
   bool auto_bound_ = true, started_ = false, finished_ = false;
   bool have_pending_ = false;
   Segment pending_seg_;

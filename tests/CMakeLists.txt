@@ -114,6 +114,8 @@ wavetank_test(run_test run/constraint_schedule_test.cpp run/recording_test.cpp r
   run/sweep_plan_test.cpp run/velocity_test.cpp)
 # The instability detector at 0.999 and 1.01 of an exactly known limit.
 wavetank_test(detector_test run/detector_test.cpp)
+# The growth bound of runs driven from rest by wave makers.
+wavetank_test(driven_test run/driven_test.cpp)
 target_link_libraries(detector_test PRIVATE wavetank::reference)
 # The dispersion experiment's GSL fit of the lattice to water.
 wavetank_test(experiments_test experiments/water_fit_test.cpp ${PROJECT_SOURCE_DIR}/experiments/dispersion/water_fit.cpp

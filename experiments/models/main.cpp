@@ -36,6 +36,7 @@
 #include "experiments/common/field_run.hpp"
 #include "experiments/models/findings.hpp"
 #include "experiments/models/shoaling.hpp"
+#include "experiments/models/sponge.hpp"
 #include "models/registry.hpp"
 #include "models/water.hpp"
 #include "reference/cauchy_poisson.hpp"
@@ -308,6 +309,14 @@ int run(int argc, char** argv) {
       }
     }
   }
+
+  // how much each model's absorbing edge reflects, against the layer's width (sponge.hpp)
+  exp::Table sponge(models_exp::sponge_columns());
+  for (const double h : a.quick ? std::vector<double>{0.1} : std::vector<double>{0.1, 0.05})
+    models_exp::measure_sponges(a, a.root + "/experiments/" + kName + "/scenes/sponge.toml", h,
+                                a.quick ? std::vector<double>{0.25, 1.0} : std::vector<double>{0.125, 0.25, 0.5, 1.0, 2.0},
+                                sponge, check);
+  sponge.write(out.path("sponge.csv"));
 
   models_exp::check_invariants(err_by_h, ran, check);
   std::vector<std::string> scenes;  // in the order of cases()

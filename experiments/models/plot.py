@@ -8,6 +8,7 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "common"))
 import numpy as np  # noqa: E402
 from plot_style import csv_rows, footer, open_result, plt, read_csv, save, write_report  # noqa: E402
+from plot_sponge import sponge_figure  # noqa: E402
 
 d, meta = open_result()
 rows = csv_rows(read_csv(os.path.join(d, "models.csv")))
@@ -61,6 +62,7 @@ footer(fig, meta)
 save(fig, d, "model_precision")
 
 figures = [{"file": "model_precision.png", "finding": ""}]
+sponge = sponge_figure(d, meta)  # plot_sponge.py: each model's absorbing edge against its width
 findings = []
 for s in scenes:
     parts = []
@@ -88,5 +90,7 @@ for s in scenes:
                            best["error_against"], best["integrator"], best["dt"], best["step_rule"])})
 for s, v, st, why in refused:
     claims.append({"claim": "%s cannot run %s" % (v, s), "paper": "-", "measured": st, "against": why})
+if sponge:
+    figures.append(sponge)
 write_report(d, {"title": "Models: which model a scene needs", "figures": figures, "claims": claims})
 print("models plots written")

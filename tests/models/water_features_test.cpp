@@ -119,6 +119,52 @@ TEST(WaterFeatures, WavemakerDrivesItsEdgeAndTheWaveEnters) {
   EXPECT_GT(far_after, 1e-4);
 }
 
+// Every height-field and shallow-water model with wave makers: the train
+// enters and keeps its amplitude along a channel whose far edge absorbs
+// (iWave's kernel once masked its own driven edge, so nothing entered).
+// Ten seconds: iWave's P = 6 kernel has growing modes at the grid scale
+// (docs/theory.md s.11; at h = 0.1 m, e-folding in about 1.2 s) that a
+// longer run lets grow to the wave's size (the driver's driven-run bound,
+// tests/run/detector_test.cpp).
+TEST(WaterFeatures, EveryModelsWavemakerSendsTheTrainIn) {
+  struct Case {
+    std::string model, integrator, keys;
+  };
+  for (const Case& c : {Case{"wave_equation", "velocity_verlet", ""},
+                        Case{"iwave", "velocity_verlet", "operator = \"kernel\"\ndispersion = \"finite_depth\"\n"},
+                        Case{"shallow_water", "ssp_rk3", ""}}) {
+    // depth 0.5 m, period 1.5 s: k ~ 1.9 / m, a wavelength ~ 3 m; the
+    // sponge is a wavelength wide (it reflects a few per cent, see the
+    // models experiment's sponge.csv), 6 m of channel in front of it
+    const Scene sc = parse_scene(
+        "[grid]\nnx = 91\nny = 4\nh = 0.1\n[model]\nkind = \"" + c.model + "\"\n" + c.keys +
+            "[boundary]\nwest = \"vertical\"\neast = \"absorbing\"\nsouth = \"periodic\"\nnorth = \"periodic\"\n"
+            "sponge_width = 3.0\nsponge_rate = 12.0\n[bathymetry]\ndepth = 0.5\n[time]\ndt = 0.005\nt_end = 10.0\n"
+            "integrator = \"" + c.integrator + "\"\n[record]\nseries_dt = 0.05\n"
+            "[[wavemaker]]\nedge = \"west\"\namplitude = 0.001\nperiod = 1.5\nramp = 3.0\n",
+        "t.toml");
+    auto model = make_model<double>(sc);
+    auto integ = make_integrator<double>(c.integrator);
+    std::vector<double> z(model->nodes());
+    double peak_early = 0, peak_late = 0;
+    CallbackObserver<double> obs([&](const Sample<double>& s) {
+      s.model.heights(s.y, z.data());
+      const double at3 = std::abs(z[30]);  // x = 3 m, row 0
+      if (s.t < 1.0) peak_early = std::max(peak_early, at3);  // before the front can arrive (c ~ 2.2 m/s)
+      if (s.t > 6.0) peak_late = std::max(peak_late, at3);  // the front passed at ~2 s, the ramp ended at 3 s
+      return true;
+    });
+    ASSERT_EQ(run_observed<double>(sc, *model, *integ, integrator_config(sc), &obs).status, RunStatus::completed)
+        << c.model;
+    // the train's crest at x = 3 m: the wave maker's amplitude, give or take
+    // what the layer sends back (a few per cent) and the scheme's damping
+    // over two wavelengths (the shallow-water finite volumes: a few per cent)
+    EXPECT_LT(peak_early, 1e-5) << c.model;
+    EXPECT_GT(peak_late, 0.8e-3) << c.model;
+    EXPECT_LT(peak_late, 1.2e-3) << c.model;
+  }
+}
+
 TEST(WaterFeatures, ModelsRefuseWhatTheyLack) {
   EXPECT_EQ(refused_key("[bathymetry]\nkind = \"slope\"\nx_end = 10.0\n"), "bathymetry.kind");  // no depth in springs
   EXPECT_EQ(refused_key("[boundary]\nkind = \"periodic\"\n[[wavemaker]]\nedge = \"west\"\n"), "wavemaker[0].edge");
