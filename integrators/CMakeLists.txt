@@ -1,6 +1,6 @@
 # wavetank::integrators: the integrator interface, the registry, own methods,
 # SUNDIALS and GSL adapters, and the fused steppers (integrators/fused).
-add_library(wavetank_integrators registry.cpp sundials_adapters.cpp sundials_support.cpp imex_split.cpp gsl_adapters.cpp
+add_library(wavetank_integrators registry.cpp sundials_adapters.cpp sundials_support.cpp sundials_schur.cpp imex_split.cpp gsl_adapters.cpp
   local_global.cpp linear_functions.cpp trigonometric.cpp fused/fused_euler.cpp)
 # the fused kernels: sqrt without errno so that it vectorizes (same IEEE values)
 set_source_files_properties(fused/fused_euler.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")

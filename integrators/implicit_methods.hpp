@@ -18,11 +18,13 @@
 #include <vector>
 
 #include "integrators/fixed_step.hpp"
+#include "integrators/velocity_schur.hpp"
 
 namespace wavetank {
 
 // Newton core shared by both methods; modified Newton (matrix at the start of
 // the step), re-evaluated every kRefresh iterations when convergence is slow.
+// The matrix is integrators/velocity_schur.hpp's A(s).
 template <class T>
 class NewtonVelocity {
  public:
@@ -36,42 +38,13 @@ class NewtonVelocity {
     a_.assign(nd, T(0));
     rhs_.setZero(static_cast<Eigen::Index>(nd));
     du_.setZero(static_cast<Eigen::Index>(nd));
-    mass_.resize(nd);
-    gamma_free_.resize(nd);
-    free_.resize(nd);
-    for (std::size_t d = 0; d < nd; ++d) {
-      free_[d] = m.is_free(d);
-      mass_[d] = m.node_mass(static_cast<int>(d % m.nodes()));
-      // the Newton matrix's damping: gamma, plus the sponge's rate times the mass
-      gamma_free_[d] = free_[d] ? (m.has_sponge() ? m.params().gamma + mass_[d] * m.sponge_rate(d % m.nodes())
-                                                  : m.params().gamma)
-                                : 0.0;
-    }
-    // The sparsity pattern is fixed by the springs: build it once, map every
-    // triplet of spring_jacobian (same order each call) to its slot in the
-    // compressed matrix, and analyse the pattern once.
-    trip_.clear();
-    m.spring_jacobian(xs_.data(), trip_);
-    std::vector<Eigen::Triplet<double>> pat;
-    pat.reserve(trip_.size() + nd);
-    for (std::size_t d = 0; d < nd; ++d) pat.emplace_back(int(d), int(d), 1.0);
-    for (const auto& e : trip_)
-      if (free_[e.row()] && free_[e.col()]) pat.emplace_back(e.row(), e.col(), 1.0);
-    A_.resize(int(nd), int(nd));
-    A_.setFromTriplets(pat.begin(), pat.end());
-    A_.makeCompressed();
-    slot_.assign(trip_.size(), -1);
-    for (std::size_t q = 0; q < trip_.size(); ++q) {
-      const auto& e = trip_[q];
-      if (free_[e.row()] && free_[e.col()]) slot_[q] = slot(e.row(), e.col());
-    }
-    diag_.resize(nd);
-    for (std::size_t d = 0; d < nd; ++d) diag_[d] = slot(int(d), int(d));
-    ldlt_.analyzePattern(A_);
+    schur_.allocate(m);
     tol_ = std::max(1e-10, 100.0 * std::numeric_limits<T>::epsilon());
     const ModelParams& p = m.params();
     const double force_scale = p.c * p.h * (4 + (p.diagonals ? 4 * std::sqrt(2.0) : 0));
-    roundoff_accel_ = 16 * std::numeric_limits<T>::epsilon() * force_scale / *std::min_element(mass_.begin(), mass_.end());
+    double m_min = INFINITY;
+    for (std::size_t d = 0; d < nd; ++d) m_min = std::min(m_min, schur_.mass(d));
+    roundoff_accel_ = 16 * std::numeric_limits<T>::epsilon() * force_scale / m_min;
   }
 
   // Solves for u given (t*, x0, v0, s) in the state buffers x, v; leaves u in
@@ -84,7 +57,8 @@ class NewtonVelocity {
     for (int it = 0; it < kMaxIter; ++it) {
       for (std::size_t d = 0; d < nd; ++d) xs_[d] = x[d] + static_cast<T>(s) * u_[d];
       if (it % kRefresh == 0 || !factored_) {
-        if (!assemble(s)) {
+        factored_ = schur_.factorize(xs_.data(), s);
+        if (!factored_) {
           ++st.failures;
           fail = {OutcomeStatus::convergence_failure, "sparse LDLT factorisation failed (Newton matrix singular)"};
           return false;
@@ -96,13 +70,13 @@ class NewtonVelocity {
       double unorm = 0;
       for (std::size_t d = 0; d < nd; ++d) {
         const double F = double(u_[d]) - double(v0_[d]) - s * double(a_[d]);
-        rhs_[Eigen::Index(d)] = free_[d] ? -mass_[d] * F : 0.0;
+        rhs_[Eigen::Index(d)] = schur_.is_free(d) ? -schur_.mass(d) * F : 0.0;
         // the residual's own scale: the velocity, or the step's velocity
         // change s a where the velocity passes through zero (a standing
         // mode at its turning point has u ~ 0 everywhere)
         unorm = std::max(unorm, std::max(std::abs(double(u_[d])), std::abs(s * double(a_[d]))));
       }
-      du_ = ldlt_.solve(rhs_);
+      du_ = schur_.solve(rhs_);
       ++st.lin_iters;
       ++st.nonlin_iters;
       double dn = 0;
@@ -134,36 +108,11 @@ class NewtonVelocity {
   static constexpr int kMaxIter = 30;
   static constexpr int kRefresh = 6;
 
-  int slot(int r, int c) const {
-    const int* inner = A_.innerIndexPtr();
-    const int b = A_.outerIndexPtr()[c], e = A_.outerIndexPtr()[c + 1];
-    return int(std::lower_bound(inner + b, inner + e, r) - inner);
-  }
-  // A = M + s gamma - s^2 K at xs_ (free block), identity on held dofs.
-  bool assemble(double s) {
-    trip_.clear();  // keeps its capacity: no allocation after the first call
-    model_->spring_jacobian(xs_.data(), trip_);
-    double* val = A_.valuePtr();
-    std::fill(val, val + A_.nonZeros(), 0.0);
-    for (std::size_t d = 0; d < nd_; ++d) val[diag_[d]] = free_[d] ? mass_[d] + s * gamma_free_[d] : 1.0;
-    const double s2 = s * s;
-    for (std::size_t q = 0; q < trip_.size(); ++q)
-      if (slot_[q] >= 0) val[slot_[q]] -= s2 * trip_[q].value();
-    ldlt_.factorize(A_);
-    factored_ = ldlt_.info() == Eigen::Success;
-    return factored_;
-  }
-
   const SecondOrderModel<T>* model_ = nullptr;
   std::size_t nd_ = 0;
   AlignedVector<T> xs_, u_, v0_, a_;
   Eigen::VectorXd rhs_, du_;
-  std::vector<double> mass_, gamma_free_;
-  std::vector<bool> free_;
-  std::vector<Eigen::Triplet<double>> trip_;
-  std::vector<int> slot_, diag_;
-  Eigen::SparseMatrix<double> A_;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
+  VelocitySchur<T> schur_;
   double tol_ = 1e-10;
   double roundoff_accel_ = 0;  // the accelerations' roundoff scale (velocity per unit s)
   bool factored_ = false;

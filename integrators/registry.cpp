@@ -132,6 +132,15 @@ std::vector<IntegratorInfo> build_table() {
                "factorisation at 50 x 50 full model here)",
                {"", SundialsKind::cvode_bdf, SundialsLinSol::klu, -1, false}),
   };
+  {  // the same BDF with the velocity Schur complement: half the unknowns, symmetric, no pivoting
+    IntegratorInfo r = sundials("cvode_bdf_schur", 5, true, true,
+                                "CVODE BDF 1-5, Newton through the velocity Schur complement M + gamma Gamma - "
+                                "gamma^2 K of the exact Jacobian, sparse LDLT (Eigen, AMD order, pattern analysed "
+                                "once): any grid; second-order models",
+                                {"", SundialsKind::cvode_bdf, SundialsLinSol::schur, -1, false});
+    r.second_order = true;
+    t.push_back(std::move(r));
+  }
   // real-time graphics: XPBD and the local-global solver of fast mass-spring / projective dynamics
   const std::string xpbd_limit =
       "; as iterations -> inf: C + alpha~ lambda = 0 with M'(x - x~) = sum of grad C dlambda at the iterates, "
@@ -243,7 +252,7 @@ void check_integrator_for(const IntegratorInfo* info, const std::string& name, c
                                             std::to_string(state_size * state_size * 8 / (1 << 20)) +
                                             " MiB): small grids only (<= " + std::to_string(info->max_unknowns) +
                                             " unknowns; this scene has " + std::to_string(state_size) +
-                                            "); the implicit methods with sparse solvers run it: cvode_bdf_klu, "
+                                            "); the implicit methods with sparse solvers run it: cvode_bdf_schur, cvode_bdf_klu, "
                                             "backward_euler, implicit_midpoint, arkode_imex_ark436");
 }
 

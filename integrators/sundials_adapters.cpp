@@ -27,6 +27,7 @@
 #include <sunmatrix/sunmatrix_sparse.h>
 
 #include "integrators/imex_split.hpp"
+#include "integrators/sundials_schur.hpp"
 #include "integrators/sundials_support.hpp"
 
 #include <Eigen/Sparse>
@@ -76,12 +77,12 @@ class SundialsIntegrator final : public Integrator<double> {
       jcsr_.resize(static_cast<Eigen::Index>(n_), static_cast<Eigen::Index>(n_));
       jcsr_.setFromTriplets(jx_.begin(), jx_.end());
     }
-    if (spec_.kind == SundialsKind::arkode_imex) {
+    if (spec_.kind == SundialsKind::arkode_imex || spec_.linsol == SundialsLinSol::schur) {
       if (!model.second_order()) {
-        setup_error_ = spec_.name + " splits the spring forces from the rest: it needs a second-order (x, v) model";
+        setup_error_ = spec_.name + " splits the state into (x, v): it needs a second-order model";
         return;
       }
-      split_.init(*model.second_order());
+      if (spec_.kind == SundialsKind::arkode_imex) split_.init(*model.second_order());
     }
     create();
   }
@@ -241,7 +242,7 @@ class SundialsIntegrator final : public Integrator<double> {
         check(CVodeSetLinearSolver(mem_, ls_.get(), A_.get()), "CVodeSetLinearSolver");
         if (spec_.linsol == SundialsLinSol::dense) check(CVodeSetJacFn(mem_, dense_jac), "CVodeSetJacFn");
         else if (spec_.linsol == SundialsLinSol::klu) check(CVodeSetJacFn(mem_, full_sparse_jac), "CVodeSetJacFn");
-        else check(CVodeSetJacTimes(mem_, nullptr, jtimes), "CVodeSetJacTimes");
+        else if (spec_.linsol == SundialsLinSol::spgmr) check(CVodeSetJacTimes(mem_, nullptr, jtimes), "CVodeSetJacTimes");
         break;
       }
       case SundialsKind::arkode_erk: {
@@ -310,7 +311,10 @@ class SundialsIntegrator final : public Integrator<double> {
     else check(ARKStepSetFixedStep(mem_, h_fixed_), "ARKStepSetFixedStep");
   }
   void make_linsol(sunindextype N) {
-    if (spec_.linsol == SundialsLinSol::klu) {
+    if (spec_.linsol == SundialsLinSol::schur) {  // matrix-embedded: no SUNMatrix, no Jacobian function
+      schur_ = std::make_unique<SchurSolver>(*model_->second_order(), mem_);
+      ls_.reset(schur_->make(ctx_.get()));
+    } else if (spec_.linsol == SundialsLinSol::klu) {
       const auto nnz = spec_.kind == SundialsKind::arkode_imex ? split_.nnz() : static_cast<std::size_t>(jcsr_.nonZeros());
       A_.reset(SUNSparseMatrix(N, N, static_cast<sunindextype>(nnz), CSR_MAT, ctx_.get()));
       ls_.reset(SUNLinSol_KLU(yv_.get(), A_.get(), ctx_.get()));
@@ -331,7 +335,7 @@ class SundialsIntegrator final : public Integrator<double> {
     const IntegratorStats s = read_counters(spec_.kind, mem_);
     stats_.steps = base_.steps + s.steps;
     stats_.rhs_evals = base_.rhs_evals + s.rhs_evals;
-    stats_.jac_evals = base_.jac_evals + s.jac_evals;
+    stats_.jac_evals = schur_ ? schur_->setups() : base_.jac_evals + s.jac_evals;  // Schur: its factorisations
     stats_.jv_evals = base_.jv_evals + s.jv_evals;
     stats_.lin_iters = base_.lin_iters + s.lin_iters;
     stats_.nonlin_iters = base_.nonlin_iters + s.nonlin_iters;
@@ -363,6 +367,7 @@ class SundialsIntegrator final : public Integrator<double> {
   std::vector<double> jval_;                // IMEX: the Jacobian's values, reused
   IntegratorStats base_;
   std::string last_msg_, setup_error_;
+  std::unique_ptr<SchurSolver> schur_;      // outlives ls_, whose content it is
   // declaration order = reverse destruction order: the context outlives the rest
   CtxPtr ctx_;
   VecPtr yv_;

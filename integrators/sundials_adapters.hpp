@@ -16,7 +16,9 @@
 namespace wavetank {
 
 enum class SundialsKind { cvode_adams, cvode_bdf, arkode_erk, arkode_dirk, arkode_imex };
-enum class SundialsLinSol { spgmr, dense, klu };
+// schur: CVODE only, second-order models: the velocity Schur complement and
+// a sparse LDLT (integrators/sundials_schur.hpp)
+enum class SundialsLinSol { spgmr, dense, klu, schur };
 
 struct SundialsSpec {
   std::string name;

@@ -102,7 +102,8 @@ wavetank_test(integrators_test
   integrators/cross_library_test.cpp
   integrators/fused_adapter_test.cpp
   integrators/trigonometric_test.cpp
-  integrators/real_time_methods_test.cpp)
+  integrators/real_time_methods_test.cpp
+  integrators/schur_test.cpp)
 # the trigonometric method is judged against the exact lattice (LinearReference)
 target_link_libraries(integrators_test PRIVATE wavetank::reference)
 # The scene key table of experiments/scenes/README.md is the generated one.

@@ -77,6 +77,10 @@ const std::vector<Method>& methods() {
       {"xpbd", 0.4, 4.0, 256},        {"xpbd_jacobi", 0.4, 4.0, 256},
       {"local_global", 0.4, 4.0, 100}, {"gautschi", 0.4, 4.0, 256},
       {"arkode_imex_ark436_fixed", 0.4, 4.0, 100},
+      // CVODE's BDF with two direct solvers of the same Newton systems, in one
+      // run: KLU's LU of the first-order matrix and the velocity Schur
+      // complement's LDLT (integrators/sundials_schur.hpp)
+      {"cvode_bdf_klu", 0.4, 4.0, 50}, {"cvode_bdf_schur", 0.4, 4.0, 100},
   };
   return m;
 }
