@@ -323,6 +323,8 @@ ModelInfo iwave_model_info() {
   };
   m.check = iwave_check;
   m.omega = iwave_omega;
+  m.damping = [](const Scene& s) { return model_number(s, "alpha"); };  // z_tt + alpha z_t
+  m.damping_key = "model.alpha";
   return m;
 }
 

@@ -41,6 +41,15 @@ struct ModelInfo {
   // (per time unit; NaN where it has no linear waves), for the wave maker's
   // wavenumber and for predicting a model's dispersion error without running.
   std::function<double(const Scene&, double kx, double ky)> omega;
+  // The linear damping rate g of its surface for the scene's parameters: each
+  // linear mode obeys c'' + g c' + omega^2 c = 0 (away from sponges). The
+  // references damp every mode at it and compare checks it, so a reference and
+  // a run of the model are damped alike without the reference knowing which
+  // parameter of which model damps.
+  std::function<double(const Scene&)> damping;
+  // The key that sets `damping` ("model.gamma"), named when a comparison
+  // finds two rates; empty where nothing damps the model.
+  std::string damping_key;
   std::function<std::unique_ptr<Model<double>>(const Scene&)> make_double;
   std::function<std::unique_ptr<Model<float>>(const Scene&)> make_float;  // empty: double only
 };

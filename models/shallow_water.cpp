@@ -322,6 +322,9 @@ ModelInfo shallow_water_model_info() {
   m.keys = shallow_water_keys();
   m.check = check_shallow_water;
   m.omega = shallow_water_omega;
+  // no bottom friction: the linearised equations are undamped (the scheme's
+  // own numerical dissipation is an error, not a parameter)
+  m.damping = [](const Scene&) { return 0.0; };
   return m;
 }
 

@@ -232,6 +232,10 @@ double spring_mass_omega(const Scene& sc, double kx, double ky) {
   return lattice_omega(sc.params, kx, ky);
 }
 
+// M x'' + C x' = f: every node's damping gamma over its mass m (half-cell edge
+// nodes carry half of each, the same rate).
+double spring_mass_damping(const Scene& sc) { return sc.params.gamma / sc.params.m; }
+
 }  // namespace
 
 ModelInfo spring_mass_model_info() {
@@ -240,6 +244,8 @@ ModelInfo spring_mass_model_info() {
   m.features = spring_mass_features();
   m.keys = spring_mass_keys();
   m.omega = spring_mass_omega;
+  m.damping = spring_mass_damping;
+  m.damping_key = "model.gamma";
   return m;
 }
 
@@ -251,6 +257,8 @@ ModelInfo height_model_info() {
   m.keys = spring_mass_keys();
   m.check = [](const Scene& s) { require_all_in_plane_held(Constraints(s.params, s)); };
   m.omega = spring_mass_omega;
+  m.damping = spring_mass_damping;
+  m.damping_key = "model.gamma";
   return m;
 }
 

@@ -257,6 +257,8 @@ ModelInfo wave_equation_model_info() {
                                           "non-flat bathymetry needs model.speed = \"depth\"");
   };
   m.omega = wave_equation_omega;
+  m.damping = [](const Scene& s) { return model_number(s, "gamma"); };  // z_tt + gamma z_t
+  m.damping_key = "model.gamma";
   return m;
 }
 

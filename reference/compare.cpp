@@ -48,36 +48,36 @@ double best_shift(const std::vector<double>& pa, const std::vector<double>& pb) 
 }
 
 // The damping rate a result's heights carry, when it says: a reference
-// states the rate it applied (meta reference.damping_rate); a run of a model
-// damped by model.gamma at the rate gamma/m (spring_mass, height) has that
-// rate; anything else (NaN) is not checked.
-double damping_rate(const ResultData& r, std::string* what) {
+// states the rate it applied (meta reference.damping_rate), a run the rate
+// its model's registry row states (meta damping.rate, with the key that sets
+// it); anything else (NaN: a result written before either) is not checked.
+double damping_rate(const ResultData& r, std::string* what, std::string* key) {
   const auto& m = r.meta;
-  if (m.contains("reference") && m["reference"].is_object() && m["reference"].contains("damping_rate") &&
-      m["reference"]["damping_rate"].is_number()) {
-    *what = "the " + m["reference"].value("reference", std::string("?")) + " reference " + r.dir;
-    return m["reference"]["damping_rate"].get<double>();
-  }
-  if (!m.contains("scene") || !m["scene"].contains("model")) return NAN;
-  const auto& md = m["scene"]["model"];
-  const std::string kind = md.value("kind", std::string());
-  if ((kind != "spring_mass" && kind != "height") || !md.contains("gamma") || !md.contains("m")) return NAN;
-  *what = r.dir + " (model.gamma = " + std::to_string(md["gamma"].get<double>()) + ")";
-  return md["gamma"].get<double>() / md["m"].get<double>();
+  const bool is_ref = m.contains("reference") && m["reference"].is_object();
+  const nlohmann::json* d = is_ref ? &m["reference"] : m.contains("damping") ? &m["damping"] : nullptr;
+  const char* field = is_ref ? "damping_rate" : "rate";
+  if (!d || !d->is_object() || !d->contains(field) || !(*d)[field].is_number()) return NAN;
+  *key = d->value(is_ref ? "damping_key" : "key", std::string());
+  *what = is_ref ? "the " + d->value("reference", std::string("?")) + " reference " + r.dir
+                 : r.dir + " (model " + m.value("model", std::string("?")) + ")";
+  return (*d)[field].get<double>();
 }
 
 // Like with like: a reference compared with a run damped at another rate
 // would report the damping as error (docs/theory.md s.6).
 void check_damping(const ResultData& a, const ResultData& b) {
-  std::string wa, wb;
-  const double ra = damping_rate(a, &wa), rb = damping_rate(b, &wb);
+  std::string wa, wb, ka, kb;
+  const double ra = damping_rate(a, &wa, &ka), rb = damping_rate(b, &wb, &kb);
   const bool ref_a = a.meta.contains("reference"), ref_b = b.meta.contains("reference");
   if (!(ref_a || ref_b) || !std::isfinite(ra) || !std::isfinite(rb)) return;
   if (std::abs(ra - rb) <= 1e-12 * std::max(std::abs(ra), std::abs(rb))) return;
-  throw CompareError("model.gamma: " + wa + " is damped at the rate gamma/m = " + std::to_string(ra) + " but " + wb +
-                     " at " + std::to_string(rb) + "; the difference would count the damping as error. Compare "
-                     "like with like: write the reference from the same scene (the references damp every mode at "
-                     "the scene's gamma/m), or set model.gamma equal in both");
+  // the key that sets the rate: the run's model's (a reference states its scene's model's)
+  std::string key = !ref_a && !ka.empty() ? ka : !ref_b && !kb.empty() ? kb : !ka.empty() ? ka : kb;
+  if (key.empty()) key = "model.kind";  // neither model has a damping key: they are different models
+  throw CompareError(key + ": " + wa + " is damped at the rate " + std::to_string(ra) + " but " + wb + " at " +
+                     std::to_string(rb) + "; the difference would count the damping as error. Compare like with "
+                     "like: write the reference from the same scene (the references damp every mode at the rate "
+                     "the scene's model states), or set " + key + " equal in both");
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include "models/constraints.hpp"
 #include "models/forcing.hpp"
 #include "models/grid.hpp"
+#include "models/registry.hpp"
 #include "reference/mode_propagator.hpp"
 
 namespace wavetank {
@@ -123,15 +124,19 @@ LinearReference::LinearReference(const Scene& sc, ReferenceKind kind, const Wate
   const std::size_t M = basis_->modes();
   lambda_ = basis_->lambda();
   info_ = {{"reference", to_string(kind)}, {"route", basis_->route()}, {"transform_precision", basis_->precision()}};
+  // Like with like: every mode damped at the rate the scene's model states in
+  // its registry row (spring mass gamma/m, wave equation gamma, iWave alpha,
+  // shallow water 0), so a run of the model and its reference differ only by
+  // what the reference leaves out.
+  const ModelInfo& row = require_model(sc);
+  g_ = row.damping(sc);
   switch (kind) {
     case ReferenceKind::lattice:
     case ReferenceKind::scheme:
-      g_ = p.gamma / p.m;
       info_["omega2"] = p.diagonals ? "2 c (1-s)/m (4 - Cx - Cy - 2 Cx Cy)" : "2 c (1-s)/m (2 - Cx - Cy)";
       if (kind == ReferenceKind::scheme) info_["dt"] = sc.time.dt;
       break;
     case ReferenceKind::membrane: {
-      g_ = p.gamma / p.m;
       const double c0 = membrane_speed(p);
       for (std::size_t j = 0; j < M; ++j) lambda_[j] = c0 * c0 * basis_->wavenumber()[j] * basis_->wavenumber()[j];
       info_["c0"] = c0;
@@ -139,13 +144,9 @@ LinearReference::LinearReference(const Scene& sc, ReferenceKind kind, const Wate
     }
     case ReferenceKind::water: {
       // The lattice's conventions, so that lattice and water compare like
-      // with like: each mode damped at the scene's rate gamma/m (as the
-      // lattice damps its modes; 0 for the water models, whose damping is not
-      // model.gamma), and the k = 0 mode kept (lambda = 0 in both, so the
-      // mean moves as the lattice's). Undamped water is model.gamma = 0.
-      // The other models carry no spring mass (m = 0 in their parameters):
-      // their water is undamped, never 0/0.
-      g_ = p.gamma > 0 && p.m > 0 ? p.gamma / p.m : 0.0;
+      // with like: each mode damped at the model's rate (above), and the
+      // k = 0 mode kept (lambda = 0 in both, so the mean moves as the
+      // lattice's). Undamped water is the model's damping key at 0.
       const double m_per_len = water_.metres_per_h / p.h;  // metres per scene length unit
       double spu = water_.seconds_per_unit;
       double lam_h = water_.match_wavelength_h;
@@ -178,7 +179,8 @@ LinearReference::LinearReference(const Scene& sc, ReferenceKind kind, const Wate
                           {"rho", water_.water.rho},
                           {"heights", "in scene length units (multiply by metres_per_h / h for metres)"},
                           {"walls", "reflecting, mirror plane through the edge nodes (DCT-I)"},
-                          {"damping", "the scene's rate gamma/m on every mode, as the lattice references"},
+                          {"damping", "the model's linear damping rate (its registry row) on every mode, as the "
+                                      "lattice references"},
                           {"mean", "the k = 0 mode kept, as the lattice references (lambda = 0: the mean of a "
                                    "velocity kick moves the whole surface)"}};
       break;
@@ -186,6 +188,7 @@ LinearReference::LinearReference(const Scene& sc, ReferenceKind kind, const Wate
     case ReferenceKind::ocean: break;
   }
   info_["damping_rate"] = g_;
+  info_["damping_key"] = row.damping_key;  // empty: nothing damps the model
   // disturbances -> mode space, grouped by time
   const Forcing forcing(p, sc);
   const std::size_t n = static_cast<std::size_t>(p.nodes());

@@ -9,11 +9,12 @@
 //             transform (c0 = h sqrt(3 c (1-s)/m) with diagonals);
 //   water     linear gravity-capillary waves, omega^2 = (g k + sigma/rho k^3)
 //             tanh(k d), in metres and seconds through WaterMapping, with
-//             the lattice's conventions: the scene's damping gamma/m on every
-//             mode and the k = 0 mode kept (like with like; gamma = 0 is
-//             undamped water).
-// Damping: rate g = gamma/m on every node, as in the model, whose half-cell
-// edge nodes carry half mass and half damping (the mirror-consistent choice).
+//             the lattice's conventions: the model's damping on every mode
+//             and the k = 0 mode kept (like with like).
+// Damping: every kind damps every mode at the rate g the scene's model states
+// in its registry row (ModelInfo::damping: gamma/m for the spring mass, whose
+// half-cell edge nodes carry half mass and half damping, the mirror-consistent
+// choice; gamma for the wave equation, alpha for iWave, 0 for shallow water).
 // Initial heights/velocities come from the scene's position/velocity
 // disturbances (Gaussian tables of models/forcing.hpp, z component); later
 // disturbances are superposed from their own times.

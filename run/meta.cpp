@@ -3,6 +3,7 @@
 #include "integrators/registry.hpp"
 #include "io/provenance.hpp"
 #include "io/scene_io.hpp"
+#include "models/registry.hpp"
 #include "run/modified_energy.hpp"
 
 namespace wavetank {
@@ -26,6 +27,10 @@ template <class T>
 nlohmann::json run_meta(const Scene& sc, const Model<T>& model, const RunReport& rep, const IntegratorConfig& cfg) {
   nlohmann::json m = result_meta("simulation", sc);
   m["model"] = model.name();
+  // the linear damping rate the model states (its registry row): what compare
+  // checks a reference's rate against
+  if (const ModelInfo* row = find_model(sc.model); row && row->damping)
+    m["damping"] = {{"rate", row->damping(sc)}, {"key", row->damping_key}};
   m["precision"] = sizeof(T) == 4 ? "float" : "double";
   nlohmann::json integ = {{"name", sc.time.integrator}, {"dt", cfg.dt},   {"rtol", cfg.rtol},
                           {"atol", cfg.atol},           {"max_steps", cfg.max_steps}};

@@ -88,6 +88,7 @@ wavetank_test(reference_test reference/lattice_test.cpp reference/nonlinear_test
   reference/advice_test.cpp)
 target_link_libraries(reference_test PRIVATE wavetank::reference)
 target_sources(reference_test PRIVATE reference/eigen_basis_test.cpp)
+target_sources(reference_test PRIVATE reference/model_damping_test.cpp)
 # the same false -Wmaybe-uninitialized of GCC 12's AVX-512 intrinsics as in
 # reference/CMakeLists.txt, from Eigen's dense products in this test
 set_source_files_properties(reference/eigen_basis_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)

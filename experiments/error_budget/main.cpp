@@ -30,6 +30,7 @@
 #include "experiments/dispersion/water_fit.hpp"
 #include "integrators/registry.hpp"
 #include "io/scene_io.hpp"
+#include "models/registry.hpp"
 #include "reference/linear_reference.hpp"
 
 using namespace wavetank;
@@ -264,7 +265,8 @@ int run(int argc, char** argv) {
   check(std::abs(orders["model"]["order"].get<double>()) < 0.5,
         "model error stays as h shrinks (order " + fmt(orders["model"]["order"].get<double>()) + ", 0 expected)");
   LinearReference wref(sc0, ReferenceKind::water, mapping(s, sc0));
-  check(wref.damping_rate() == p.gamma / p.m, "the water reference damps at the scene's gamma/m (like with like)");
+  check(wref.damping_rate() == require_model(sc0).damping(sc0) && wref.damping_rate() == p.gamma / p.m,
+        "the water reference damps at the rate the model states, gamma/m (like with like)");
 
   exp::write_meta(a, out,
                   {{"checks", check.json()},

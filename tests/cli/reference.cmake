@@ -56,3 +56,25 @@ string(JSON lrate GET "${meta}" reference damping_rate)
 if(NOT wrate STREQUAL lrate OR wrate STREQUAL "0.0")
   message(FATAL_ERROR "water reference damping_rate ${wrate}, the scheme reference's ${lrate} (the scene's gamma/m)")
 endif()
+# the rate is the one the scene's model states (its registry row), whichever
+# key sets it: iWave damps at model.alpha; its water reference takes that
+# rate, the run compares with it, and a reference of another alpha is refused
+# naming model.alpha (the per-model decay: tests/reference/model_damping_test.cpp)
+set(BASIN "${SRC}/experiments/models/scenes/basin.toml")
+set(WATER_UNITS --kind water --metres-per-h 0.25 --seconds-per-unit 1.0 --quiet)  # basin is in metres, seconds
+run_ok(simulate ${BASIN} --set model.kind=iwave --set model.alpha=0.2 --set time.t_end=2.0 --out "${WORK}/iwave" --quiet)
+run_ok(reference ${BASIN} --set model.kind=iwave --set model.alpha=0.2 --set time.t_end=2.0 ${WATER_UNITS}
+       --out "${WORK}/iwave_water")
+file(READ "${WORK}/iwave_water/meta.json" iwmeta)
+string(JSON irate GET "${iwmeta}" reference damping_rate)
+if(NOT irate EQUAL 0.2)
+  message(FATAL_ERROR "the iWave scene's water reference damps at ${irate}, not its model.alpha 0.2")
+endif()
+run_ok(compare "${WORK}/iwave" "${WORK}/iwave_water")
+run_ok(reference ${BASIN} --set model.kind=iwave --set model.alpha=0.1 --set time.t_end=2.0 ${WATER_UNITS}
+       --out "${WORK}/iwave_water_other")
+expect_reject(iwave_damping "model.alpha" compare "${WORK}/iwave" "${WORK}/iwave_water_other"
+              --out "${WORK}/cmp_iwave_other.csv")
+if(EXISTS "${WORK}/cmp_iwave_other.csv")
+  message(FATAL_ERROR "a refused compare wrote its table")
+endif()
