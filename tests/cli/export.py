@@ -23,7 +23,6 @@ import hashlib
 import json
 import os
 import shutil
-import subprocess
 import sys
 import xml.etree.ElementTree as ET
 
@@ -32,34 +31,21 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import gltf_validate  # noqa: E402
+from cli_harness import check, finish, run, start  # noqa: E402
 
-CLI, SRC, WORK = sys.argv[1:4]
+CLI, SRC, WORK = start()
 SCENE = os.path.join(SRC, "experiments", "scenes", "paper_fig4.toml")
 SMALL = ["--set", "grid.nx=12", "--set", "grid.ny=10", "--set", "model.s=0.9", "--set", "time.t_end=6.0",
          "--set", "record.snapshots=[0.0,2.0,4.0,6.0]", "--set", "record.probes=[]",
          "--set", "disturbance.0.center=[5.5,4.5]", "--set", "boundary.west=periodic",
          "--set", "boundary.east=periodic", "--quiet"]
 F32 = 2.0 ** -24  # float32 rounding, relative
-failures = []
-
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-        print("FAILED:", what, flush=True)
-
-
-def run(*args):
-    p = subprocess.run([CLI] + list(args), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=300)
-    return p.returncode, p.stderr
 
 
 def digest(path):
     return hashlib.sha256(open(path, "rb").read()).hexdigest() if os.path.exists(path) else None
 
 
-shutil.rmtree(WORK, ignore_errors=True)
-os.makedirs(WORK)
 REC, BARE = os.path.join(WORK, "rec"), os.path.join(WORK, "bare")
 rc, err = run("simulate", SCENE, *SMALL, "--set", "record.normals=true", "--set", "record.velocity=true", "--out", REC)
 assert rc == 0, err
@@ -198,5 +184,4 @@ nrm = vert[:, 3:6]
 check(np.max(np.abs(np.linalg.norm(nrm, axis=1) - 1)) <= 3 * F32, "PLY normals are not unit")
 check(np.max(np.abs(nrm - N[1].reshape(-1, 3)[node])) <= F32, "PLY normals are not the run's")
 
-print("%d failure(s)" % len(failures))
-sys.exit(1 if failures else 0)
+finish()

@@ -23,26 +23,16 @@ positions (recording never changes the run) and writes no velocities.npy.
 usage: velocity.py CLI SRC WORK
 """
 import os
-import shutil
-import subprocess
 import sys
 
 import numpy as np
 
-CLI, SRC, WORK = sys.argv[1:4]
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from cli_harness import check, finish, start  # noqa: E402
+from cli_harness import run_ok as run  # noqa: E402 - every run here must succeed
+
+CLI, SRC, WORK = start()
 EPS = np.finfo(float).eps
-failures = []
-
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-        print("FAILED:", what, flush=True)
-
-
-def run(*args):
-    p = subprocess.run([CLI] + list(args), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=300)
-    assert p.returncode == 0, "%s: exit %d: %s" % (" ".join(args), p.returncode, p.stderr)
 
 
 def snapshots(t0, d):
@@ -70,9 +60,6 @@ def check_derivative(label, res, d):
     check(err <= 0.5 * spread + rounding, "%s: velocities are not d positions / dt (%.3e > %.3e / 2)" % (label, err, spread))
     return P, V
 
-
-shutil.rmtree(WORK, ignore_errors=True)
-os.makedirs(WORK)
 
 # spring-mass, full model (paper_fig4 on a small grid, pre-tensioned so the
 # nodes move in-plane as well)
@@ -111,5 +98,4 @@ run("reference", pre, "--kind", "lattice", "--set", "time.dt=%r" % dt, "--set", 
     "--out", REF)
 check_derivative("lattice reference", REF, d)
 
-print("%d failure(s)" % len(failures))
-sys.exit(1 if failures else 0)
+finish()

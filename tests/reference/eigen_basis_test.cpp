@@ -56,33 +56,16 @@ TEST(EigenBasis, Paper50x50VerticalMatchesSmallStepRK4) {
   for (const auto& cs : cases) {
     const Scene sc = paper_vertical(cs.gamma, 50, cs.extra);
     HeightModel<double> model(sc);
-    const auto J = test::linear_operator(model);
-    std::vector<double> x, v;
-    test::initial_state(model, x, v);
-    const int n = static_cast<int>(model.ndof());
-    Eigen::VectorXd g(n);
-    for (int k = 0; k < n; ++k) g[k] = model.damping_rate(static_cast<std::size_t>(k));
-    Eigen::VectorXd X = Eigen::Map<Eigen::VectorXd>(x.data(), n), V = Eigen::Map<Eigen::VectorXd>(v.data(), n);
+    test::OperatorRK4 rk4(model);
+    const int n = rk4.size();
     LinearReference ref(sc, ReferenceKind::lattice);
     ASSERT_NE(ref.basis().route().find("eigen"), std::string::npos) << ref.basis().route();
     std::vector<double> z(n), vz(n);
     const double dt = 1e-3;
-    long step = 0;
     for (double t_out : {1.0, 4.0}) {
-      const long n_steps = std::lround(t_out / dt);
-      auto f = [&](const Eigen::VectorXd& xx, const Eigen::VectorXd& vv) {
-        return std::pair<Eigen::VectorXd, Eigen::VectorXd>{vv, J * xx - g.cwiseProduct(vv)};
-      };
-      for (; step < n_steps; ++step) {
-        const auto k1 = f(X, V);
-        const auto k2 = f(X + 0.5 * dt * k1.first, V + 0.5 * dt * k1.second);
-        const auto k3 = f(X + 0.5 * dt * k2.first, V + 0.5 * dt * k2.second);
-        const auto k4 = f(X + dt * k3.first, V + dt * k3.second);
-        X += dt / 6 * (k1.first + 2 * k2.first + 2 * k3.first + k4.first);
-        V += dt / 6 * (k1.second + 2 * k2.second + 2 * k3.second + k4.second);
-      }
+      rk4.advance_to(t_out, dt);
       ref.state_at(t_out, z.data(), vz.data());
-      std::vector<double> xr(X.data(), X.data() + n), vr(V.data(), V.data() + n);
+      const std::vector<double> xr = rk4.x(), vr = rk4.v();
       const double err = max_diff(xr, z) / max_abs(xr), verr = max_diff(vr, vz) / max_abs(vr);
       EXPECT_LT(err, 5e-11) << cs.label << " t " << t_out;
       EXPECT_LT(verr, 5e-11) << cs.label << " t " << t_out;

@@ -113,33 +113,15 @@ TEST(LatticeReference, MatchesSmallStepRK4OfTheModelOperator) {
   for (const auto& cs : cases) {
     const Scene sc = test::scene_from(lattice_toml(cs.boundary, cs.gamma));
     HeightModel<double> model(sc);
-    const auto J = test::linear_operator(model);
-    std::vector<double> x, v;
-    test::initial_state(model, x, v);
-    const int n = static_cast<int>(model.ndof());
-    // the model's own damping rate (gamma/m on free nodes, half-cell edges included)
-    Eigen::VectorXd g(n);
-    for (int k = 0; k < n; ++k) g[k] = model.damping_rate(static_cast<std::size_t>(k));
-    Eigen::VectorXd X = Eigen::Map<Eigen::VectorXd>(x.data(), n), V = Eigen::Map<Eigen::VectorXd>(v.data(), n);
+    test::OperatorRK4 rk4(model);
+    const int n = rk4.size();
     LinearReference ref(sc, ReferenceKind::lattice);
     std::vector<double> z(n), vz(n);
     const double dt = 5e-4;
-    long step = 0;
     for (double t_out : {2.0, 8.0}) {
-      const long n_steps = std::lround(t_out / dt);
-      for (; step < n_steps; ++step) {
-        auto f = [&](const Eigen::VectorXd& xx, const Eigen::VectorXd& vv) {
-          return std::pair<Eigen::VectorXd, Eigen::VectorXd>{vv, J * xx - g.cwiseProduct(vv)};
-        };
-        const auto k1 = f(X, V);
-        const auto k2 = f(X + 0.5 * dt * k1.first, V + 0.5 * dt * k1.second);
-        const auto k3 = f(X + 0.5 * dt * k2.first, V + 0.5 * dt * k2.second);
-        const auto k4 = f(X + dt * k3.first, V + dt * k3.second);
-        X += dt / 6 * (k1.first + 2 * k2.first + 2 * k3.first + k4.first);
-        V += dt / 6 * (k1.second + 2 * k2.second + 2 * k3.second + k4.second);
-      }
+      rk4.advance_to(t_out, dt);
       ref.state_at(t_out, z.data(), vz.data());
-      std::vector<double> xr(X.data(), X.data() + n);
+      const std::vector<double> xr = rk4.x();
       const double scale = max_abs(xr) + 1e-30;
       const double err = max_diff(xr, z) / scale;
       EXPECT_LT(err, 1e-11) << cs.boundary << " gamma " << cs.gamma << " t " << t_out;
