@@ -57,6 +57,9 @@ if(Python3_Interpreter_FOUND)
   # `wavetank advise`: bad input, the choice rule, agreement with results/models
   add_test(NAME cli.advise COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/advise.py
     $<TARGET_FILE:wavetank-cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/advise_work)
+  # the figures' provenance footer under every axis label, whatever the layout
+  add_test(NAME experiments.plot_footer COMMAND ${Python3_EXECUTABLE}
+    ${CMAKE_CURRENT_SOURCE_DIR}/experiments/plot_footer.py ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/plot_footer)
 endif()
 
 wavetank_test(surface_test surface/surface_test.cpp surface/export_test.cpp)

@@ -67,11 +67,20 @@ def footer(fig, meta):
 
 def _draw_footer(fig):
     """The provenance line under the lowest artist of the figure (tick labels,
-    axis labels, colour bars), so it never overlaps them."""
+    axis labels, colour bars), so it never overlaps them. A layout engine
+    (constrained_layout, tight_layout) moves the axes when the figure is
+    drawn, so the figure is laid out first, the bottom measured on that
+    layout, and the layout then held where it is: savefig would otherwise lay
+    it out again and move the axis labels down onto the footer (which lies
+    outside the axes, below the figure's edge where needed; bbox_inches="tight"
+    keeps it in the saved image)."""
     txt = getattr(fig, "_wavetank_footer", None)
     if not txt:
         return
+    fig.draw_without_rendering()  # runs the layout engine, as savefig would
     bb = fig.get_tightbbox(fig.canvas.get_renderer())
+    if fig.get_layout_engine() is not None:
+        fig.set_layout_engine("none")  # keep the layout just measured
     y0 = bb.y0 / fig.get_figheight()  # inches -> figure fraction (may be below 0)
     fig.text(0.01, y0 - 0.01, txt, fontsize=6, color="0.4", ha="left", va="top")
     fig._wavetank_footer = None
