@@ -18,7 +18,10 @@
 // refinement of its own variable (dt; h on the same domain, with the mass and
 // damping per node x 1/4 so that c0 and gamma/m stay; A) and its convergence
 // order fitted as the slope of log error against log variable (experiments/
-// common/fit.hpp). Norms: RMS over the grid's nodes (an L2 norm of the same
+// common/fit.hpp). The nonlinearity part, an amplitude effect, is also
+// measured against dt (at the scene's h) and h (at dt / 4, where every grid
+// here is as far inside its stability limit as the scene itself): its slopes
+// there say whether it depends on the discretisation at all. Norms: RMS over the grid's nodes (an L2 norm of the same
 // domain on every grid) and max, both in metres.
 #include <cmath>
 #include <string>
@@ -167,6 +170,31 @@ int run(int argc, char** argv) {
     nl.x.push_back(A / (1 << q) * s.scale);
     nl.e.push_back(diff(est, zero, s.scale));
   }
+  // the same estimate at other dt and h: three of each (an order and its
+  // standard error need three points). At h / 2^r the fastest mode is 2^r
+  // times faster (m / 4^r at the same c), so dt0 / 4 keeps omega_max dt at or
+  // below the scene's own on the finest of them.
+  auto nl_at = [&](int r, double dt) {
+    std::string s1, s2;
+    const Field z1 = simulate(refined(a, s, r, dt, A), &s1), z2 = simulate(refined(a, s, r, dt, A / 2), &s2);
+    check(s1 == "completed" && s2 == "completed", "simulations at h/" + std::to_string(1 << r) + ", dt " + fmt(dt) +
+                                                      " completed (" + s1 + ", " + s2 + ")");
+    Field est(z1.size()), zero(z1.size(), 0.0);
+    for (std::size_t k = 0; k < est.size(); ++k) est[k] = 4.0 / 3.0 * (z1[k] - 2 * z2[k]);
+    return diff(est, zero, s.scale);
+  };
+  const int nl_points = 3;
+  const double dt_h = dt0 / (1 << (nl_points - 1));
+  Series nl_dt{"nonlinearity_in_dt", "dt_s", {}, {}}, nl_h{"nonlinearity_in_h", "h_m", {}, {}};
+  exp::progress(kName, "nonlinearity against dt and h");
+  for (int q = 0; q < nl_points; ++q) {
+    nl_dt.x.push_back(dt0 / (1 << q) * s.T);
+    nl_dt.e.push_back(q == 0 ? nl.e[0] : nl_at(0, dt0 / (1 << q)));
+  }
+  for (int r = 0; r < nl_points; ++r) {
+    nl_h.x.push_back(p.h / (1 << r) * s.scale);
+    nl_h.e.push_back(r == 0 ? nl_dt.e.back() : nl_at(r, dt_h));
+  }
   const Field scheme0 = reference_at(s, sc0, ReferenceKind::scheme, t_end);
   const Norms nl_direct = diff(zA[0], scheme0, s.scale);
   for (int q = 0; q < levels; ++q) {
@@ -221,6 +249,25 @@ int run(int argc, char** argv) {
     exp::progress(kName, "  " + se.component + ": " + fmt(se.e[0].l2) + " m (L2), order " + fmt(f.slope) +
                              " in " + se.variable);
   }
+  // the nonlinearity part against the discretisation: rows of their own (the
+  // part itself is the row above, at the scene's dt and h)
+  const struct {
+    const Series* s;
+    std::string compares;
+  } nl_parts[] = {{&nl_dt, "the nonlinearity part at dt .. dt/" + std::to_string(1 << (nl_points - 1)) +
+                               ", the scene's h"},
+                  {&nl_h, "the nonlinearity part at h .. h/" + std::to_string(1 << (nl_points - 1)) + ", dt/" +
+                              std::to_string(1 << (nl_points - 1))}};
+  for (const auto& part : nl_parts) {
+    const Series& se = *part.s;
+    const exp::LineFit f = se.order();
+    tab.row().add(se.component).add(part.compares).add(se.e[0].l2).add(se.e[0].max).add(se.e[0].l2 / wnorm.l2)
+        .add(se.variable).add(f.slope).add(f.slope_se).add(long(se.x.size())).add(se.variable).add(se.x[0]);
+    for (std::size_t i = 0; i < se.x.size(); ++i)
+      conv.row().add(se.component).add(se.variable).add(se.x[i]).add(se.e[i].l2).add(se.e[i].max);
+    orders[se.component] = {{"in", se.variable}, {"order", f.slope}, {"se", f.slope_se}, {"points", f.n}};
+    exp::progress(kName, "  " + se.component + ": order " + fmt(f.slope) + " +- " + fmt(f.slope_se));
+  }
   tab.row().add("total").add("simulation - linear water").add(total.l2).add(total.max).add(total.l2 / wnorm.l2)
       .add("").add(std::nan("")).add(std::nan("")).add(0L).add("").add(std::nan(""));
   tab.row().add("unmatched_damping").add("exact lattice - water left undamped (model.gamma = 0)").add(undamped.l2)
@@ -264,6 +311,14 @@ int run(int argc, char** argv) {
   // the model error is the continuum's dispersion against water's, a property of the media, not of h
   check(std::abs(orders["model"]["order"].get<double>()) < 0.5,
         "model error stays as h shrinks (order " + fmt(orders["model"]["order"].get<double>()) + ", 0 expected)");
+  // an amplitude effect: the cubic term of the lattice's response, whose
+  // discretisation errors are those of the linear parts (a few % here, the
+  // time-stepping and lattice rows), so its slope in dt and in h is ~0; 0.5
+  // allowed, as for the model part
+  for (const auto& [c, var] : {std::pair{"nonlinearity_in_dt", "dt"}, std::pair{"nonlinearity_in_h", "h"}})
+    check(std::abs(orders[c]["order"].get<double>()) < 0.5,
+          std::string("the nonlinearity part does not depend on ") + var + " (slope " +
+              fmt(orders[c]["order"].get<double>()) + " +- " + fmt(orders[c]["se"].get<double>()) + ", 0 expected)");
   LinearReference wref(sc0, ReferenceKind::water, mapping(s, sc0));
   check(wref.damping_rate() == require_model(sc0).damping(sc0) && wref.damping_rate() == p.gamma / p.m,
         "the water reference damps at the rate the model states, gamma/m (like with like)");

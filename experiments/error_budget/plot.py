@@ -1,7 +1,8 @@
 """error_budget plots: the budget (each part's L2 and max height error in
 metres, beside the total and the water surface's own size) and the order
 panels (each part's error against its refinement variable, with the fitted
-slope). Writes report.json with the findings and the budget table, computed
+slope; the nonlinearity part also against dt and h, where it should not
+depend on either). Writes report.json with the findings and the budget table, computed
 from budget.csv, convergence.csv and meta.json."""
 import os
 import sys
@@ -15,6 +16,7 @@ meta = read_meta(d)
 rows = {r["component"]: r for r in csv_rows(read_csv(os.path.join(d, "budget.csv")))}
 conv = read_csv(os.path.join(d, "convergence.csv"))
 parts = ["nonlinearity", "time_stepping", "lattice", "model"]
+nl_disc = ["nonlinearity_in_dt", "nonlinearity_in_h"]  # the nonlinearity part against the discretisation
 label = {"nonlinearity": "nonlinearity\n(A vs A/2)", "time_stepping": "time stepping\n(scheme vs lattice)",
          "lattice": "lattice\n(lattice vs membrane)", "model": "model\n(membrane vs water)",
          "total": "total\n(simulation vs water)"}
@@ -43,11 +45,13 @@ ax.set_title("Error budget at the scene's own amplitude, dt and grid (%d x %d)" 
     meta["scene"]["grid"]["nx"], meta["scene"]["grid"]["ny"]))
 for q, (comp, colour) in enumerate((("time_stepping", "C2"), ("lattice", "C3"), ("nonlinearity", "C4"))):
     a = fig.add_subplot(gs[1, q])
-    series = [comp] + (["model"] if comp == "lattice" else [])
-    for c, col in zip(series, (colour, "C5")):
+    series = [comp] + {"time_stepping": ["nonlinearity_in_dt"], "lattice": ["model", "nonlinearity_in_h"]}.get(comp, [])
+    for c, col in zip(series, (colour, "C5" if comp == "lattice" else "C4", "C4")):
         k = conv["component"] == c
         v, e = conv["value"][k], conv["error_l2_m"][k]
-        a.loglog(v, e, "o-", color=col, label="%s: order %.2f" % (c.replace("_", " "), rows[c]["order"]))
+        name = "nonlinearity" if c in nl_disc else c.replace("_", " ")
+        a.loglog(v, e, "s--" if c in nl_disc else "o-", color=col,
+                 label="%s: order %.2f +- %.1g" % (name, rows[c]["order"], rows[c]["order_se"]))
         a.loglog(v, e[0] * (v / v[0]) ** rows[c]["order"], ":", color=col, lw=1)
     a.xaxis.set_minor_formatter(plt.NullFormatter())  # the decade labels only: minor ones overlap
     a.set_xlabel(var_label[rows[comp]["order_in"]])
@@ -65,8 +69,10 @@ largest = max(parts, key=lambda n: rows[n]["error_l2_m"])
 cols = ["component", "compares", "L2 (m)", "max (m)", "of water's L2", "order", "in"]
 table = [[n, rows[n]["compares"], "%.3g" % rows[n]["error_l2_m"], "%.3g" % rows[n]["error_max_m"],
           "%.3g" % rows[n]["rel_l2_of_water"],
-          "%.2f +- %.2f" % (rows[n]["order"], rows[n]["order_se"]) if n in parts else "-",
-          rows[n]["order_in"] if n in parts else "-"] for n in parts + ["total", "unmatched_damping"]]
+          ("%.3f +- %.3f" if n in nl_disc else "%.2f +- %.2f") % (rows[n]["order"], rows[n]["order_se"])
+          if n in parts + nl_disc else "-",
+          rows[n]["order_in"] if n in parts + nl_disc else "-"]
+         for n in parts + nl_disc + ["total", "unmatched_damping"]]
 rep = {
     "title": "Error budget of the pre-tensioned scene mapped to water",
     "figures": [
@@ -74,7 +80,8 @@ rep = {
          "finding": "Against linear water %g m deep the simulation is %.3g m (L2) off, %.3g of the surface's own L2, "
                     "%.2g of the sum of its parts' sizes (they partly cancel: each is a phase error, of either sign); "
                     "the largest part is the %s (%.3g m), then %s. Orders: time stepping %.2f in dt, lattice %.2f in "
-                    "h, model %.2f in h (it does not vanish with refinement), nonlinearity %.2f in the amplitude. "
+                    "h, model %.2f in h (it does not vanish with refinement), nonlinearity %.2f in the amplitude and "
+                    "%.3f +- %.3f in dt (%s), %.3f +- %.3f in h (%s): %s. "
                     "Left undamped, the water reference would differ from the exact lattice by %.3g m instead of "
                     "%.3g m." % (
                         mp["depth_m"], rows["total"]["error_l2_m"], rows["total"]["rel_l2_of_water"],
@@ -83,7 +90,15 @@ rep = {
                         ", ".join("%s %.3g m" % (n.replace("_", " "), rows[n]["error_l2_m"])
                                   for n in sorted(parts, key=lambda n: -rows[n]["error_l2_m"])[1:]),
                         rows["time_stepping"]["order"], rows["lattice"]["order"], rows["model"]["order"],
-                        rows["nonlinearity"]["order"], meta["undamped_lattice_vs_water_l2_m"],
+                        rows["nonlinearity"]["order"],
+                        rows["nonlinearity_in_dt"]["order"], rows["nonlinearity_in_dt"]["order_se"],
+                        rows["nonlinearity_in_dt"]["compares"].replace("the nonlinearity part at", "measured at"),
+                        rows["nonlinearity_in_h"]["order"], rows["nonlinearity_in_h"]["order_se"],
+                        rows["nonlinearity_in_h"]["compares"].replace("the nonlinearity part at", "measured at"),
+                        "an amplitude effect, independent of the discretisation (both slopes within 0.5 of 0)"
+                        if all(abs(rows[c]["order"]) < 0.5 for c in nl_disc) else
+                        "it depends on the discretisation (a slope beyond 0.5), not only on the amplitude",
+                        meta["undamped_lattice_vs_water_l2_m"],
                         meta["matched_lattice_vs_water_l2_m"])},
     ],
     "tables": [{"caption": "Error budget at t_end, heights in metres (budget.csv; orders from convergence.csv)",
