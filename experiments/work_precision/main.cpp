@@ -16,6 +16,7 @@
 #include "experiments/common/experiment.hpp"
 #include "experiments/common/fit.hpp"
 #include "experiments/work_precision/accuracy.hpp"
+#include "experiments/work_precision/budget.hpp"
 #include "experiments/work_precision/problems.hpp"
 #include "experiments/work_precision/sweep.hpp"
 #include "experiments/work_precision/tables.hpp"
@@ -159,7 +160,8 @@ int run(int argc, char** argv) {
   nlohmann::json jsub = nlohmann::json::object();
   double lattice_floor_smallest = NAN;
   int last_full = 0;
-  std::map<std::pair<std::string, std::string>, std::pair<int, double>> loosest;  // (problem, method) -> (n, wall)
+  // (problem, method) -> (n, predicted cost of its loosest point: budget.hpp)
+  std::map<std::pair<std::string, std::string>, std::pair<int, double>> loosest;
   for (int n : grids) {
     const wp::Sizes sz{n, t_end, snapshots};
     const std::string n_s = std::to_string(n) + "x" + std::to_string(n);
@@ -227,15 +229,15 @@ int run(int argc, char** argv) {
         return "not run: dense-Jacobian method, its LU of the 6n unknowns grows as n^6 (smallest grid only)";
       if (!with_dense && is_dense(info) && p.name != "lattice")
         return "not run by default: dense-Jacobian method, its loosest run on (a) exceeded the budget (--with-dense runs it)";
-      // the loosest point would end the ladder anyway: its time at the previous
-      // grid times the node ratio (a lower bound: implicit solves grow faster);
-      // a subset's methods were chosen to run, so they get their first point
+      // the loosest point would end the ladder anyway: its predicted cost at the
+      // previous grid times the node ratio (a lower bound: implicit solves grow
+      // faster); a subset's methods were chosen to run, so they get their first point
       const auto prev = loosest.find({p.name, info.name});
       if (!full && !subset && prev != loosest.end()) {
         const double pred = prev->second.second * double(n) * n / (double(prev->second.first) * prev->second.first);
         if (pred > budget_s)
           return "not run: its loosest point at " + std::to_string(prev->second.first) + "x" +
-                 std::to_string(prev->second.first) + " took " + fmt(prev->second.second) +
+                 std::to_string(prev->second.first) + " was predicted at " + fmt(prev->second.second) +
                  " s, x the node ratio " + fmt(pred) + " s > budget " + fmt(budget_s) + " s (--full runs it)";
       }
       return "";
@@ -261,12 +263,15 @@ int run(int argc, char** argv) {
         methods.empty() ? std::vector<sweep::Run>{}
                         : sweep::expand({}, {sweep::Axis::of("time.integrator", methods), rungs}, kName);
     for (const auto& p : ps) {
+      const long nodes = static_cast<long>(p.scene.params.nodes());
       const IntegratorInfo* method = nullptr;  // the method whose ladder is running
       std::string skip;                        // why the rest of its ladder does not run
+      double last_cost = 0, last_q = 0;        // the previous rung's predicted cost and dt or rtol
       for (const auto& run : plan) {
         if (!method || method->name != run.text("time.integrator")) {  // a new method: its ladder starts
           method = find_integrator(run.text("time.integrator"));
           skip = first_skip(p, *method);
+          last_cost = 0;
         }
         const IntegratorInfo& info = *method;
         const auto& ladder = info.adaptive ? rtol_ladder : dt_ladder;
@@ -275,14 +280,23 @@ int run(int argc, char** argv) {
         r.cfg.max_steps = max_steps;
         if (info.adaptive) r.cfg.rtol = q, r.cfg.atol = q * p.y_scale, r.cfg.dt = 0.4;
         else r.cfg.dt = q;
+        // This rung's cost predicted from the previous one's (budget.hpp): the
+        // steps grow as 1/dt at a fixed step, and as rtol^(-1/(p+1)) for an
+        // adaptive method of order p (its local error per step ~ h^(p+1));
+        // a rung predicted over the budget ends the ladder before it runs.
+        if (skip.empty() && last_cost > 0) {
+          const double growth = info.adaptive ? std::pow(last_q / q, 1.0 / (info.order + 1)) : last_q / q;
+          if (last_cost * growth > budget_s)
+            skip = "not run: predicted " + fmt(last_cost * growth) + " s (the previous point's " + fmt(last_cost) +
+                   " s x " + fmt(growth) + ") > budget " + fmt(budget_s) + " s";
+        }
         if (!skip.empty()) {
           r.res.status = "skipped";
           r.res.message = skip;
         } else {
           r.res = wp::run_case(p, info.name, r.cfg);
-          if (q == ladder.front() && r.res.reps > 0) loosest[{p.name, info.name}] = {n, r.res.wall_min};
-          if (r.res.wall_min > budget_s)
-            skip = "not run: the previous point took " + fmt(r.res.wall_min) + " s > budget " + fmt(budget_s) + " s";
+          last_cost = wp::predicted_cost_s(info, nodes, r.res), last_q = q;
+          if (q == ladder.front() && r.res.reps > 0) loosest[{p.name, info.name}] = {n, last_cost};
           if (info.adaptive && r.res.message.find("step_limit") != std::string::npos)
             skip = "not run: the previous (looser) tolerance hit the step limit";
         }
@@ -345,7 +359,9 @@ int run(int argc, char** argv) {
                    {"subsets", jsub}, {"dt_ladder", dts}, {"rtol_ladder", rtols}, {"cost_levels", wp::kCostLevels},
                    {"atol", "rtol * y_scale (y_scale = kick amplitude: the peak of |y0|)"},
                    {"adaptive_dt_hint", 0.4}, {"max_steps", max_steps},
-                   {"budget_s_per_point", "1 s (0.3 --quick) x max(1, nodes / 10000); a slower point ends the ladder"},
+                   {"budget_s_per_point", "1 s (0.3 --quick) x max(1, nodes / 10000), on the cost predicted from the "
+                                          "work counts (budget.hpp), never the wall time: a rung predicted over it "
+                                          "ends the ladder"},
                    {"dense_jacobian_methods", with_dense ? "every problem of the smallest grid"
                                                          : "problem (a) of the smallest grid only (--with-dense: all its problems)"},
                    {"timing", "wall_s = driver time inside advance_to; up to 3 repetitions for runs under 0.25 s, "

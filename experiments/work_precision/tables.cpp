@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "experiments/work_precision/accuracy.hpp"
+#include "experiments/work_precision/budget.hpp"
 
 namespace wavetank::wp {
 
@@ -33,7 +34,7 @@ void write_runs(const std::string& path, const std::vector<Row>& rows, const std
   exp::Table t({"grid_n", "nodes", "problem", "integrator", "library", "family", "method_set", "order", "implicit",
                 "adaptive", "symplectic", "dt", "rtol", "atol", "precision", "status", "message", "steps",
                 "rhs_evals", "jac_evals", "jv_evals", "rejected", "reps", "wall_s_min", "wall_s_median", "wall_s_max",
-                "wall_per_simulated_s", "err_final_rel_l2", "err_final_max_rel", "err_time_max_rel_l2",
+                "wall_per_simulated_s", "predicted_cost_s", "err_final_rel_l2", "err_final_max_rel", "err_time_max_rel_l2",
                 "phase_lag_t", "phase_error_rel", "residual_after_shift_rel_l2", "reference",
                 "reference_floor_rel_l2", "paper_setting"});
   for (const auto& r : rows) {
@@ -50,6 +51,7 @@ void write_runs(const std::string& path, const std::vector<Row>& rows, const std
         .add(r.res.status).add(r.res.message).add(r.res.steps).add(r.res.rhs).add(r.res.jac).add(r.res.jv)
         .add(r.res.rejected).add(r.res.reps).add(timed ? r.res.wall_min : NAN).add(timed ? r.res.wall_med : NAN)
         .add(timed ? r.res.wall_max : NAN).add(timed ? r.res.wall_min / T : NAN)
+        .add(timed ? predicted_cost_s(*r.info, static_cast<long>(p.scene.params.nodes()), r.res) : NAN)
         .add(okr ? r.res.err_final_l2 : NAN).add(okr ? r.res.err_final_max : NAN)
         .add(okr ? r.res.err_time_max : NAN).add(okr ? r.res.phase_lag_t : NAN)
         .add(okr ? std::abs(r.res.phase_lag_t) / T : NAN).add(okr ? r.res.residual_after_shift : NAN)
