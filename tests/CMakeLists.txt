@@ -57,6 +57,9 @@ if(Python3_Interpreter_FOUND)
   # `wavetank advise`: bad input, the choice rule, agreement with results/models
   add_test(NAME cli.advise COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/advise.py
     $<TARGET_FILE:wavetank-cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/advise_work)
+  # the figures' provenance footer under every axis label, whatever the layout
+  add_test(NAME experiments.plot_footer COMMAND ${Python3_EXECUTABLE}
+    ${CMAKE_CURRENT_SOURCE_DIR}/experiments/plot_footer.py ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/plot_footer)
 endif()
 
 wavetank_test(surface_test surface/surface_test.cpp surface/export_test.cpp)
@@ -88,6 +91,7 @@ wavetank_test(reference_test reference/lattice_test.cpp reference/nonlinear_test
   reference/advice_test.cpp)
 target_link_libraries(reference_test PRIVATE wavetank::reference)
 target_sources(reference_test PRIVATE reference/eigen_basis_test.cpp)
+target_sources(reference_test PRIVATE reference/model_damping_test.cpp)
 # the same false -Wmaybe-uninitialized of GCC 12's AVX-512 intrinsics as in
 # reference/CMakeLists.txt, from Eigen's dense products in this test
 set_source_files_properties(reference/eigen_basis_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
