@@ -44,16 +44,19 @@ ShallowWaterModel<T>::ShallowWaterModel(const Scene& scene) : Model<T>(scene) {
       area_[static_cast<std::size_t>(node_index(scene.params, i, j))] = mass_factor(scene.params, i, j);
   for (std::size_t w = 0; w < this->wavemakers_.size(); ++w)
     wavemaker_of_[static_cast<std::size_t>(this->wavemakers_[w].spec().edge)] = static_cast<int>(w);
+  for (double v : b_) bt_.push_back(static_cast<T>(v));
+  for (double v : still_) stillt_.push_back(static_cast<T>(v));
+  for (double v : sponge_) sponget_.push_back(static_cast<T>(v));
 }
 
 template <class T>
 void ShallowWaterModel<T>::rhs(double t, const T* y, T* ydot) const {
-  sweeps(t, y, ydot, threads_for(this->nodes()));
+  fast_rhs(t, y, ydot, threads_for(this->nodes()));
 }
 
 template <class T>
 void ShallowWaterModel<T>::reference_rhs(double t, const T* y, T* ydot) const {
-  sweeps(t, y, ydot, 1);
+  sweeps(t, y, ydot);
 }
 
 template <class T>
@@ -61,20 +64,15 @@ int ShallowWaterModel<T>::threads_for(std::size_t nodes) {
   return nodes >= kThreadedNodes ? omp_get_max_threads() : 1;
 }
 
-// The rows, then the columns: each line writes only its own cells, so the
-// lines of one pass run in any order and on any thread with the same values.
+// The rows, then the columns, one line at a time: the clear order every
+// cell's sum follows (the x faces' terms, then the y faces', then the sponge).
 template <class T>
-void ShallowWaterModel<T>::sweeps(double t, const T* y, T* ydot, int threads) const {
+void ShallowWaterModel<T>::sweeps(double t, const T* y, T* ydot) const {
   const std::size_t n = this->nodes();
   const int nx = this->params_.nx, ny = this->params_.ny;
   std::fill(ydot, ydot + 3 * n, T(0));
-#pragma omp parallel num_threads(threads) if (threads > 1)
-  {
-#pragma omp for schedule(static)
-    for (int j = 0; j < ny; ++j) sweep(t, y, ydot, true, j);
-#pragma omp for schedule(static)
-    for (int i = 0; i < nx; ++i) sweep(t, y, ydot, false, i);
-  }
+  for (int j = 0; j < ny; ++j) sweep(t, y, ydot, true, j);
+  for (int i = 0; i < nx; ++i) sweep(t, y, ydot, false, i);
   if (sponge_.empty()) return;
   for (std::size_t k = 0; k < n; ++k) {  // relaxation to the still state
     const T r = static_cast<T>(sponge_[k]);

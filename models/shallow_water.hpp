@@ -38,9 +38,15 @@ class ShallowWaterModel final : public Model<T> {
   std::string name() const override { return "shallow_water"; }
   std::size_t state_size() const override { return 3 * this->nodes(); }
 
-  // The rows and columns on OpenMP threads from kThreadedNodes cells on
-  // (equal values: the lines are independent); reference_rhs: one thread.
+  // rhs: the fast pass (models/shallow_water_fast.cpp), structure of
+  // arrays, branch-free faces vectorised along each row (the x faces) and
+  // across it (the y faces of a row, all columns at once), on OpenMP threads
+  // over blocks of rows from kThreadedNodes cells on (threads_for);
+  // fast_rhs(threads) forces the thread count (the bench's crossover rows).
+  // reference_rhs: the clear scalar line sweeps on one thread. Both give
+  // the same values bit for bit (tests/models/shallow_water_fast_test.cpp).
   void rhs(double t, const T* y, T* ydot) const override;
+  void fast_rhs(double t, const T* y, T* ydot, int threads) const;
   void reference_rhs(double t, const T* y, T* ydot) const;
   static constexpr std::size_t kThreadedNodes = 256 * 256;
   static int threads_for(std::size_t nodes);
@@ -75,9 +81,11 @@ class ShallowWaterModel final : public Model<T> {
  private:
   enum class End { wall, periodic, ghost };
   struct Line;
-  void sweeps(double t, const T* y, T* ydot, int threads) const;
+  void sweeps(double t, const T* y, T* ydot) const;
   void sweep(double t, const T* y, T* ydot, bool along_x, int line) const;
   void ghost(double t, int side, int q, T& eta, T& h, T& un, T& ut) const;
+  struct FastRows;  // one thread's rows of the fast pass
+  End end_of(int side) const;
 
   double g_ = 0, tol_ = 0;
   swe::Limiter limiter_ = swe::Limiter::minmod;
@@ -85,6 +93,7 @@ class ShallowWaterModel final : public Model<T> {
   std::vector<double> b_, still_, sponge_;
   std::vector<double> area_;  // cell area / h^2: 1, 1/2 on a half-cell edge, 1/4 at a corner of two
   std::array<int, 4> wavemaker_of_{-1, -1, -1, -1};  // by Side: index into wavemakers_
+  std::vector<T> bt_, stillt_, sponget_;  // b_, still_, sponge_ in T, for the fast pass
 };
 
 ModelInfo shallow_water_model_info();

@@ -22,8 +22,10 @@ wavetank_test(free_edge_test models/free_edge_test.cpp)
 wavetank_test(height_fields_test models/wave_equation_test.cpp models/iwave_test.cpp models/iwave_walls_test.cpp)
 target_link_libraries(height_fields_test PRIVATE wavetank::reference)
 
-# The shallow-water model: balance, conservation, dispersion, refusals, dam breaks.
-wavetank_test(shallow_water_test models/shallow_water_test.cpp models/shallow_water_dam_break_test.cpp)
+# The shallow-water model: balance, conservation, dispersion, refusals, dam breaks,
+# the fast pass equal to the clear one.
+wavetank_test(shallow_water_test models/shallow_water_test.cpp models/shallow_water_dam_break_test.cpp
+  models/shallow_water_fast_test.cpp)
 target_link_libraries(shallow_water_test PRIVATE wavetank::reference)
 add_test(NAME cli.simulate_shallow_water COMMAND ${CMAKE_COMMAND}
   -DCLI=$<TARGET_FILE:wavetank-cli> -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_swe
