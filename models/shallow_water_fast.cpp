@@ -68,6 +68,16 @@ void copy(int count, CStates<T> a, States<T> out) {
   std::copy(a.t, a.t + count, out.t);
 }
 
+// The scratch rows' loops (reconstruction, faces) run over whole vectors:
+// counts rounded up to kLanes (16 floats: the widest vector), the rows
+// padded to hold them, so no row ends in a scalar remainder loop (at 50^2
+// that remainder cost as much as the vector part). The extra lanes compute
+// on whatever the padding holds (zeros at first: dry cells) and are never
+// read back; the cell loop, which writes y', runs the exact count.
+constexpr int kLanes = 16;
+constexpr int lanes(int w) { return (w + kLanes - 1) / kLanes * kLanes; }
+constexpr int stride(int w) { return lanes(w) + kLanes; }
+
 // One thread's scratch, kept between calls (sized on first use per grid).
 template <class T>
 struct Scratch {
@@ -76,10 +86,10 @@ struct Scratch {
   int tag[kSlots];
   unsigned long used[kSlots];
   void size(int nx) {
-    prim.resize(std::size_t(kSlots) * 4 * (nx + 2));
-    for (auto* v : {&xa, &xb, &xf}) v->resize(4 * std::size_t(nx + 1));
+    prim.resize(std::size_t(kSlots) * 4 * stride(nx));
+    for (auto* v : {&xa, &xb, &xf}) v->resize(4 * std::size_t(stride(nx + 1)));
     for (int c = 0; c < 2; ++c)
-      for (auto* v : {&ylo[c], &yhi[c], &yf[c]}) v->resize(4 * std::size_t(nx));
+      for (auto* v : {&ylo[c], &yhi[c], &yf[c]}) v->resize(4 * std::size_t(stride(nx)));
     std::fill(tag, tag + kSlots, INT_MIN);  // a new state: nothing cached
     std::fill(used, used + kSlots, 0ul);
   }
@@ -99,14 +109,14 @@ struct ShallowWaterModel<T>::FastRows {
   const T* y;
   T* ydot;
   Scratch<T>& s;
-  int nx, ny, W;  // W = nx + 2: a primitive row with its two x ghosts
+  int nx, ny, W, SX, SY;  // row strides: primitives (cells at 1 .. nx, x ghosts at 0, nx + 1), x faces, y faces
   std::size_t n;
   End west, east, south, north;
   T g, tol, inv;
   unsigned long clock = 0;
 
   FastRows(const ShallowWaterModel& model, double t_, const T* y_, T* ydot_, Scratch<T>& sc)
-      : m(model), t(t_), y(y_), ydot(ydot_), s(sc), nx(model.params_.nx), ny(model.params_.ny), W(nx + 2),
+      : m(model), t(t_), y(y_), ydot(ydot_), s(sc), nx(model.params_.nx), ny(model.params_.ny), W(stride(nx)), SX(stride(nx + 1)), SY(stride(nx)),
         n(model.nodes()), west(model.end_of(int(Side::west))), east(model.end_of(int(Side::east))),
         south(model.end_of(int(Side::south))), north(model.end_of(int(Side::north))), g(T(model.g_)),
         tol(T(model.tol_)), inv(static_cast<T>(1.0 / model.params_.h)) {
@@ -182,17 +192,17 @@ struct ShallowWaterModel<T>::FastRows {
     if (west == End::ghost) m.ghost(t, side_w, r, P[0], P[W], P[2 * W], P[3 * W]);
     if (east == End::ghost) m.ghost(t, side_e, r, P[nx + 1], P[W + nx + 1], P[2 * W + nx + 1], P[3 * W + nx + 1]);
     const CStates<T> row(P, P + W, P + 2 * W, P + 3 * W);
-    const States<T> A = rows4(s.xa.data(), nx + 1), B = rows4(s.xb.data(), nx + 1);
+    const States<T> A = rows4(s.xa.data(), SX), B = rows4(s.xb.data(), SX);
     // cell c's low face is B[c], its high face A[c + 1]
-    swe::simd::reconstruct<L>(nx, row, row.offset(1), row.offset(2), tol, B, shift(A, 1));
+    swe::simd::reconstruct<L>(lanes(nx), row, row.offset(1), row.offset(2), tol, B, shift(A, 1));  // then the ends
     if (west == End::periodic) copy(1, CStates<T>(shift(A, nx)), A);
     else if (west == End::wall) mirror(1, CStates<T>(B), A);
     else copy(1, row, A);
     if (east == End::periodic) copy(1, CStates<T>(B), shift(B, nx));
     else if (east == End::wall) mirror(1, CStates<T>(shift(A, nx)), shift(B, nx));
     else copy(1, row.offset(nx + 1), shift(B, nx));
-    const Fluxes<T> fx = fluxes(s.xf.data(), nx + 1);
-    swe::simd::faces<F>(nx + 1, g, CStates<T>(A), CStates<T>(B), fx.f0, fx.f1a, fx.f1b, fx.f2);
+    const Fluxes<T> fx = fluxes(s.xf.data(), SX);
+    swe::simd::faces<F>(lanes(nx + 1), g, CStates<T>(A), CStates<T>(B), fx.f0, fx.f1a, fx.f1b, fx.f2);
     const T one = inv, two = T(2) * inv;
     const T s_first = half_cell(Side::west) ? two : one;  // (a grid is 3 cells wide at least)
     const T s_last = half_cell(Side::east) ? two : one;
@@ -206,7 +216,7 @@ struct ShallowWaterModel<T>::FastRows {
     const T* Pm = prim(r - 1);
     const T* Pc = prim(r);
     const T* Pp = prim(r + 1);
-    swe::simd::reconstruct<L>(nx, yview(Pm), yview(Pc), yview(Pp), tol, lo, hi);
+    swe::simd::reconstruct<L>(lanes(nx), yview(Pm), yview(Pc), yview(Pp), tol, lo, hi);
   }
 
   // rows j0 .. j1 - 1: their x faces, the y faces j0 .. j1 (face f between
@@ -216,8 +226,8 @@ struct ShallowWaterModel<T>::FastRows {
     int cur = 0;
     for (int f = j0; f <= j1; ++f) {
       if (f < j1) x_row<L, F>(f);
-      const States<T> Lc = rows4(s.ylo[cur].data(), nx), Hc = rows4(s.yhi[cur].data(), nx);
-      const States<T> Lp = rows4(s.ylo[1 - cur].data(), nx), Hp = rows4(s.yhi[1 - cur].data(), nx);
+      const States<T> Lc = rows4(s.ylo[cur].data(), SY), Hc = rows4(s.yhi[cur].data(), SY);
+      const States<T> Lp = rows4(s.ylo[1 - cur].data(), SY), Hp = rows4(s.yhi[1 - cur].data(), SY);
       if (f < ny) y_reconstruct<L>(f, Lc, Hc);
       if (f == 0) {  // the state behind face 0 (into Hp)
         if (south == End::periodic) y_reconstruct<L>(ny - 1, Lp, Hp);
@@ -231,9 +241,9 @@ struct ShallowWaterModel<T>::FastRows {
         else if (north == End::wall) mirror(nx, CStates<T>(Hp), Lc);
         else copy(nx, yview(prim(ny)), Lc);
       }
-      const Fluxes<T> fc = fluxes(s.yf[cur].data(), nx);
-      swe::simd::faces<F>(nx, g, CStates<T>(Hp), CStates<T>(Lc), fc.f0, fc.f1a, fc.f1b, fc.f2);
-      if (f > j0) finish_row(f - 1, fluxes(s.yf[1 - cur].data(), nx), fc, Lp, Hp);
+      const Fluxes<T> fc = fluxes(s.yf[cur].data(), SY);
+      swe::simd::faces<F>(lanes(nx), g, CStates<T>(Hp), CStates<T>(Lc), fc.f0, fc.f1a, fc.f1b, fc.f2);
+      if (f > j0) finish_row(f - 1, fluxes(s.yf[1 - cur].data(), SY), fc, Lp, Hp);
       cur = 1 - cur;
     }
   }

@@ -1,13 +1,23 @@
 // Cost of the shallow-water model's right-hand side (models/shallow_water.hpp)
-// against grid size N x N, float and double: the clear one-thread pass
-// (reference_rhs) and rhs on 1 or 2 OpenMP threads over the lines (equal
-// values, tests/models/shallow_water_test.cpp). A bar with a dry crest and
-// a bump on it, walls in x, periodic in y: wet and dry cells both.
-// Counter: ns_per_cell (one rhs evaluation).
+// against grid size N x N, float and double (BM_SweRhs<T>/N/variant/threads):
+//   variant 0: reference_rhs, the clear scalar line sweeps (one thread; the
+//              straightforward row the fast path is measured against)
+//   variant 1: rhs, the fast pass (models/shallow_water_fast.cpp) with its own
+//              thread choice (threads_for: one thread below kThreadedNodes
+//              cells) under an OpenMP maximum of `threads`
+//   variant 2: fast_rhs on exactly `threads` threads at every size: where a
+//              second thread starts to pay (the kThreadedNodes crossover)
+// Equal values (tests/models/shallow_water_fast_test.cpp). A bar with a dry
+// crest and a bump on it, walls in x, periodic in y: wet and dry cells both.
+// Counter: ns_per_cell (one rhs evaluation). The ratio clear / fast of the
+// same N and type is the fast path's speed-up (experiments/bench/summarize.py).
+// Registered in wavetank_bench too (the timing experiment's kernel run); this
+// file's own main is wavetank_swe_bench's.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -15,11 +25,15 @@
 #include "models/aligned.hpp"
 #include "models/shallow_water.hpp"
 
+#ifdef WAVETANK_SWE_BENCH_MAIN
+#include <unistd.h>
+#endif
+
+namespace wavetank::bench {
+
 namespace {
 
-using namespace wavetank;
-
-Scene bench_scene(int N) {
+Scene swe_bench_scene(int N) {
   const double h = 10.0 / N;
   return parse_scene("[grid]\nnx = " + std::to_string(N) + "\nny = " + std::to_string(N) + "\nh = " +
                          std::to_string(h) +
@@ -29,13 +43,12 @@ Scene bench_scene(int N) {
                      "bench.toml");
 }
 
-// args: N, variant (0 = reference_rhs, 1 = rhs), threads
 template <class T>
 void BM_SweRhs(benchmark::State& st) {
   const int N = static_cast<int>(st.range(0));
-  const bool fast = st.range(1) != 0;
+  const int variant = static_cast<int>(st.range(1));
   const int threads = static_cast<int>(st.range(2));
-  const Scene sc = bench_scene(N);
+  const Scene sc = swe_bench_scene(N);
   auto base = make_model<T>(sc);
   const auto& m = static_cast<const ShallowWaterModel<T>&>(*base);
   const std::size_t n = m.nodes();
@@ -48,24 +61,54 @@ void BM_SweRhs(benchmark::State& st) {
   m.project(0, y.data());
   omp_set_num_threads(threads);
   for (auto _ : st) {
-    if (fast) m.rhs(0, y.data(), f.data());
-    else m.reference_rhs(0, y.data(), f.data());
+    if (variant == 0) m.reference_rhs(0, y.data(), f.data());
+    else if (variant == 1) m.rhs(0, y.data(), f.data());
+    else m.fast_rhs(0, y.data(), f.data(), threads);
     benchmark::DoNotOptimize(f.data());
     benchmark::ClobberMemory();
   }
-  st.counters["ns_per_cell"] =
-      benchmark::Counter(static_cast<double>(n) * 1e-9, benchmark::Counter::kIsIterationInvariantRate |
-                                                             benchmark::Counter::kInvert);
+  using C = benchmark::Counter;
+  st.counters["ns_per_cell"] = C(static_cast<double>(n) * 1e-9, C::kIsIterationInvariantRate | C::kInvert);
+  st.counters["threads"] = variant == 1 ? ShallowWaterModel<T>::threads_for(n) : threads;
 }
 
-void grids(benchmark::internal::Benchmark* b) {
-  for (const int64_t N : {50, 128, 256, 512, 1024})  // the clear pass on one thread, rhs on 1 and 2
-    for (const auto& v : std::vector<std::vector<int64_t>>{{N, 0, 1}, {N, 1, 1}, {N, 1, 2}}) b->Args(v);
+void swe_grids(benchmark::internal::Benchmark* b, bool big) {
+  std::vector<int64_t> ns = {50, 128, 256, 512, 1024};
+  if (big) ns.push_back(2048);
+  for (const int64_t N : ns)  // the clear pass on one thread; rhs under 1 and 2; fast_rhs forced to 1 and 2
+    for (const auto& v : std::vector<std::vector<int64_t>>{{N, 0, 1}, {N, 1, 1}, {N, 1, 2}, {N, 2, 1}, {N, 2, 2}})
+      b->Args(v);
   b->UseRealTime()->MinTime(0.05)->Unit(benchmark::kMicrosecond);
 }
 
 }  // namespace
 
-BENCHMARK(BM_SweRhs<float>)->Apply(grids);
-BENCHMARK(BM_SweRhs<double>)->Apply(grids);
-BENCHMARK_MAIN();
+void register_shallow_water_benchmarks(bool big) {
+  swe_grids(benchmark::RegisterBenchmark("BM_SweRhs<float>", BM_SweRhs<float>), big);
+  swe_grids(benchmark::RegisterBenchmark("BM_SweRhs<double>", BM_SweRhs<double>), big);
+}
+
+}  // namespace wavetank::bench
+
+#ifdef WAVETANK_SWE_BENCH_MAIN
+int main(int argc, char** argv) {
+  // spinning waits at the parallel region's barriers, as wavetank_bench (an
+  // explicit setting wins; libgomp reads it at load, so re-run ourselves)
+  if (!std::getenv("OMP_WAIT_POLICY")) {
+    setenv("OMP_WAIT_POLICY", "active", 1);
+    execv("/proc/self/exe", argv);  // returns only on failure: go on passive
+  }
+  bool big = false;
+  std::vector<char*> args;
+  for (int i = 0; i < argc; ++i)
+    if (std::string(argv[i]) == "--wavetank_big") big = true;
+    else args.push_back(argv[i]);
+  int n = static_cast<int>(args.size());
+  benchmark::AddCustomContext("omp_wait_policy", std::getenv("OMP_WAIT_POLICY"));
+  wavetank::bench::register_shallow_water_benchmarks(big);
+  benchmark::Initialize(&n, args.data());
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
+#endif

@@ -44,6 +44,7 @@
 
 namespace wavetank::bench {
 void register_height_field_benchmarks(bool big);  // height_fields_bench.cpp
+void register_shallow_water_benchmarks(bool big);  // shallow_water_bench.cpp
 }
 
 namespace {
@@ -293,6 +294,7 @@ int main(int argc, char** argv) {
   }
   register_all(big);
   wavetank::bench::register_height_field_benchmarks(big);
+  wavetank::bench::register_shallow_water_benchmarks(big);
   benchmark::Initialize(&n, args.data());
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
