@@ -78,7 +78,7 @@ IwaveModel<T>::~IwaveModel() = default;
 
 template <class T>
 void IwaveModel<T>::set_threads(int threads) {
-  threads_ = threads > 0 ? threads : (this->nodes() >= (std::size_t(1) << 16) ? omp_get_max_threads() : 1);
+  threads_ = threads > 0 ? threads : (this->nodes() >= kThreadedNodes ? omp_get_max_threads() : 1);
 }
 
 template <class T>

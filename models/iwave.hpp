@@ -52,7 +52,12 @@ class IwaveModel final : public SecondOrderModel<T> {
 
   IwaveOperator op() const { return op_; }
   const IwaveKernel& kernel() const { return *kernel_; }
-  void set_threads(int threads);  // <= 0: OpenMP's maximum from 2^16 nodes, else 1
+  // Threads of the fast pass (<= 0: OpenMP's maximum from kThreadedNodes
+  // nodes, else 1). Below that one thread: a parallel region's fork and
+  // barriers cost more than the pass (BM_Iwave<T>/N/1/2 against /N/1/1: two
+  // threads lose at 50^2 and 128^2, gain from about 256^2 on the 2-core machine).
+  static constexpr std::size_t kThreadedNodes = std::size_t(1) << 16;
+  void set_threads(int threads);
   void set_fast(bool on) { fast_ = on; }
 
  private:

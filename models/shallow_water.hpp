@@ -48,6 +48,10 @@ class ShallowWaterModel final : public Model<T> {
   void rhs(double t, const T* y, T* ydot) const override;
   void fast_rhs(double t, const T* y, T* ydot, int threads) const;
   void reference_rhs(double t, const T* y, T* ydot) const;
+  // Below kThreadedNodes cells one thread, without a parallel region: its
+  // fork and barrier cost more than the pass (BM_SweRhs<T>/N/2/2 against
+  // /N/2/1: two threads lose at 50^2 and 128^2, break even about 256^2 and
+  // gain from 512^2 on the loaded 2-core machine).
   static constexpr std::size_t kThreadedNodes = 256 * 256;
   static int threads_for(std::size_t nodes);
   // The scheme is not differentiable (limiters, max(0, .)): both Jacobians

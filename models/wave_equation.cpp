@@ -94,7 +94,7 @@ WaveEquationModel<T>::WaveEquationModel(const Scene& scene)
 
 template <class T>
 void WaveEquationModel<T>::set_threads(int threads) {
-  threads_ = threads > 0 ? threads : (this->nodes() >= (std::size_t(1) << 16) ? omp_get_max_threads() : 1);
+  threads_ = threads > 0 ? threads : (this->nodes() >= kThreadedNodes ? omp_get_max_threads() : 1);
 }
 
 template <class T>

@@ -36,7 +36,12 @@ class WaveEquationModel final : public SecondOrderModel<T> {
   void spring_jacobian(const T* x, std::vector<Eigen::Triplet<double>>& trip) const override;
   double potential_energy(const T* x) const override;
 
-  // Threads of the fast pass (<= 0: OpenMP's maximum from 2^16 nodes, else 1).
+  // Threads of the fast pass (<= 0: OpenMP's maximum from kThreadedNodes
+  // nodes, else 1). Below that one thread: a parallel region's fork and
+  // barrier cost more than the few nanoseconds a node of this pass takes
+  // (BM_WaveEquation<T>/N/1/bar/2 against /N/1/bar/1: two threads lose at
+  // 50^2 .. 512^2 on the loaded 2-core machine, gain at 1024^2).
+  static constexpr std::size_t kThreadedNodes = std::size_t(1) << 19;
   void set_threads(int threads);
   void set_fast(bool on) { fast_ = on; }
   bool uniform_interior() const { return uniform_; }

@@ -163,6 +163,35 @@ def main():
                     data["context"].get("tsc_ghz", "nan"))
                 row(f"{n}^2 fused float 1 thread, {what}: cycles per spring", f"{cyc:.2f}", "~1 (issue)", None,
                     "TSC cycles from CPU time")
+    # issue 14: each new model's straightforward scalar row against its fast
+    # SIMD path in the same run, >= 8x at 50^2 and 1024^2. One thread: CPU
+    # times (the SIMD alone); the fast path as it runs at 1024^2 (threads for
+    # large grids, here 2): wall times of both rows. Rows are named
+    # (clear benchmark, fast benchmark, fast 2-thread benchmark) per model.
+    models = (("wave equation, 9-point, flat depth", "BM_WaveEquation<{p}>/{n}/0/0/1", "BM_WaveEquation<{p}>/{n}/1/0/1",
+               "BM_WaveEquation<{p}>/{n}/1/0/2"),
+              ("wave equation, 9-point, over a bar", "BM_WaveEquation<{p}>/{n}/0/1/1", "BM_WaveEquation<{p}>/{n}/1/1/1",
+               "BM_WaveEquation<{p}>/{n}/1/1/2"),
+              ("iWave kernel, P = 6", "BM_Iwave<{p}>/{n}/0/1", "BM_Iwave<{p}>/{n}/1/1", "BM_Iwave<{p}>/{n}/1/2"),
+              ("shallow water rhs", "BM_SweRhs<{p}>/{n}/0/1", "BM_SweRhs<{p}>/{n}/1/1", "BM_SweRhs<{p}>/{n}/1/2"))
+    for n in (50, 1024):
+        for what, clear, fast, fast2 in models:
+            for prec in ("float", "double"):
+                names = [x.format(p=prec, n=n) for x in (clear, fast, fast2)]
+                tc, tf = t(names[0]), t(names[1])
+                if tc and tf:
+                    r = tc / tf
+                    tcm, tfm = t(names[0], table=med), t(names[1], table=med)
+                    mnote = f"; median repetitions: {tcm / tfm:.1f}x" if medians and tcm and tfm else ""
+                    row(f"{n}^2 {prec} {what}: clear / fast, 1 thread", f"{r:.1f}x", ">= 8x", r >= 8,
+                        f"clear {tc*1e6:.1f} us, fast {tf*1e6:.1f} us (CPU time){mnote}")
+                wc, wf = t(names[0], wall=True), t(names[2], wall=True)
+                if n >= 1024 and wc and wf:
+                    r = wc / wf
+                    tcm, tfm = t(names[0], True, med), t(names[2], True, med)
+                    mnote = f"; median repetitions: {tcm / tfm:.1f}x" if medians and tcm and tfm else ""
+                    row(f"{n}^2 {prec} {what}: clear (1 thread) / fast (2 threads)", f"{r:.1f}x", ">= 8x", r >= 8,
+                        f"clear {wc*1e3:.2f} ms, fast {wf*1e3:.2f} ms (wall time){mnote}")
     e = find("BM_FastInvSqrtError")
     if e:
         row("fast 1/l error, stable stretch: max abs dz after 100 steps", f"{e['height_err_stable']:.2e}", "reported",
