@@ -317,8 +317,10 @@ TEST(ShallowWater, TheSpongeAbsorbsWhatTheWallsReflect) {
 }
 
 TEST(ShallowWater, ThreadedRhsEqualsTheClearOneExactly) {
-  // Each line of cells is computed by the same code on whichever thread, and
-  // writes only its own cells: the values are equal bit for bit (bound 0).
+  // rhs is the fast pass (models/shallow_water_fast.cpp), on threads at this
+  // size: the clear operations in the clear order, each block of rows
+  // writing only its own cells, so the values are equal bit for bit (bound
+  // 0; tests/models/shallow_water_fast_test.cpp covers every edge kind).
   const int N = 260;
   const Scene sc = test::scene_from(swe_toml(N, N, 0.05,
                                              "[bathymetry]\nkind = \"bar\"\ndepth = 0.5\nshallow = -0.05\n"
