@@ -11,7 +11,7 @@ wavetank_install_library(wavetank_modal modal)
 target_link_libraries(wavetank_modal PUBLIC wavetank::models PRIVATE PkgConfig::FFTW3)
 add_library(wavetank_reference
   linear_reference.cpp record.cpp compare.cpp stability_bound.cpp water_waves.cpp
-  ocean.cpp cauchy_poisson.cpp model_advice.cpp dam_break.cpp)
+  ocean.cpp cauchy_poisson.cpp model_advice.cpp dam_break.cpp maccamy_fuchs.cpp)
 add_library(wavetank::reference ALIAS wavetank_reference)
 wavetank_install_library(wavetank_reference reference HEADERS reference)
 target_link_libraries(wavetank_reference

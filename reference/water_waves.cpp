@@ -1,8 +1,5 @@
 #include "reference/water_waves.hpp"
 
-#include <gsl/gsl_errno.h>
-#include <gsl/gsl_sf_bessel.h>
-
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -36,28 +33,6 @@ double seiche_omega(int m, int n, double Lx, double Ly, double depth, const Wate
 double shoaling_coefficient(double omega, double d0, double d, const WaterConstants& w) {
   return std::sqrt(water_group_speed(water_wavenumber(omega, d0, w), d0, w) /
                    water_group_speed(water_wavenumber(omega, d, w), d, w));
-}
-
-std::complex<double> maccamy_fuchs_eta(double k, double a, double r, double theta) {
-  if (!(k > 0) || !(a > 0) || r < a) throw std::invalid_argument("maccamy_fuchs_eta: needs k, a > 0 and r >= a");
-  gsl_set_error_handler_off();
-  const std::complex<double> I(0, 1);
-  std::complex<double> sum = 0, im = 1;  // im = i^m
-  const double ka = k * a, kr = k * r;
-  for (int m = 0; m < 400; ++m) {
-    // J_m'(x) = (J_{m-1}(x) - J_{m+1}(x)) / 2 (J_{-1} = -J_1), the same for Y
-    auto Jn = [](int n, double x) { return n >= 0 ? gsl_sf_bessel_Jn(n, x) : (n % 2 ? -1.0 : 1.0) * gsl_sf_bessel_Jn(-n, x); };
-    auto Yn = [](int n, double x) { return n >= 0 ? gsl_sf_bessel_Yn(n, x) : (n % 2 ? -1.0 : 1.0) * gsl_sf_bessel_Yn(-n, x); };
-    const double dJ = 0.5 * (Jn(m - 1, ka) - Jn(m + 1, ka));
-    const double dY = 0.5 * (Yn(m - 1, ka) - Yn(m + 1, ka));
-    const std::complex<double> dH(dJ, dY), H(Jn(m, kr), Yn(m, kr));
-    const std::complex<double> term =
-        (m == 0 ? 1.0 : 2.0) * im * (Jn(m, kr) - dJ / dH * H) * std::cos(m * theta);
-    sum += term;
-    if (m > kr + 10 && std::abs(term) < 1e-15 * std::abs(sum)) break;
-    im *= I;
-  }
-  return sum;
 }
 
 }  // namespace wavetank

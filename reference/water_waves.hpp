@@ -15,19 +15,9 @@
 //                       to d over a gentle slope, from the conserved energy
 //                       flux E cg: Ks = sqrt(cg(d0) / cg(d)).
 //   greens_law          its shallow-water limit (k d << 1): (d0 / d)^(1/4).
-//   maccamy_fuchs_eta   diffraction of a plane incident wave eta_i =
-//                       A exp(i (k x - omega t)) by a fixed, bottom-mounted
-//                       vertical circular cylinder of radius a (MacCamy and
-//                       Fuchs 1954; linear finite-depth theory: the depth
-//                       enters only through k): the complex amplitude
-//                       eta / A = sum_m eps_m i^m [J_m(k r) - J_m'(k a) /
-//                       H_m'(k a) H_m(k r)] cos(m theta), eps_0 = 1, eps_m =
-//                       2, H_m = J_m + i Y_m; theta from the incident
-//                       direction (theta = 0 behind the cylinder, pi in
-//                       front). The series is summed until its terms fall
-//                       below 1e-15 of the sum.
+// The cylinder-diffraction solution is reference/maccamy_fuchs.hpp.
 #pragma once
-#include <complex>
+#include <cmath>
 
 #include "reference/dispersion.hpp"
 
@@ -39,7 +29,5 @@ double seiche_omega(int m, int n, double Lx, double Ly, double depth, const Wate
 
 double shoaling_coefficient(double omega, double d0, double d, const WaterConstants& w = {});
 inline double greens_law(double d0, double d) { return std::pow(d0 / d, 0.25); }
-
-std::complex<double> maccamy_fuchs_eta(double k, double a, double r, double theta);
 
 }  // namespace wavetank

@@ -85,7 +85,7 @@ if(WAVETANK_NATIVE)
 endif()
 wavetank_test(reference_test reference/lattice_test.cpp reference/nonlinear_test.cpp reference/water_test.cpp
   reference/lattice_dispersion_test.cpp reference/water_waves_test.cpp reference/dam_break_test.cpp
-  reference/advice_test.cpp)
+  reference/advice_test.cpp reference/maccamy_fuchs_test.cpp)
 target_link_libraries(reference_test PRIVATE wavetank::reference)
 target_sources(reference_test PRIVATE reference/eigen_basis_test.cpp)
 # the same false -Wmaybe-uninitialized of GCC 12's AVX-512 intrinsics as in

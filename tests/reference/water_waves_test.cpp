@@ -1,7 +1,6 @@
 // The linear water-wave references (reference/water_waves.hpp) against
 // independent forms: the dispersion relation's inverse, Merian's shallow
-// basin formula, the textbook shoaling coefficient, the cylinder's no-flux
-// wall and the Jacobi-Anger expansion of the incident wave.
+// basin formula and the textbook shoaling coefficient.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -54,33 +53,6 @@ TEST(WaterWaves, ShoalingMatchesTheTextbookFormulaAndGreensLaw) {
   const double d0 = 0.2, d1 = 0.05, om = 0.5;
   const double kd0 = water_wavenumber(om, d0, w) * d0;
   EXPECT_NEAR(shoaling_coefficient(om, d0, d1, w) / greens_law(d0, d1) - 1, 0, kd0 * kd0);
-}
-
-TEST(WaterWaves, MacCamyFuchsHasNoFluxThroughTheCylinder) {
-  // d eta / d r = 0 at r = a (the radial velocity vanishes), checked by a
-  // central difference of step 1e-5 a: truncation O(1e-10), far below |eta|
-  for (double ka : {0.3, 1.0, 3.0})
-    for (double theta : {0.0, 1.0, kPi}) {
-      const double a = 1.0, k = ka / a, e = 1e-5 * a;
-      const auto d = (maccamy_fuchs_eta(k, a, a + 2 * e, theta) - maccamy_fuchs_eta(k, a, a, theta)) / (2 * e);
-      const auto c = (maccamy_fuchs_eta(k, a, a + e, theta) - maccamy_fuchs_eta(k, a, a, theta)) / e;
-      // one-sided differences at the wall: first- and second-order estimates of the slope
-      const auto slope = 2.0 * c - d;  // Richardson: O(e^2)
-      EXPECT_LT(std::abs(slope), 1e-6 * k) << "ka " << ka << " theta " << theta;
-    }
-}
-
-TEST(WaterWaves, MacCamyFuchsTendsToTheIncidentWaveForSmallCylinders) {
-  // Jacobi-Anger: exp(i k r cos theta) = sum eps_m i^m J_m(k r) cos(m theta);
-  // the scattered part falls as (k a)^2 for a thin cylinder
-  const double k = 1.0, r = 5.0;
-  for (double theta : {0.0, 0.7, 2.0, kPi}) {
-    const std::complex<double> incident = std::exp(std::complex<double>(0, k * r * std::cos(theta)));
-    const double e1 = std::abs(maccamy_fuchs_eta(k, 0.02, r, theta) - incident);
-    const double e2 = std::abs(maccamy_fuchs_eta(k, 0.01, r, theta) - incident);
-    EXPECT_LT(e1, 5e-3);
-    EXPECT_NEAR(e1 / e2, 4.0, 0.4) << theta;  // (ka)^2 scaling
-  }
 }
 
 }  // namespace
