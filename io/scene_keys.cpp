@@ -224,8 +224,10 @@ const KeyTable<ConstraintSpec>& constraint_table() {
       true,
       "one table per constrained region",
       {choice_key<C, ConstraintKind>("kind", [](C& c) -> ConstraintKind& { return c.kind; },
-                                     {{"fixed", ConstraintKind::fixed}, {"vertical", ConstraintKind::vertical}},
-                                     "fixed", "fixed = island (no motion); vertical = vertical-only"),
+                                     {{"fixed", ConstraintKind::fixed}, {"vertical", ConstraintKind::vertical},
+                                      {"wall", ConstraintKind::wall}},
+                                     "fixed", "fixed = island (no motion); vertical = vertical-only; wall = a region "
+                                              "outside the fluid behind a reflecting no-flux wall"),
        choice_key<C, ShapeKind>("shape", [](C& c) -> ShapeKind& { return c.shape; },
                                 {{"disc", ShapeKind::disc}, {"rect", ShapeKind::rect}, {"all", ShapeKind::all},
                                  {"mask", ShapeKind::mask}},

@@ -88,7 +88,10 @@ Constraints::Constraints(const ModelParams& p, const Scene& scene) {
     const auto& c = scene.constraints[ci];
     const std::string key = "constraint[" + std::to_string(ci) + "]";
     int covered = 0;
-    const NodeKind kd = c.kind == ConstraintKind::fixed ? NodeKind::fixed : NodeKind::vertical;
+    const NodeKind kd = c.kind == ConstraintKind::vertical ? NodeKind::vertical : NodeKind::fixed;
+    // the claim's kind: fixed, vertical or wall (a wall's nodes are held as fixed ones)
+    const auto claim = static_cast<std::int8_t>(c.kind == ConstraintKind::wall ? 3 : static_cast<int>(kd));
+    if (c.kind == ConstraintKind::wall && wall_.empty()) wall_.assign(static_cast<std::size_t>(n), 0);
     if (c.shape == ShapeKind::mask && c.mask.size() != static_cast<std::size_t>(n))
       throw SceneError(key + ".file", "the mask holds " + std::to_string(c.mask.size()) + " pixels, the grid " +
                                           std::to_string(n) + " nodes (masks are read with the scene)");
@@ -110,10 +113,11 @@ Constraints::Constraints(const ModelParams& p, const Scene& scene) {
         const int k = node_index(p, i, j);
         // "all" is a background that islands refine; two shaped regions of
         // different kinds on one node are a contradiction in the scene.
-        if (c.shape != ShapeKind::all && claimed[k] >= 0 && claimed[k] != static_cast<std::int8_t>(kd))
+        if (c.shape != ShapeKind::all && claimed[k] >= 0 && claimed[k] != claim)
           throw SceneError(key, "contradicts another constraint at node (" + std::to_string(i) + ", " +
-                                    std::to_string(j) + "): one says fixed, the other vertical-only");
-        if (c.shape != ShapeKind::all) claimed[k] = static_cast<std::int8_t>(kd);
+                                    std::to_string(j) + "): two of fixed, vertical-only and wall on one node");
+        if (c.shape != ShapeKind::all) claimed[k] = claim;
+        if (c.kind == ConstraintKind::wall) wall_[static_cast<std::size_t>(k)] = 1;
         raise(k, kd);
         ++covered;
       }

@@ -34,12 +34,18 @@ class Constraints {
   const std::vector<int>& fixed_nodes() const { return fixed_; }
   const std::vector<int>& vertical_nodes() const { return vertical_; }
   const std::vector<Object>& objects() const { return objects_; }
+  // Nodes of a [[constraint]] kind = "wall" region (held, like fixed nodes;
+  // the models that support walls also cut every bond to them). Empty when
+  // the scene has no wall.
+  bool wall(int k) const { return !wall_.empty() && wall_[static_cast<std::size_t>(k)] != 0; }
+  bool has_walls() const { return !wall_.empty(); }
   bool all_in_plane_held() const { return free_count_ == 0; }  // height model allowed
   int free_count() const { return free_count_; }
 
  private:
   std::vector<NodeKind> kind_;
   std::vector<int> fixed_, vertical_;
+  std::vector<std::uint8_t> wall_;
   std::vector<Object> objects_;
   int free_count_ = 0;
 };

@@ -86,11 +86,17 @@ void check_model_features(const Scene& sc, const ModelInfo& info) {
   }
   for (std::size_t q = 0; q < sc.constraints.size(); ++q) {
     const auto& c = sc.constraints[q];
-    const bool ok = c.kind == ConstraintKind::fixed ? f.fixed_constraints : f.vertical_constraints;
+    const bool ok = c.kind == ConstraintKind::fixed      ? f.fixed_constraints
+                    : c.kind == ConstraintKind::vertical ? f.vertical_constraints
+                                                         : f.wall_constraints;
     if (!ok)
       throw SceneError("constraint[" + std::to_string(q) + "].kind",
-                       who + " does not support " + (c.kind == ConstraintKind::fixed ? "fixed" : "vertical") +
-                           " constraints");
+                       who + " does not support " +
+                           (c.kind == ConstraintKind::fixed      ? "fixed"
+                            : c.kind == ConstraintKind::vertical ? "vertical"
+                                                                 : "wall (reflecting island)") +
+                           " constraints" +
+                           (c.kind == ConstraintKind::wall ? " (models with walls: wave_equation, shallow_water)" : ""));
   }
   if (!sc.objects.empty() && !f.objects) throw SceneError("object[0]", who + " does not support rigid objects");
   for (std::size_t q = 0; q < sc.disturbances.size(); ++q) {

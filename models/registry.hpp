@@ -20,6 +20,7 @@ struct ModelFeatures {
   std::vector<EdgeKind> edges;                // boundary kinds it implements
   bool fixed_constraints = true;              // [[constraint]] kind = "fixed" (islands)
   bool vertical_constraints = true;           // [[constraint]] kind = "vertical"
+  bool wall_constraints = false;              // [[constraint]] kind = "wall" (reflecting islands)
   bool objects = true;                        // [[object]] (rigid bodies on a path)
   std::vector<DisturbanceKind> disturbances;  // [[disturbance]] kinds
   bool in_plane_disturbances = true;          // disturbance directions with x, y parts

@@ -15,11 +15,13 @@
 
 namespace wavetank {
 
-enum class ConstraintKind { fixed, vertical };
+enum class ConstraintKind { fixed, vertical, wall };
 enum class ShapeKind { disc, rect, all, mask };
 
 // Constraint on a set of nodes (islands when fixed; "all" vertical-only is the
-// paper's Fig. 6 setting). Coordinates in length units, node (i,j) at (i h, j h).
+// paper's Fig. 6 setting; a wall region is outside the fluid, bounded by a
+// reflecting no-flux wall: its nodes are held and carry no bond to the fluid,
+// docs/theory.md s.16). Coordinates in length units, node (i,j) at (i h, j h).
 struct ConstraintSpec {
   ConstraintKind kind = ConstraintKind::fixed;
   ShapeKind shape = ShapeKind::disc;

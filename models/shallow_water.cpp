@@ -42,6 +42,13 @@ ShallowWaterModel<T>::ShallowWaterModel(const Scene& scene) : Model<T>(scene) {
   for (int j = 0; j < scene.params.ny; ++j)
     for (int i = 0; i < scene.params.nx; ++i)
       area_[static_cast<std::size_t>(node_index(scene.params, i, j))] = mass_factor(scene.params, i, j);
+  // wall cells are outside the fluid: no area (mass, energy, momentum) and
+  // reflecting faces (the sweep)
+  if (this->constraints_.has_walls()) {
+    wall_.assign(b_.size(), 0);
+    for (std::size_t k = 0; k < b_.size(); ++k)
+      if (this->constraints_.wall(static_cast<int>(k))) wall_[k] = 1, area_[k] = 0;
+  }
   for (std::size_t w = 0; w < this->wavemakers_.size(); ++w)
     wavemaker_of_[static_cast<std::size_t>(this->wavemakers_[w].spec().edge)] = static_cast<int>(w);
 }
@@ -166,6 +173,7 @@ void ShallowWaterModel<T>::apply_impulse(std::size_t idx, T* y) const {
   const auto& dir = it.spec.direction;
   for (std::size_t q = 0; q < it.table.nodes.size(); ++q) {
     const std::size_t k = static_cast<std::size_t>(it.table.nodes[q]);
+    if (!wall_.empty() && wall_[k]) continue;  // outside the fluid
     const double w = it.table.weights[q];
     if (it.spec.kind == DisturbanceKind::velocity) {  // the horizontal velocity
       const double h = depth(y, k);
@@ -315,6 +323,7 @@ ModelInfo shallow_water_model_info() {
   m.features = {.edges = {EdgeKind::vertical, EdgeKind::periodic, EdgeKind::half_cell, EdgeKind::absorbing},
                 .fixed_constraints = false,
                 .vertical_constraints = false,
+                .wall_constraints = true,
                 .objects = false,
                 .disturbances = {DisturbanceKind::velocity, DisturbanceKind::position, DisturbanceKind::step},
                 .bathymetry = true,

@@ -23,6 +23,10 @@
 // (a wall behind the scene's sponge, which relaxes eta to the still level and
 // the momentum to 0); a [[wavemaker]] edge is a ghost cell carrying the
 // prescribed eta and the linear shallow-water velocity eta sqrt(g / d).
+// A wall region ([[constraint]] kind = "wall") is cells outside the fluid:
+// each face between one of them and a fluid cell is a reflecting wall like
+// a vertical edge's (the fluid cell's mirror state beyond it), and the wall
+// cells themselves never change.
 #pragma once
 #include <array>
 
@@ -83,7 +87,8 @@ class ShallowWaterModel final : public Model<T> {
   swe::Limiter limiter_ = swe::Limiter::minmod;
   swe::Flux flux_ = swe::Flux::hll;
   std::vector<double> b_, still_, sponge_;
-  std::vector<double> area_;  // cell area / h^2: 1, 1/2 on a half-cell edge, 1/4 at a corner of two
+  std::vector<double> area_;  // cell area / h^2: 1, 1/2 on a half-cell edge, 1/4 at a corner of two; 0 in a wall
+  std::vector<std::uint8_t> wall_;  // 1: a cell of a [[constraint]] kind = "wall" region (empty: none)
   std::array<int, 4> wavemaker_of_{-1, -1, -1, -1};  // by Side: index into wavemakers_
 };
 

@@ -56,6 +56,8 @@ void ShallowWaterModel<T>::sweep(double t, const T* y, T* ydot, bool along_x, in
   };
   const End lo = end_kind(lo_side), hi = end_kind(hi_side);
   const T tol = static_cast<T>(tol_), g = static_cast<T>(g_), half = T(0.5);
+  const std::uint8_t* W = wall_.empty() ? nullptr : wall_.data();
+  auto wall_cell = [&](int c) { return W && W[start + c * stride] != 0; };
 
   thread_local Line ln;
   ln.resize(static_cast<std::size_t>(L));
@@ -85,11 +87,15 @@ void ShallowWaterModel<T>::sweep(double t, const T* y, T* ydot, bool along_x, in
   // put a dry face below a wet neighbour's surface)
   for (int c = 0; c < L; ++c) {
     const bool first = c == 0, last = c == L - 1;
-    const T em = first ? ge[0] : ln.eta[c - 1], ep = last ? ge[1] : ln.eta[c + 1];
-    const T hm = first ? gh[0] : ln.h[c - 1], hp = last ? gh[1] : ln.h[c + 1];
-    const T um = first ? gu[0] : ln.u[c - 1], up = last ? gu[1] : ln.u[c + 1];
-    const T vm = first ? gv[0] : ln.v[c - 1], vp = last ? gv[1] : ln.v[c + 1];
-    if (limiter_ == swe::Limiter::first_order || ln.h[c] <= tol || hm <= tol || hp <= tol) {
+    T em = first ? ge[0] : ln.eta[c - 1], ep = last ? ge[1] : ln.eta[c + 1];
+    T hm = first ? gh[0] : ln.h[c - 1], hp = last ? gh[1] : ln.h[c + 1];
+    T um = first ? gu[0] : ln.u[c - 1], up = last ? gu[1] : ln.u[c + 1];
+    T vm = first ? gv[0] : ln.v[c - 1], vp = last ? gv[1] : ln.v[c + 1];
+    if (W) {  // beyond a wall face: the cell's own mirror state
+      if (!first && wall_cell(c - 1)) em = ln.eta[c], hm = ln.h[c], um = -ln.u[c], vm = ln.v[c];
+      if (!last && wall_cell(c + 1)) ep = ln.eta[c], hp = ln.h[c], up = -ln.u[c], vp = ln.v[c];
+    }
+    if (limiter_ == swe::Limiter::first_order || ln.h[c] <= tol || hm <= tol || hp <= tol || wall_cell(c)) {
       ln.seta[c] = ln.sh[c] = ln.su[c] = ln.sv[c] = T(0);
       continue;
     }
@@ -114,7 +120,15 @@ void ShallowWaterModel<T>::sweep(double t, const T* y, T* ydot, bool along_x, in
   for (int f = 0; f <= L; ++f) {  // face f between cells f - 1 and f
     T ea, eb;
     swe::FaceState<T> a, b;
-    if (f == 0 || f == L) {
+    const int ca = f == 0 ? (lo == End::periodic ? L - 1 : -1) : f - 1;
+    const int cb = f == L ? -1 : f;
+    const bool wa = ca >= 0 && wall_cell(ca), wb = cb >= 0 && wall_cell(cb);
+    // a face of a wall cell with nothing but wall or the outside beyond it carries nothing
+    if ((wa || ca < 0) && (wb || cb < 0) && (wa || wb)) continue;
+    if (wa != wb) {  // a wall face: the fluid side's mirror state beyond it
+      if (wb) { a = face(ca, T(1), ea); b = {a.h, -a.u, a.v}; eb = ea; }
+      else { b = face(cb, T(-1), eb); a = {b.h, -b.u, b.v}; ea = eb; }
+    } else if (f == 0 || f == L) {
       const End kind = f == 0 ? lo : hi;
       if (kind == End::periodic && f == L) continue;  // the same face as f = 0
       if (f == 0) {
@@ -132,10 +146,8 @@ void ShallowWaterModel<T>::sweep(double t, const T* y, T* ydot, bool along_x, in
       b = face(f, T(-1), eb);
     }
     swe::hydrostatic_face(flux_, g, a, ea, b, eb, out, in);
-    const int ca = f == 0 ? (lo == End::periodic ? L - 1 : -1) : f - 1;
-    const int cb = f == L ? -1 : f;
-    if (ca >= 0) add(ca, out, T(-1));
-    if (cb >= 0) add(cb, in, T(1));
+    if (ca >= 0 && !wa) add(ca, out, T(-1));
+    if (cb >= 0 && !wb) add(cb, in, T(1));
   }
   // the cells' own bottom-slope source -g h dB over the reconstructed faces
   for (int c = 0; c < L; ++c) {
@@ -149,6 +161,7 @@ void ShallowWaterModel<T>::sweep(double t, const T* y, T* ydot, bool along_x, in
   T* dn = ydot + (along_x ? n : 2 * n);
   T* dt = ydot + (along_x ? 2 * n : n);
   for (int c = 0; c < L; ++c) {
+    if (wall_cell(c)) continue;  // outside the fluid: never changes
     const std::size_t k = start + c * stride;
     const bool half = (c == 0 && p.edges[static_cast<std::size_t>(lo_side)] == EdgeKind::half_cell) ||
                       (c == L - 1 && p.edges[static_cast<std::size_t>(hi_side)] == EdgeKind::half_cell);

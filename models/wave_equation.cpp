@@ -64,7 +64,14 @@ WaveEquationModel<T>::WaveEquationModel(const Scene& scene)
              (i == p.nx - 1 && p.edge(Side::east) == EdgeKind::vertical);
     return false;
   };
+  // A wall region (docs/theory.md s.16): a neighbour inside it is replaced by
+  // its mirror image across the wall, the node itself, so the bond adds
+  // nothing and is left out; the operator stays symmetric (a graph Laplacian
+  // of the fluid nodes) and the energy below is conserved. The wall's own
+  // nodes are held and carry no bonds.
+  const Constraints& cons = this->constraints_;
   for_each_spring(p, [&](const Spring& sp) {
+    if (cons.wall(sp.a) || cons.wall(sp.b)) return;
     const bool diag = sp.dx != 0 && sp.dy != 0;
     const double c2 = given ? c2_given : g * std::max(0.0, 0.5 * (d[sp.a] + d[sp.b]));
     const double folded = !diag && along_vertical_edge(sp) ? diag_weight(L) : 0.0;
@@ -241,6 +248,7 @@ ModelInfo wave_equation_model_info() {
       "linear wave equation height field z_tt = div(c^2 grad z) - gamma z_t, c^2 = g d or given; "
       "5- or 9-point Laplacian");
   m.features = height_field_features();
+  m.features.wall_constraints = true;  // bonds into a wall region are cut (the mirror condition)
   m.keys = {
       model_key("laplacian", KeyType::choice, std::string("five_point"), {},
                 "five_point (cell sides) or nine_point (sides 2/3, diagonals 1/6: isotropic to O(h^2))",

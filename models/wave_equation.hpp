@@ -9,7 +9,9 @@
 // accelerations and the energy is
 //   E = sum_k z_t,k^2 / 2 + sum_bonds W_ab (z_b - z_a)^2 / 2
 // (1/h^2 times the wave equation's energy integral). Every edge kind, the
-// sponge, bathymetry and wave makers; fixed nodes are held at zero.
+// sponge, bathymetry and wave makers; fixed nodes are held at zero; a wall
+// region ([[constraint]] kind = "wall") is a reflecting no-flux obstacle: the
+// bonds into it are cut (the mirror condition, docs/theory.md s.16).
 #pragma once
 #include "models/aligned.hpp"
 #include "models/registry.hpp"

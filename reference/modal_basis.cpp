@@ -53,7 +53,7 @@ bool axis_transform(EdgeKind a, EdgeKind b, bool reflecting_walls, AxisTransform
 int island_constraint(const Scene& sc) {
   const auto& p = sc.params;
   for (std::size_t c = 0; c < sc.constraints.size(); ++c) {
-    if (sc.constraints[c].kind != ConstraintKind::fixed) continue;
+    if (sc.constraints[c].kind == ConstraintKind::vertical) continue;  // fixed and wall regions are islands
     Scene one = sc;
     one.constraints = {sc.constraints[c]};
     const Constraints cons(p, one);

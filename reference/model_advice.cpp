@@ -12,6 +12,7 @@
 #include "models/water.hpp"
 #include "reference/dispersion.hpp"
 #include "reference/linear_reference.hpp"
+#include "reference/modal_basis.hpp"
 #include "reference/stability_bound.hpp"
 
 namespace wavetank {
@@ -183,6 +184,10 @@ ErrorPrediction predict_error(const Scene& sc, const WaterSetup& setup, double d
   const ModelInfo& info = require_model(sc);
   if (!info.omega) return {nan, "the model states no dispersion relation"};
   if (sc.bathymetry.kind != BathymetryKind::flat) return {nan, "non-flat bathymetry: no modal prediction"};
+  // an island (clamped or a reflecting wall) and a wave maker are not modes of the tank
+  if (const int isl = island_constraint(sc); isl >= 0)
+    return {nan, "an island (constraint[" + std::to_string(isl) + "]): no modal prediction"};
+  if (!sc.wavemakers.empty()) return {nan, "a wave maker: no modal prediction"};
   for (const auto& d : sc.disturbances)
     if (d.t != 0 || (d.kind != DisturbanceKind::position && d.kind != DisturbanceKind::velocity) ||
         d.direction[0] != 0 || d.direction[1] != 0)

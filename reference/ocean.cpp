@@ -25,7 +25,7 @@ OceanSurface::OceanSurface(const Scene& sc, const OceanParams& op) : scene_(sc),
                      "ocean synthesis is for open water: the scene must be periodic on both axes (no walls)");
   if (!sc.objects.empty()) throw SceneError("object[0]", "ocean synthesis has no objects");
   for (std::size_t c = 0; c < sc.constraints.size(); ++c)
-    if (sc.constraints[c].kind == ConstraintKind::fixed)
+    if (sc.constraints[c].kind != ConstraintKind::vertical)
       throw SceneError("constraint[" + std::to_string(c) + "]", "ocean synthesis has no islands");
   if (!(op.wind_speed > 0)) throw SceneError("wind_speed", "must be > 0 m/s");
   if (!(op.metres_per_h > 0)) throw SceneError("metres_per_h", "must be > 0");

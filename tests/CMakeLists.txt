@@ -22,6 +22,10 @@ wavetank_test(free_edge_test models/free_edge_test.cpp)
 wavetank_test(height_fields_test models/wave_equation_test.cpp models/iwave_test.cpp models/iwave_walls_test.cpp)
 target_link_libraries(height_fields_test PRIVATE wavetank::reference)
 
+# Reflecting islands ([[constraint]] kind = "wall"): wave equation and shallow water.
+wavetank_test(walls_test models/walls_test.cpp)
+target_link_libraries(walls_test PRIVATE wavetank::reference)
+
 # The shallow-water model: balance, conservation, dispersion, refusals, dam breaks.
 wavetank_test(shallow_water_test models/shallow_water_test.cpp models/shallow_water_dam_break_test.cpp)
 target_link_libraries(shallow_water_test PRIVATE wavetank::reference)

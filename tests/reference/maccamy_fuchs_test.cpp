@@ -29,9 +29,10 @@ TEST(MacCamyFuchs, MoreTermsThanTheRuleChangeNothing) {
         const cplx more = maccamy_fuchs_eta(1.0, ka, kr, theta, maccamy_fuchs_terms(kr) + 40);
         EXPECT_LT(std::abs(e - more), 1e-13) << "ka " << ka << " kr " << kr << " theta " << theta;
         // and the margin past kr is needed: stopping at m = kr is visibly wrong
-        if (kr >= 3)
+        if (kr >= 3) {
           EXPECT_GT(std::abs(e - maccamy_fuchs_eta(1.0, ka, kr, theta, static_cast<int>(std::ceil(kr)))), 1e-6)
               << "kr " << kr;
+        }
       }
 }
 
@@ -48,7 +49,9 @@ TEST(MacCamyFuchs, HasNoFluxThroughTheCylinder) {
       EXPECT_LT(std::abs(2.0 * d1 - d2), 1e-6 * k) << "ka " << ka << " theta " << theta;
       // the incident wave alone has a slope there: the condition is not trivial
       const double inc = std::abs(k * std::cos(theta) * std::exp(cplx(0, ka * std::cos(theta))));
-      if (std::abs(std::cos(theta)) > 0.5) EXPECT_GT(inc, 0.25 * k);
+      if (std::abs(std::cos(theta)) > 0.5) {
+        EXPECT_GT(inc, 0.25 * k);
+      }
     }
 }
 
@@ -133,7 +136,9 @@ TEST(MacCamyFuchs, ShortWavesAreReflectedInFront) {
   for (double ka : {25.0, 50.0, 100.0}) {
     const double gap = 2 - std::abs(maccamy_fuchs_eta(ka, 1.0, 1.0, kPi));
     EXPECT_GT(gap, 0);
-    if (prev > 0) EXPECT_NEAR(prev / gap, 4.0, 0.4) << ka;
+    if (prev > 0) {
+      EXPECT_NEAR(prev / gap, 4.0, 0.4) << ka;
+    }
     prev = gap;
   }
   EXPECT_LT(std::abs(maccamy_fuchs_eta(100.0, 1.0, 1.0, 0.0)), 0.05);
