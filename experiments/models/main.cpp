@@ -13,6 +13,9 @@
 //                 nodes);
 //   shoaling      a wave train up a slope: amplitude by harmonic fit against
 //                 the linear shoaling coefficient (shoaling.hpp);
+//   diffraction_* a wave train on a reflecting cylinder (k a near 1 and 2):
+//                 amplitude by harmonic fit around and behind it against
+//                 MacCamy-Fuchs (diffraction.hpp);
 //   dam_break_*   Stoker (wet) and Ritter (dry) dam breaks: the relative L1
 //                 depth error (reference/dam_break).
 // Linear-water errors (metres and relative), the largest over t = k t_end/4:
@@ -34,6 +37,7 @@
 
 #include "experiments/common/experiment.hpp"
 #include "experiments/common/field_run.hpp"
+#include "experiments/models/diffraction.hpp"
 #include "experiments/models/findings.hpp"
 #include "experiments/models/shoaling.hpp"
 #include "models/registry.hpp"
@@ -59,7 +63,7 @@ struct SceneCase {
   std::vector<std::array<double, 2>> probes;  // metres (nodes on every grid)
   // how it is measured: against exact linear water (linear_reference), by
   // its amplitude profile (shoaling.hpp), or against a dam-break solution
-  enum class Measure { linear_water, shoaling, dam_break } measure = Measure::linear_water;
+  enum class Measure { linear_water, shoaling, dam_break, diffraction } measure = Measure::linear_water;
 };
 using Measure = SceneCase::Measure;
 
@@ -68,6 +72,11 @@ const std::vector<SceneCase>& cases() {
       {"open_water.toml", {0.25, 0.125, 0.0625}, {0.25, 0.125}, 0.6, {{8.0, 8.0}, {9.5, 8.0}, {10.0, 10.0}}},
       {"basin.toml", {0.25, 0.125, 0.0625}, {0.25, 0.125}, 4.0, {{3.0, 4.0}, {6.0, 4.0}, {8.0, 8.0}}},
       {"shoaling.toml", {0.1, 0.05, 0.025}, {0.1}, 36.0, {}, Measure::shoaling},
+      // the fit needs the whole (time-gated) run: --quick only drops the fine
+      // grids; h = lambda / 11.5 .. lambda / 23 keeps the shallow-water runs
+      // (3 RK stages of finite volumes) within the full run's minutes
+      {"diffraction_ka1.toml", {0.125, 1.0 / 12, 0.0625}, {0.125}, 13.5, {}, Measure::diffraction},
+      {"diffraction_ka2.toml", {0.125, 1.0 / 12, 0.0625}, {0.125}, 13.5, {}, Measure::diffraction},
       {"dam_break_wet.toml", {0.05, 0.025, 0.0125}, {0.05, 0.025}, 0.6, {{6.0, 0.0}}, Measure::dam_break},
       {"dam_break_dry.toml", {0.05, 0.025, 0.0125}, {0.05, 0.025}, 0.6, {{6.0, 0.0}}, Measure::dam_break},
   };
@@ -127,6 +136,7 @@ int run(int argc, char** argv) {
                   "t_end", "steps", "wall_s", "cost_s_per_sim_s", "ns_per_node_step", "err_rel_l2", "err_rms_m",
                   "err_probe_max_m", "amplitude_m", "predicted_err_rel_l2", "error_against", "status", "reason"});
   exp::Table prof({"scene", "variant", "h", "x", "amplitude_m", "amplitude_over_incident", "shoaling_coefficient"});
+  exp::Table diff({"scene", "variant", "h", "ka", "where", "coord", "amplitude_over_incident", "maccamy_fuchs"});
   exp::Table refchk({"scene", "h", "t", "linear_water_centre_m", "cauchy_poisson_centre_m", "abs_diff_m"});
   models_exp::ErrorsByH err_by_h;  // (scene, variant) -> errors by h, for the checks
   std::vector<models_exp::Ran> ran;
@@ -135,7 +145,8 @@ int run(int argc, char** argv) {
     const Scene base = exp::own_scene(a, cs.file);  // listed in meta.json; each setup reloads it
     const std::string path = a.root + "/experiments/" + kName + "/scenes/" + cs.file;
     const double t_end = a.quick ? cs.t_quick : base.time.t_end;
-    const double t_sample = cs.measure == Measure::shoaling ? base.wavemakers.at(0).period / 16 : t_end / 4;
+    const bool harmonic = cs.measure == Measure::shoaling || cs.measure == Measure::diffraction;
+    const double t_sample = harmonic ? base.wavemakers.at(0).period / 16 : t_end / 4;
     // the plan, expanded by the sweep engine: grid step x setup (a row of
     // reference/model_advice's water_setups(), named by its label); the
     // experiment builds each run's scene with setup_scene and measures it
@@ -244,6 +255,23 @@ int run(int argc, char** argv) {
                 .add(res.amplitude[i] / res.a_inc).add(res.ks[i]);
         continue;
       }
+      if (cs.measure == Measure::diffraction) {
+        models_exp::DiffractionProbe probe(sc);
+        const Timed run = timed_run(sc, probe.sample_dt(), t_end, [&](double t, const Model<double>& m,
+                                                                   const double* y) { probe.sample(t, m, y); });
+        const auto res = probe.result();
+        const bool ok = record(
+            run, {res.err_max, res.err_rms_m, res.err_front_m}, res.a0,
+            "MacCamy-Fuchs (reference/maccamy_fuchs, water's k, k a = " + fmt(res.ka) +
+                "): max |A - A_0 |eta_MF|| / A_0 on a ring of radius a + lambda/4 and the line behind the "
+                "cylinder to lambda, A by a harmonic fit over the last two periods, A_0 the wave maker's amplitude",
+            "amplitude error");
+        if (ok)
+          for (const auto& p : res.points)
+            diff.row().add(base.name).add(v.label).add(h).add(res.ka).add(p.where).add(p.coord).add(p.amplitude)
+                .add(p.exact);
+        continue;
+      }
       WaterMapping wm;
       wm.metres_per_h = h;  // the scene is in metres: one length unit per metre
       wm.seconds_per_unit = 1.0;
@@ -316,6 +344,7 @@ int run(int argc, char** argv) {
   tab.write(out.path("models.csv"));
   refchk.write(out.path("reference_check.csv"));
   prof.write(out.path("shoaling_profile.csv"));
+  diff.write(out.path("diffraction_profile.csv"));
   exp::write_meta(a, out,
                   {{"checks", check.json()},
                    {"threads", 1},

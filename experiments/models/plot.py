@@ -33,6 +33,8 @@ def error_label(scene):
     ag = next((r["error_against"] for r in ran if r["scene"] == scene), "")
     if "shoaling" in ag:
         return "max relative amplitude error against linear shoaling K_s"
+    if "MacCamy" in ag:
+        return "max amplitude error / A_0 against MacCamy-Fuchs"
     if "dam break" in ag:
         return "relative L1 depth error against %s" % ag.split(" ")[0]
     return "relative l2 error against exact linear water"
@@ -74,6 +76,47 @@ n_border = sum(1 for r in agree if r["agree"] == "no" and r["borderline"] == "ye
 figures[0]["finding"] = " | ".join(findings) + (
     ". wavetank advise (prediction from each model's dispersion relation, no run) picks the measured cheapest in "
     "%d of %d scene/grid/level cases; %d differ at a borderline error" % (n_agree, len(agree), n_border))
+# diffraction: |eta| / A_0 around the cylinder and behind it, each model at its
+# finest grid against MacCamy-Fuchs, one column per k a
+dpath = os.path.join(d, "diffraction_profile.csv")
+dif = csv_rows(read_csv(dpath)) if os.path.exists(dpath) else []
+dscenes = list(dict.fromkeys(r["scene"] for r in dif))
+if dscenes:
+    fig, axes = plt.subplots(2, len(dscenes), figsize=(5.4 * len(dscenes), 7.6), constrained_layout=True,
+                             squeeze=False)
+    worst = []
+    for col, s in enumerate(dscenes):
+        rs = [r for r in dif if r["scene"] == s]
+        ka = rs[0]["ka"]
+        for row, where in enumerate(("ring", "behind")):
+            ax = axes[row][col]
+            ex = sorted({(r["coord"], r["maccamy_fuchs"]) for r in rs if r["where"] == where})
+            scale = 180 / np.pi if where == "ring" else 1.0
+            ax.plot([c * scale for c, _ in ex], [e for _, e in ex], "k-", lw=2, label="MacCamy-Fuchs")
+            for q, v in enumerate(variants):
+                vr = [r for r in rs if r["variant"] == v]
+                if not vr:
+                    continue
+                hmin = min(r["h"] for r in vr)
+                pts = sorted([r for r in vr if r["h"] == hmin and r["where"] == where], key=lambda r: r["coord"])
+                ax.plot([r["coord"] * scale for r in pts], [r["amplitude_over_incident"] for r in pts], "o-",
+                        ms=2.5, color="C%d" % q, label="%s, h %g m" % (v, hmin))
+                if where == "ring":
+                    err = max(abs(r["amplitude_over_incident"] - r["maccamy_fuchs"]) for r in pts)
+                    worst.append("%s k a %.2f %s h %g: %.3g" % (s, ka, v, hmin, err))
+            ax.set_title("%s (k a %.2f): %s" % (s, ka, "ring r = a + lambda/4" if where == "ring" else
+                                                  "line behind the cylinder"), fontsize=8)
+            ax.set_xlabel("theta (degrees; 0 behind, 180 in front)" if where == "ring" else
+                          "distance behind the centre (m)")
+            ax.set_ylabel("|eta| / A_0")
+            ax.legend(fontsize=6)
+    fig.suptitle("Diffraction by a reflecting cylinder: harmonic amplitude over the last two periods, finest grid "
+                 "of each model", fontsize=8)
+    footer(fig, meta)
+    save(fig, d, "diffraction")
+    figures.append({"file": "diffraction.png",
+                    "finding": "largest |A/A_0 - |eta_MF|| on the ring, finest grid: " + "; ".join(worst)})
+
 refused = sorted({(r["scene"], r["variant"], r["status"], r["reason"]) for r in rows if r["status"] != "completed"})
 claims = []
 for s in scenes:
