@@ -104,6 +104,10 @@ double stable_dt(const Scene& sc, const WaterSetup& setup, double t_sample, std:
     Scene small = sc;
     small.params.nx = small.params.ny = 20;
     small.disturbances.clear();
+    // islands only lower omega_max (held nodes leave a principal submatrix,
+    // cut bonds a smaller sum of semi-definite bond terms), and a copy this
+    // small may not reach them: the tank without them bounds the scene's
+    small.constraints.clear();
     const auto m = make_second_order_model<double>(small);
     dt_max = symplectic_euler_dt_bound(omega_max_squared(*m), 0.0);
     r << " x 2/omega_max";
