@@ -10,8 +10,9 @@
 // (reference/maccamy_fuchs) for water's k of the wave period and depth
 // (omega^2 = g k tanh k d) times the wave maker's amplitude A_0; the error is
 // max_p |A(p) - A_0 |eta_MF(p)|| / A_0. Time-gated: the scenes end before the
-// wave scattered back to the wave maker (a driven, reflecting edge) returns
-// to the cylinder (docs/theory.md s.16, experiments/models/README.md).
+// wave scattered back to the wave maker (a driven, reflecting edge) and the
+// side walls' images of the cylinder reach it (docs/theory.md s.16,
+// experiments/models/README.md).
 #pragma once
 #include <array>
 #include <string>
