@@ -287,6 +287,12 @@ struct ShallowWaterModel<T>::FastRows {
 
 template <class T>
 void ShallowWaterModel<T>::fast_rhs(double t, const T* y, T* ydot, int threads) const {
+  // the fast rows have no wall cells ([[constraint]] kind = "wall"): a scene
+  // with them runs the clear sweeps, which reflect at every wall face
+  if (!wall_.empty()) {
+    sweeps(t, y, ydot);
+    return;
+  }
   const int ny = this->params_.ny;
   if (threads <= 1) {  // no parallel region at all: it costs at small grids
     thread_local Scratch<T> sc;

@@ -12,6 +12,7 @@
 #include "models/water.hpp"
 #include "reference/dispersion.hpp"
 #include "reference/linear_reference.hpp"
+#include "reference/modal_basis.hpp"
 #include "reference/stability_bound.hpp"
 
 namespace wavetank {
@@ -103,6 +104,10 @@ double stable_dt(const Scene& sc, const WaterSetup& setup, double t_sample, std:
     Scene small = sc;
     small.params.nx = small.params.ny = 20;
     small.disturbances.clear();
+    // islands only lower omega_max (held nodes leave a principal submatrix,
+    // cut bonds a smaller sum of semi-definite bond terms), and a copy this
+    // small may not reach them: the tank without them bounds the scene's
+    small.constraints.clear();
     const auto m = make_second_order_model<double>(small);
     dt_max = symplectic_euler_dt_bound(omega_max_squared(*m), 0.0);
     r << " x 2/omega_max";
@@ -183,6 +188,10 @@ ErrorPrediction predict_error(const Scene& sc, const WaterSetup& setup, double d
   const ModelInfo& info = require_model(sc);
   if (!info.omega) return {nan, "the model states no dispersion relation"};
   if (sc.bathymetry.kind != BathymetryKind::flat) return {nan, "non-flat bathymetry: no modal prediction"};
+  // an island (clamped or a reflecting wall) and a wave maker are not modes of the tank
+  if (const int isl = island_constraint(sc); isl >= 0)
+    return {nan, "an island (constraint[" + std::to_string(isl) + "]): no modal prediction"};
+  if (!sc.wavemakers.empty()) return {nan, "a wave maker: no modal prediction"};
   for (const auto& d : sc.disturbances)
     if (d.t != 0 || (d.kind != DisturbanceKind::position && d.kind != DisturbanceKind::velocity) ||
         d.direction[0] != 0 || d.direction[1] != 0)

@@ -22,6 +22,10 @@ wavetank_test(free_edge_test models/free_edge_test.cpp)
 wavetank_test(height_fields_test models/wave_equation_test.cpp models/iwave_test.cpp models/iwave_walls_test.cpp)
 target_link_libraries(height_fields_test PRIVATE wavetank::reference)
 
+# Reflecting islands ([[constraint]] kind = "wall"): wave equation and shallow water.
+wavetank_test(walls_test models/walls_test.cpp)
+target_link_libraries(walls_test PRIVATE wavetank::reference)
+
 # The shallow-water model: balance, conservation, dispersion, refusals, dam breaks,
 # the fast pass equal to the clear one.
 wavetank_test(shallow_water_test models/shallow_water_test.cpp models/shallow_water_dam_break_test.cpp
@@ -90,7 +94,7 @@ if(WAVETANK_NATIVE)
 endif()
 wavetank_test(reference_test reference/lattice_test.cpp reference/nonlinear_test.cpp reference/water_test.cpp
   reference/lattice_dispersion_test.cpp reference/water_waves_test.cpp reference/dam_break_test.cpp
-  reference/advice_test.cpp)
+  reference/advice_test.cpp reference/maccamy_fuchs_test.cpp)
 target_link_libraries(reference_test PRIVATE wavetank::reference)
 target_sources(reference_test PRIVATE reference/eigen_basis_test.cpp)
 target_sources(reference_test PRIVATE reference/model_damping_test.cpp)
