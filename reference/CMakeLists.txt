@@ -10,7 +10,7 @@ add_library(wavetank::modal ALIAS wavetank_modal)
 wavetank_install_library(wavetank_modal modal)
 target_link_libraries(wavetank_modal PUBLIC wavetank::models PRIVATE PkgConfig::FFTW3)
 add_library(wavetank_reference
-  linear_reference.cpp record.cpp compare.cpp stability_bound.cpp water_waves.cpp
+  linear_reference.cpp record.cpp compare.cpp stability_bound.cpp detector_lag.cpp water_waves.cpp
   ocean.cpp cauchy_poisson.cpp model_advice.cpp dam_break.cpp)
 add_library(wavetank::reference ALIAS wavetank_reference)
 wavetank_install_library(wavetank_reference reference HEADERS reference)
@@ -19,4 +19,4 @@ target_link_libraries(wavetank_reference
   PRIVATE PkgConfig::FFTW3 GSL::gsl)
 # GCC 12 reports a false -Wmaybe-uninitialized inside its own AVX-512
 # intrinsics header when Eigen's dense eigen-solver is built with -march=native.
-set_source_files_properties(modal_basis.cpp eigen_basis.cpp stability_bound.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+set_source_files_properties(modal_basis.cpp eigen_basis.cpp stability_bound.cpp detector_lag.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)

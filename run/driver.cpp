@@ -30,22 +30,23 @@ IntegratorConfig integrator_config(const Scene& scene) {
 
 namespace {
 
-// The automatic bound: the energy of MOTION (total minus the rest state's,
-// which is the stored pre-tension energy when s < 1) may not exceed this
-// many times its value right after the disturbances. For a method with a
-// modified energy (run/modified_energy.hpp) the bound is on THAT: the plain
-// energy of a stable mode at theta = omega dt swings up to 1 / (1 - theta / 2)
-// times it (docs/theory.md), unboundedly near the stability limit, while the
-// modified energy stays put.
-constexpr double kGrowth = 100.0;
-// ... and the plain motion energy of such a method may not exceed this many
-// times the modified one's reference: past the limit the modified energy is
-// indefinite and the growing mode keeps it constant, so only the plain energy
-// sees a linear instability. A stable linear run keeps E <= E~ / (1 - theta_max
-// / 2), so it cannot reach 1e6 E~ unless dt lies within 2e-6 of the limit
-// (theta_max > 2 (1 - 1e-6)); an unstable mode gets there after
-// ln(1e6) / ln|lambda| steps (|lambda| the growth per step).
-constexpr double kLinearGrowth = 1e6;
+// The automatic bound (run/driver.hpp, namespace detector): the energy of
+// MOTION (total minus the rest state's, which is the stored pre-tension
+// energy when s < 1) may not exceed kGrowth times its value right after the
+// disturbances. For a method with a modified energy (run/modified_energy.hpp)
+// the bound is on THAT: the plain energy of a stable mode at theta = omega dt
+// swings up to 1 / (1 - theta / 2) times it (docs/theory.md), unboundedly near
+// the stability limit, while the modified energy stays put.
+constexpr double kGrowth = detector::kGrowth;
+// ... and the plain motion energy of such a method may not exceed
+// kLinearGrowth times the modified one's reference: undamped, past the limit
+// the modified energy is indefinite and the growing mode keeps it constant,
+// so only the plain energy sees a linear instability. A stable linear run
+// keeps E <= E~ / (1 - theta_max / 2), so it cannot reach 1e6 E~ unless dt
+// lies within 2e-6 of the limit (theta_max > 2 (1 - 1e-6)). With damping the
+// growing mode's modified energy is positive and grows with it, so the bound
+// on E~ trips first (docs/theory.md s.4, reference/detector_lag.hpp).
+constexpr double kLinearGrowth = detector::kPlainGrowth;
 
 template <class T>
 bool all_finite(const T* y, std::size_t n) {

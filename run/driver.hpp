@@ -9,7 +9,7 @@
 // ...", never written as NaNs. For symplectic Euler and velocity Verlet the
 // growth bound follows the modified energy (run/modified_energy.hpp), which a
 // stable run conserves, with a second bound on the plain energy for a mode
-// past the stability limit (driver.cpp, kLinearGrowth). Every caller (the CLI, the experiments, the
+// past the stability limit (kPlainGrowth below). Every caller (the CLI, the experiments, the
 // viewer, the references' recorder, the benchmarks' set-up) runs through it.
 #pragma once
 #include <chrono>
@@ -25,6 +25,17 @@
 #include "run/schedule.hpp"
 
 namespace wavetank {
+
+// The automatic growth bound's factors (docs/theory.md s.4), here so that
+// what predicts the detector (reference/detector_lag.hpp) uses the driver's
+// own numbers. The motion energy (total minus the rest state's) may not
+// exceed kGrowth times its value right after the disturbances; for a method
+// with a modified energy that bound is on the modified one, and the plain
+// motion energy may not exceed kPlainGrowth times the modified reference.
+namespace detector {
+inline constexpr double kGrowth = 100.0;
+inline constexpr double kPlainGrowth = 1e6;
+}  // namespace detector
 
 enum class RunStatus { completed, unstable, failed };
 const char* to_string(RunStatus s);

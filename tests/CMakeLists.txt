@@ -115,6 +115,9 @@ wavetank_test(run_test run/constraint_schedule_test.cpp run/recording_test.cpp r
 # The instability detector at 0.999 and 1.01 of an exactly known limit.
 wavetank_test(detector_test run/detector_test.cpp)
 target_link_libraries(detector_test PRIVATE wavetank::reference)
+# The detector's trip step past the limit, damped, against its prediction.
+wavetank_test(detector_lag_test run/detector_lag_test.cpp)
+target_link_libraries(detector_lag_test PRIVATE wavetank::reference)
 # The dispersion experiment's GSL fit of the lattice to water.
 wavetank_test(experiments_test experiments/water_fit_test.cpp ${PROJECT_SOURCE_DIR}/experiments/dispersion/water_fit.cpp
   experiments/stability_bracket_test.cpp experiments/omega_max_test.cpp)
