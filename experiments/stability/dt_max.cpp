@@ -95,12 +95,15 @@ void bound_against_measurement(const exp::Args& a, exp::Output& out, exp::Checks
   // lower end (the largest step that stayed stable) lies below the bound by
   // at most the bracket's width, 1e-3 with margin: a larger gap there is a
   // detector or bound error (a stable run flagged). Above the bound the top
-  // mode must first grow by the driver's factor (1e6 on the plain energy past
-  // the limit, run/driver.cpp) within the trial's steps, so the lower end can
-  // lag past the bound by a horizon effect; that lag is recorded
-  // (damped_rows_largest_lag_over_bound), not held to a number: with heavy
-  // damping it measured larger than a linear top mode seeded by the noise
-  // start predicts (an open finding, docs/theory.md s.4).
+  // mode must first grow by the driver's factor within the trial's steps
+  // (damped: 100 x on the modified energy, which the growing mode carries),
+  // so the lower end lags past the bound by a horizon effect. lag.cpp
+  // predicts that lag and holds the bracket to it from both sides where the
+  // derivation applies (the noise without its vertical part); this start's
+  // vertical noise on the un-pretensioned lattice holds the top mode below
+  // the factor for longer (docs/theory.md s.4), so here the lag is recorded
+  // (damped_rows_largest_lag_over_bound), and lag.cpp records it against the
+  // prediction.
   // (a step just below the bound may still fail: the noise start's finite
   // amplitude moves the limit slightly either way, so `never_below` is
   // recorded, not required)

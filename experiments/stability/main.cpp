@@ -42,6 +42,7 @@ int run(int argc, char** argv) {
 
   // ---- 1. and 2. dt_max brackets (dt_max.cpp) ----------------------------------
   stability::bound_against_measurement(a, out, check, meta);
+  stability::detector_lag(a, out, check, meta);
   stability::near_limit_cause(a, out, check, meta);
   stability::integrators_dt_max(a, out, check, meta);
 

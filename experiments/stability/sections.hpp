@@ -13,6 +13,10 @@ inline const char* kName = "stability";
 // (16 x 16), and the bound of the paper's 50 x 50 grid with its measured
 // dt_max: dt_max_sweep.csv, bound_grids.csv.
 void bound_against_measurement(const exp::Args& a, exp::Output& out, exp::Checks& check, nlohmann::json& meta);
+// How far past the bound a damped trial still looks stable: the measured
+// bracket against the detector's predicted trip (reference/detector_lag.hpp)
+// per damped gamma and start: detector_lag.csv.
+void detector_lag(const exp::Args& a, exp::Output& out, exp::Checks& check, nlohmann::json& meta);
 // Why a long undamped run just below the bound can blow up: the top mode's
 // stiffness about the moving state per noise amplitude: near_limit_cause.csv.
 void near_limit_cause(const exp::Args& a, exp::Output& out, exp::Checks& check, nlohmann::json& meta);
