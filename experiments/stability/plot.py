@@ -178,6 +178,10 @@ nl = read_csv(os.path.join(d, "near_limit_cause.csv"))
 nl_txt = "; ".join("amplitude %g at %g x the bound: %s after %d steps (modulation %.2g of the margin)" % (
     a, f, st, n, sw_) for a, f, st, n, sw_ in zip(nl["amplitude"], nl["dt_over_bound"], nl["status"], nl["steps"],
                                                   nl["swing_over_margin"]))
+dl = read_csv(os.path.join(d, "detector_lag.csv"))
+dl_txt = "; ".join("gamma %g, %s: lag %.3g, predicted %.3g (%s)" % (
+    g, st, lm, lp, "checked, tolerance %.2g" % tl if ck == "yes" else "recorded") for g, st, lm, lp, tl, ck in zip(
+        dl["gamma"], dl["start"], dl["lag_measured"], dl["lag_predicted_modes"], dl["tolerance"], dl["checked"]))
 tally = meta["stability_map"]["cells"]
 rep = {
     "title": "stability: largest stable dt as a bracket, stability maps, hard cases, long runs",
@@ -225,6 +229,11 @@ rep = {
          "paper": "-",
          "measured": nl_txt,
          "against": "undamped, pre-tensioned 16 x 16 from seeded noise; the top mode's stiffness about the moving state"},
+        {"claim": "A damped step past the bound looks stable for as long as the damped mode map predicts",
+         "paper": "-",
+         "measured": dl_txt,
+         "against": "reference/detector_lag: every mode of the dense solve by its exact step map, the driver's "
+                    "factors; docs/theory.md s.4"},
     ],
 }
 write_report(d, rep)
