@@ -128,6 +128,9 @@ wavetank_test(detector_test run/detector_test.cpp)
 # The growth bound of runs driven from rest by wave makers.
 wavetank_test(driven_test run/driven_test.cpp)
 target_link_libraries(detector_test PRIVATE wavetank::reference)
+# The detector's trip step past the limit, damped, against its prediction.
+wavetank_test(detector_lag_test run/detector_lag_test.cpp)
+target_link_libraries(detector_lag_test PRIVATE wavetank::reference)
 # The dispersion experiment's GSL fit of the lattice to water.
 wavetank_test(experiments_test experiments/water_fit_test.cpp ${PROJECT_SOURCE_DIR}/experiments/dispersion/water_fit.cpp
   experiments/stability_bracket_test.cpp experiments/omega_max_test.cpp)
