@@ -126,6 +126,7 @@ bool Driver<T>::check_outcome(const Outcome& o) {
 
 template <class T>
 bool Driver<T>::driven_heights_ok(const T* y, long step, double t) {
+  if (z_start_.empty()) return true;  // no start() yet: nothing to compare with
   double moved = 0;
   model_.heights(y, z_now_.data());
   for (std::size_t k = 0; k < z_now_.size(); ++k) moved = std::max(moved, std::abs(z_now_[k] - z_start_[k]));

@@ -183,6 +183,9 @@ int run(int argc, char** argv) {
         check_runnable(sc);
         dt = stable_dt(sc, v, t_sample, &rule);
         sc.time.dt = dt;
+        // the wave makers (moving constraints) imposed at this model's own steps: the
+        // scene file's constraint_dt (its time.dt) would cut every step to it
+        sc.time.constraint_dt = dt;
       } catch (const SceneError& e) {
         refuse("cannot_run", e.what());
         continue;
