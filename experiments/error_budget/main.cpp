@@ -237,14 +237,19 @@ int run(int argc, char** argv) {
                {&ts, "scheme-exact (symplectic Euler, exact per mode) - exact lattice"},
                {&lat, "exact lattice - continuum membrane"},
                {&mod, "continuum membrane - linear water"}};
-  for (const auto& part : parts) {
-    const Series& se = *part.s;
+  // one series' row in budget.csv, its points in convergence.csv, its order
+  auto emit = [&](const Series& se, const std::string& compares) {
     const exp::LineFit f = se.order();
-    tab.row().add(se.component).add(part.compares).add(se.e[0].l2).add(se.e[0].max).add(se.e[0].l2 / wnorm.l2)
+    tab.row().add(se.component).add(compares).add(se.e[0].l2).add(se.e[0].max).add(se.e[0].l2 / wnorm.l2)
         .add(se.variable).add(f.slope).add(f.slope_se).add(long(se.x.size())).add(se.variable).add(se.x[0]);
     for (std::size_t i = 0; i < se.x.size(); ++i)
       conv.row().add(se.component).add(se.variable).add(se.x[i]).add(se.e[i].l2).add(se.e[i].max);
     orders[se.component] = {{"in", se.variable}, {"order", f.slope}, {"se", f.slope_se}, {"points", f.n}};
+    return f;
+  };
+  for (const auto& part : parts) {
+    const Series& se = *part.s;
+    const exp::LineFit f = emit(se, part.compares);
     sum_l2 += se.e[0].l2;
     exp::progress(kName, "  " + se.component + ": " + fmt(se.e[0].l2) + " m (L2), order " + fmt(f.slope) +
                              " in " + se.variable);
@@ -260,12 +265,7 @@ int run(int argc, char** argv) {
                               std::to_string(1 << (nl_points - 1))}};
   for (const auto& part : nl_parts) {
     const Series& se = *part.s;
-    const exp::LineFit f = se.order();
-    tab.row().add(se.component).add(part.compares).add(se.e[0].l2).add(se.e[0].max).add(se.e[0].l2 / wnorm.l2)
-        .add(se.variable).add(f.slope).add(f.slope_se).add(long(se.x.size())).add(se.variable).add(se.x[0]);
-    for (std::size_t i = 0; i < se.x.size(); ++i)
-      conv.row().add(se.component).add(se.variable).add(se.x[i]).add(se.e[i].l2).add(se.e[i].max);
-    orders[se.component] = {{"in", se.variable}, {"order", f.slope}, {"se", f.slope_se}, {"points", f.n}};
+    const exp::LineFit f = emit(se, part.compares);
     exp::progress(kName, "  " + se.component + ": order " + fmt(f.slope) + " +- " + fmt(f.slope_se));
   }
   tab.row().add("total").add("simulation - linear water").add(total.l2).add(total.max).add(total.l2 / wnorm.l2)
