@@ -107,14 +107,7 @@ TEST(ShallowWaterFast, EqualsTheClearPassOnEveryEdgeLimiterAndFluxFloat) { expec
 TEST(ShallowWaterFast, EqualsTheClearPassAtRestOverADryIslandAndAfterSteps) {
   // The lake at rest: the fast rates are the clear ones (round-off of the
   // hydrostatic balance, no more), and after a run the states agree too.
-  Scene sc = test::scene_from(swe_toml(30, 30, 0.1, "", "kind = \"vertical\"\nsouth = \"periodic\"\nnorth = \"periodic\""),
-                              {"time.t_end=0.2", "time.dt=0.005"});
-  sc.bathymetry.kind = BathymetryKind::map;
-  sc.bathymetry.depth = 0.5;
-  sc.bathymetry.shallow = -0.3;
-  sc.bathymetry.map.resize(30 * 30);
-  for (int j = 0; j < 30; ++j)
-    for (int i = 0; i < 30; ++i) sc.bathymetry.map[j * 30 + i] = std::exp(-((i - 15) * (i - 15) + (j - 12) * (j - 12)) / 20.0);
+  const Scene sc = test::mound_island_scene({"time.t_end=0.2", "time.dt=0.005"});
   auto m = swe_model<double>(sc);
   const std::size_t n = m->nodes();
   AlignedVector<double> y(3 * n, 0.0);

@@ -63,14 +63,7 @@ TEST(ShallowWater, LakeAtRestStaysAtRestOverBottomsWithDryLand) {
         EXPECT_LT(d.q, 1e-12) << lim << " " << flux << " " << bot;
       }
   // a map: a 2-D mound that is a dry island in the middle, periodic in y
-  Scene sc = test::scene_from(swe_toml(30, 30, 0.1, "", "kind = \"vertical\"\nsouth = \"periodic\"\nnorth = \"periodic\""),
-                              run);
-  sc.bathymetry.kind = BathymetryKind::map;
-  sc.bathymetry.depth = 0.5;
-  sc.bathymetry.shallow = -0.3;
-  sc.bathymetry.map.resize(30 * 30);
-  for (int j = 0; j < 30; ++j)
-    for (int i = 0; i < 30; ++i) sc.bathymetry.map[j * 30 + i] = std::exp(-((i - 15) * (i - 15) + (j - 12) * (j - 12)) / 20.0);
+  const Scene sc = test::mound_island_scene(run);
   const auto d = drift_from_rest(sc);
   std::printf("[swe rest] map with a dry island  max|eta - eta0| %.2e  max|q| %.2e\n", d.eta, d.q);
   EXPECT_LT(d.eta, 1e-12);

@@ -1,14 +1,17 @@
 // Helpers of the shallow-water tests: scenes in a few lines, runs through the
 // driver with an observer of every step.
 #pragma once
+#include <cmath>
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "integrators/registry.hpp"
 #include "io/scene_io.hpp"
 #include "models/shallow_water.hpp"
 #include "run/driver.hpp"
+#include "tests/models/test_util.hpp"
 
 namespace wavetank::test {
 
@@ -18,6 +21,20 @@ inline std::string swe_toml(int nx, int ny, double h, const std::string& extra =
   return "[grid]\nnx = " + std::to_string(nx) + "\nny = " + std::to_string(ny) + "\nh = " + std::to_string(h) +
          "\n[model]\nkind = \"shallow_water\"\n[boundary]\n" + boundary +
          "\n[time]\nintegrator = \"ssp_rk3\"\ndt = 0.001\nt_end = 0.1\n[record]\npositions = false\n" + extra;
+}
+
+// A 30 x 30 tank (walls in x, periodic in y) over a mapped bottom: a 2-D
+// mound that rises out of the water as a dry island in the middle.
+inline Scene mound_island_scene(const std::vector<std::string>& overrides) {
+  Scene sc = scene_from(swe_toml(30, 30, 0.1, "", "kind = \"vertical\"\nsouth = \"periodic\"\nnorth = \"periodic\""),
+                        overrides);
+  sc.bathymetry.kind = BathymetryKind::map;
+  sc.bathymetry.depth = 0.5;
+  sc.bathymetry.shallow = -0.3;
+  sc.bathymetry.map.resize(30 * 30);
+  for (int j = 0; j < 30; ++j)
+    for (int i = 0; i < 30; ++i) sc.bathymetry.map[j * 30 + i] = std::exp(-((i - 15) * (i - 15) + (j - 12) * (j - 12)) / 20.0);
+  return sc;
 }
 
 template <class T>
