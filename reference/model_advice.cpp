@@ -5,6 +5,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 
 #include "io/scene_io.hpp"
 #include "models/registry.hpp"
@@ -77,6 +78,12 @@ const std::vector<WaterSetup>& water_setups() {
        [](const Scene&, double) { return with({}, "ssp_rk3"); }, 0.9},
   };
   return v;
+}
+
+const WaterSetup& water_setup(const std::string& label) {
+  for (const auto& w : water_setups())
+    if (w.label == label) return w;
+  throw std::logic_error("no water setup '" + label + "'");
 }
 
 Scene setup_scene(const std::string& path, const WaterSetup& setup, double h, const Overrides& extra,

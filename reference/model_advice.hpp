@@ -42,6 +42,9 @@ struct WaterSetup {
   double step_fraction = 0.5;
 };
 const std::vector<WaterSetup>& water_setups();
+// The row of water_setups() with this label (a sweep plan's value: every
+// label comes from the same table); std::logic_error for any other.
+const WaterSetup& water_setup(const std::string& label);
 
 // The spring-mass water mapping: the pre-tensioned lattice (s < 1, diagonals)
 // carries long vertical waves at c0 = h sqrt(3 c (1 - s) / m); this is the

@@ -113,14 +113,6 @@ Timed timed_run(const Scene& sc, double sample_dt, double t_end,
   return out;
 }
 
-// The setup of reference/model_advice's table with this label (a plan's
-// value: every label comes from the same table).
-const WaterSetup& setup_named(const std::string& label) {
-  for (const auto& w : water_setups())
-    if (w.label == label) return w;
-  throw std::logic_error("models: no water setup '" + label + "'");
-}
-
 struct Errors {
   double rel_l2 = 0, rms = 0, probe = 0;
 };
@@ -158,7 +150,7 @@ int run(int argc, char** argv) {
         std::string(kName) + " " + cs.file);
     for (const auto& plan_run : plan) {
       const double h = plan_run.number("grid.h");
-      const WaterSetup& v = setup_named(plan_run.text("setup"));
+      const WaterSetup& v = water_setup(plan_run.text("setup"));
       exp::progress(kName, base.name + ": " + v.label + ", h = " + fmt(h) + " m");
       auto& row = tab.row();
       row.add(base.name).add(v.label).add(v.model).add(v.integrator).add("double").add(h);

@@ -123,10 +123,7 @@ void measure_sponges(const exp::Args& a, const std::string& path, double h, cons
   std::map<std::string, std::map<double, double>> r_by;  // setup -> width -> |R| (plane-wave fits only)
   for (const auto& pr : plan) {
     const double wl = pr.number("sponge_wavelengths"), width = wl * lambda;
-    const WaterSetup* vp = nullptr;
-    for (const auto& w : water_setups())
-      if (w.label == pr.text("setup")) vp = &w;
-    const WaterSetup& v = *vp;
+    const WaterSetup& v = water_setup(pr.text("setup"));
     exp::progress("models", "sponge: " + v.label + ", width " + exp::fmt(wl) + " wavelengths (" + exp::fmt(width) +
                                 " m), h = " + exp::fmt(h) + " m");
     const double L = kInterior + width;
