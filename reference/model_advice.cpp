@@ -102,6 +102,11 @@ Scene setup_scene(const std::string& path, const WaterSetup& setup, double h, co
   return load_scene_for_model(path, setup.model, ov, set);
 }
 
+void use_step(Scene& sc, double dt) {
+  sc.time.dt = dt;
+  sc.time.constraint_dt = dt;
+}
+
 double stable_dt(const Scene& sc, const WaterSetup& setup, double t_sample, std::string* rule) {
   double dt_max;
   std::ostringstream r;

@@ -59,6 +59,10 @@ Scene setup_scene(const std::string& path, const WaterSetup& setup, double h, co
 
 // dt for the setup on this scene; `rule` says how it was chosen.
 double stable_dt(const Scene& sc, const WaterSetup& setup, double t_sample, std::string* rule);
+// Steps sc at dt, its moving constraints (wave makers) at the same steps: a
+// scene file's constraint_dt follows its own time.dt when it is read, and
+// left there it would cut every longer step of the setup to it.
+void use_step(Scene& sc, double dt);
 
 struct ErrorPrediction {
   double err_rel_l2 = 0;  // NaN when the scene's initial state is not one the prediction covers

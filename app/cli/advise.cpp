@@ -73,7 +73,7 @@ int cmd_advise(const AdviseArgs& a) {
         check_runnable(sc);
         std::string rule;
         const double dt = stable_dt(sc, s, sc.time.t_end / 4, &rule);
-        sc.time.dt = dt;
+        use_step(sc, dt);
         const ErrorPrediction p = predict_error(sc, s, dt);
         const CostMeasurement c = measured_cost(repo, s.model, s.integrator, double(sc.params.nodes()));
         const double per_sim_s = c.ns_per_node_step * 1e-9 * double(sc.params.nodes()) / dt;

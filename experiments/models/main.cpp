@@ -174,10 +174,7 @@ int run(int argc, char** argv) {
         sc = setup_scene(path, v, h, extra, a.set);
         check_runnable(sc);
         dt = stable_dt(sc, v, t_sample, &rule);
-        sc.time.dt = dt;
-        // the wave makers (moving constraints) imposed at this model's own steps: the
-        // scene file's constraint_dt (its time.dt) would cut every step to it
-        sc.time.constraint_dt = dt;
+        use_step(sc, dt);  // the wave makers at this model's own steps too
       } catch (const SceneError& e) {
         refuse("cannot_run", e.what());
         continue;

@@ -147,8 +147,7 @@ void measure_sponges(const exp::Args& a, const std::string& path, double h, cons
                        a.set);
       check_runnable(sc);
       dt = stable_dt(sc, v, period / 16, &rule);
-      sc.time.dt = dt;
-      sc.time.constraint_dt = dt;  // the wave maker at the model's own steps (main.cpp)
+      use_step(sc, dt);
     } catch (const SceneError& e) {
       refuse("cannot_run", e.what());
       continue;
